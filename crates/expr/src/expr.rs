@@ -1,0 +1,370 @@
+//! The expression tree and its canonicalising constructors.
+
+use crate::formula::Formula;
+use crate::number::{serde_rational, Rational};
+use num_traits::{One, Signed, Zero};
+use serde::{Deserialize, Serialize};
+
+/// An elementary function of one argument (`sqrt` is `Pow(x, 1/2)`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Func {
+    /// Absolute value.
+    Abs,
+    /// Sine.
+    Sin,
+    /// Cosine.
+    Cos,
+    /// Tangent.
+    Tan,
+    /// Arcsine.
+    Asin,
+    /// Arccosine.
+    Acos,
+    /// Arctangent.
+    Atan,
+    /// Natural exponential.
+    Exp,
+    /// Natural logarithm.
+    Log,
+}
+
+impl Func {
+    /// Every function, in the order of the spec language's list.
+    pub const ALL: [Func; 9] = [
+        Func::Abs,
+        Func::Sin,
+        Func::Cos,
+        Func::Tan,
+        Func::Asin,
+        Func::Acos,
+        Func::Atan,
+        Func::Exp,
+        Func::Log,
+    ];
+
+    /// The function's name in the spec language.
+    pub fn name(self) -> &'static str {
+        match self {
+            Func::Abs => "abs",
+            Func::Sin => "sin",
+            Func::Cos => "cos",
+            Func::Tan => "tan",
+            Func::Asin => "asin",
+            Func::Acos => "acos",
+            Func::Atan => "atan",
+            Func::Exp => "exp",
+            Func::Log => "log",
+        }
+    }
+
+    /// The function named `name` in the spec language, if any (`sqrt` is not a `Func`).
+    pub fn from_name(name: &str) -> Option<Func> {
+        Func::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
+/// A real-valued expression in canonical form.
+///
+/// Invariants kept by the constructors (never build variants directly outside this crate):
+/// `Add` and `Mul` have at least two operands, none of them of the same variant (flattened),
+/// sorted, with at most one leading `Num`; like terms and like factors are collected; a `Num`
+/// coefficient of 0 or 1 in a product and a `Num` 0 in a sum are dropped.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Expr {
+    /// An exact rational number.
+    Num(#[serde(with = "serde_rational")] Rational),
+    /// The constant pi.
+    Pi,
+    /// A real symbol (a parameter, or a coordinate such as `x`, `xo`).
+    Sym(String),
+    /// A sum of at least two terms.
+    Add(Vec<Expr>),
+    /// A product of at least two factors.
+    Mul(Vec<Expr>),
+    /// `base ^ exponent`; `sqrt(e)` is `Pow(e, 1/2)`.
+    Pow(Box<Expr>, Box<Expr>),
+    /// An elementary function applied to an argument.
+    Func(Func, Box<Expr>),
+    /// The value of the first branch whose condition holds; undefined when none holds.
+    Piecewise(Vec<(Expr, Formula)>),
+}
+
+impl Expr {
+    /// The rational `n`.
+    pub fn int(n: i64) -> Expr {
+        Expr::Num(Rational::from_integer(n.into()))
+    }
+
+    /// The rational `n / d` (`d != 0`).
+    pub fn rat(n: i64, d: i64) -> Expr {
+        Expr::Num(Rational::new(n.into(), d.into()))
+    }
+
+    /// The exact number `q`.
+    pub fn num(q: Rational) -> Expr {
+        Expr::Num(q)
+    }
+
+    /// Zero.
+    pub fn zero() -> Expr {
+        Expr::int(0)
+    }
+
+    /// One.
+    pub fn one() -> Expr {
+        Expr::int(1)
+    }
+
+    /// The symbol `name`.
+    pub fn sym(name: &str) -> Expr {
+        Expr::Sym(name.to_string())
+    }
+
+    /// The exact rational value, if this is a number.
+    pub fn as_rational(&self) -> Option<&Rational> {
+        match self {
+            Expr::Num(q) => Some(q),
+            _ => None,
+        }
+    }
+
+    /// Whether this is the number 0.
+    pub fn is_zero(&self) -> bool {
+        matches!(self, Expr::Num(q) if q.is_zero())
+    }
+
+    /// Whether this is the number 1.
+    pub fn is_one(&self) -> bool {
+        matches!(self, Expr::Num(q) if q.is_one())
+    }
+
+    /// The canonical sum of `terms`.
+    pub fn add_all(terms: impl IntoIterator<Item = Expr>) -> Expr {
+        let mut flat = Vec::new();
+        let mut constant = Rational::zero();
+        for t in terms {
+            match t {
+                Expr::Num(q) => constant += q,
+                Expr::Add(ts) => {
+                    for u in ts {
+                        match u {
+                            Expr::Num(q) => constant += q,
+                            u => flat.push(u),
+                        }
+                    }
+                }
+                t => flat.push(t),
+            }
+        }
+        // Collect like terms: coefficient * rest.
+        let mut collected: Vec<(Expr, Rational)> = Vec::new();
+        for t in flat {
+            let (c, rest) = t.split_coefficient();
+            if let Some(slot) = collected.iter_mut().find(|(r, _)| *r == rest) {
+                slot.1 += c;
+            } else {
+                collected.push((rest, c));
+            }
+        }
+        let mut out: Vec<Expr> = collected
+            .into_iter()
+            .filter(|(_, c)| !c.is_zero())
+            .map(|(rest, c)| Expr::mul_all([Expr::Num(c), rest]))
+            .collect();
+        out.sort();
+        if !constant.is_zero() {
+            out.insert(0, Expr::Num(constant));
+        }
+        match out.len() {
+            0 => Expr::zero(),
+            1 => out.pop().unwrap_or_else(Expr::zero),
+            _ => Expr::Add(out),
+        }
+    }
+
+    /// The canonical product of `factors`.
+    pub fn mul_all(factors: impl IntoIterator<Item = Expr>) -> Expr {
+        let mut flat = Vec::new();
+        let mut constant = Rational::one();
+        for f in factors {
+            match f {
+                Expr::Num(q) => constant *= q,
+                Expr::Mul(fs) => {
+                    for g in fs {
+                        match g {
+                            Expr::Num(q) => constant *= q,
+                            g => flat.push(g),
+                        }
+                    }
+                }
+                f => flat.push(f),
+            }
+        }
+        if constant.is_zero() {
+            return Expr::zero();
+        }
+        // Collect like factors: base ^ (sum of exponents).
+        let mut collected: Vec<(Expr, Vec<Expr>)> = Vec::new();
+        for f in flat {
+            let (base, exp) = match f {
+                Expr::Pow(b, e) => (*b, *e),
+                f => (f, Expr::one()),
+            };
+            if let Some(slot) = collected.iter_mut().find(|(b, _)| *b == base) {
+                slot.1.push(exp);
+            } else {
+                collected.push((base, vec![exp]));
+            }
+        }
+        let mut out = Vec::new();
+        for (base, exps) in collected {
+            let e = Expr::add_all(exps);
+            match Expr::pow(base, e) {
+                Expr::Num(q) => constant *= q,
+                Expr::Mul(fs) => {
+                    for g in fs {
+                        match g {
+                            Expr::Num(q) => constant *= q,
+                            g => out.push(g),
+                        }
+                    }
+                }
+                p => out.push(p),
+            }
+        }
+        out.retain(|f| !f.is_one());
+        out.sort();
+        if out.is_empty() {
+            return Expr::Num(constant);
+        }
+        if !constant.is_one() {
+            // A numeric coefficient distributes over nothing; it stays in front.
+            out.insert(0, Expr::Num(constant));
+        }
+        if out.len() == 1 {
+            return out.pop().unwrap_or_else(Expr::one);
+        }
+        Expr::Mul(out)
+    }
+
+    /// Split into a rational coefficient and the remaining product.
+    pub fn split_coefficient(self) -> (Rational, Expr) {
+        match self {
+            Expr::Num(q) => (q, Expr::one()),
+            Expr::Mul(mut fs) => match fs.first() {
+                Some(Expr::Num(_)) => {
+                    let c = match fs.remove(0) {
+                        Expr::Num(q) => q,
+                        _ => Rational::one(),
+                    };
+                    let rest = if fs.len() == 1 {
+                        fs.pop().unwrap_or_else(Expr::one)
+                    } else {
+                        Expr::Mul(fs)
+                    };
+                    (c, rest)
+                }
+                _ => (Rational::one(), Expr::Mul(fs)),
+            },
+            e => (Rational::one(), e),
+        }
+    }
+
+    /// The canonical power `base ^ exp`.
+    pub fn pow(base: Expr, exp: Expr) -> Expr {
+        if exp.is_zero() {
+            return Expr::one();
+        }
+        if exp.is_one() {
+            return base;
+        }
+        if base.is_one() {
+            return Expr::one();
+        }
+        if let (Expr::Num(b), Expr::Num(e)) = (&base, &exp) {
+            if e.is_integer() {
+                if b.is_zero() {
+                    return if e.is_positive() { Expr::zero() } else { Expr::Pow(Box::new(base), Box::new(exp)) };
+                }
+                if let Ok(n) = i32::try_from(e.to_integer()) {
+                    return Expr::Num(num_traits::pow::Pow::pow(b, n));
+                }
+            }
+        }
+        match base {
+            // (a^p)^q = a^(p q) for integer q; kept otherwise (branch cuts).
+            Expr::Pow(b, e) if matches!(&exp, Expr::Num(q) if q.is_integer()) => {
+                Expr::pow(*b, Expr::mul_all([*e, exp]))
+            }
+            // (a b)^n = a^n b^n for integer n.
+            Expr::Mul(fs) if matches!(&exp, Expr::Num(q) if q.is_integer()) => {
+                Expr::mul_all(fs.into_iter().map(|f| Expr::pow(f, exp.clone())))
+            }
+            base => Expr::Pow(Box::new(base), Box::new(exp)),
+        }
+    }
+
+    /// `sqrt(self)`.
+    pub fn sqrt(self) -> Expr {
+        Expr::pow(self, Expr::rat(1, 2))
+    }
+
+    /// `f(self)`.
+    pub fn apply(self, f: Func) -> Expr {
+        Expr::Func(f, Box::new(self))
+    }
+
+    /// `self ^ n` for an integer `n`.
+    pub fn powi(self, n: i64) -> Expr {
+        Expr::pow(self, Expr::int(n))
+    }
+}
+
+impl std::ops::Add for Expr {
+    type Output = Expr;
+    fn add(self, rhs: Expr) -> Expr {
+        Expr::add_all([self, rhs])
+    }
+}
+
+impl std::ops::Sub for Expr {
+    type Output = Expr;
+    fn sub(self, rhs: Expr) -> Expr {
+        Expr::add_all([self, -rhs])
+    }
+}
+
+impl std::ops::Mul for Expr {
+    type Output = Expr;
+    fn mul(self, rhs: Expr) -> Expr {
+        Expr::mul_all([self, rhs])
+    }
+}
+
+impl std::ops::Div for Expr {
+    type Output = Expr;
+    fn div(self, rhs: Expr) -> Expr {
+        Expr::mul_all([self, Expr::pow(rhs, Expr::int(-1))])
+    }
+}
+
+impl std::ops::Neg for Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        Expr::mul_all([Expr::int(-1), self])
+    }
+}
+
+impl From<i64> for Expr {
+    fn from(n: i64) -> Expr {
+        Expr::int(n)
+    }
+}
+
+impl From<Rational> for Expr {
+    fn from(q: Rational) -> Expr {
+        Expr::Num(q)
+    }
+}

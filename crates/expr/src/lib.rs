@@ -1,0 +1,18 @@
+//! Exact expression and formula AST for `corners`.
+//!
+//! Numbers are arbitrary-precision rationals; `pi` and radicals (`Pow` with a rational exponent)
+//! stay symbolic. Arithmetic through the `std::ops` operators and the smart constructors of
+//! [`Expr`] always yields canonical forms (flattened, like terms collected, constants folded in
+//! exact arithmetic), so structural equality is a cheap, sound (not complete) equality test.
+
+pub mod assume;
+pub mod eval;
+pub mod expr;
+pub mod formula;
+pub mod number;
+
+pub use assume::{Assumptions, Sign};
+pub use eval::{Env, EvalError};
+pub use expr::{Expr, Func};
+pub use formula::{Formula, Rel};
+pub use number::Rational;

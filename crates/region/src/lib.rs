@@ -1,0 +1,1 @@
+//! The active-corners region generator (Khetarpal, Tang & Jeannin).

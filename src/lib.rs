@@ -1,0 +1,7 @@
+//! `corners`: exact unsafe regions for convex vehicles on piecewise trajectories, and the NASA
+//! point-versus-moving-polygon detectors. This facade re-exports the workspace crates.
+
+pub use corners_detect as detect;
+pub use corners_expr as expr;
+pub use corners_lang as lang;
+pub use corners_region as region;

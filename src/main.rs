@@ -1,0 +1,3 @@
+//! The `corners` command-line tool.
+
+fn main() {}
