@@ -1,1 +1,8 @@
 //! The active-corners region generator (Khetarpal, Tang & Jeannin).
+//!
+//! Data flows spec -> [`Region`]: the trajectory's pieces, their transition points, the active
+//! corner pairs between them, the notches, and the quantifier-free unsafe formula of Eq. 6.
+
+pub mod region;
+
+pub use region::{generate, Notch, Region, RegionError, Stats, TransitionPoint};
