@@ -286,7 +286,11 @@ impl Expr {
         if let (Expr::Num(b), Expr::Num(e)) = (&base, &exp) {
             if e.is_integer() {
                 if b.is_zero() {
-                    return if e.is_positive() { Expr::zero() } else { Expr::Pow(Box::new(base), Box::new(exp)) };
+                    return if e.is_positive() {
+                        Expr::zero()
+                    } else {
+                        Expr::Pow(Box::new(base), Box::new(exp))
+                    };
                 }
                 if let Ok(n) = i32::try_from(e.to_integer()) {
                     return Expr::Num(num_traits::pow::Pow::pow(b, n));

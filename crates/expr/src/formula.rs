@@ -93,7 +93,11 @@ impl Formula {
     /// `lhs REL rhs`, folded to `True`/`False` when both sides are numbers.
     pub fn rel(lhs: Expr, rel: Rel, rhs: Expr) -> Formula {
         if let (Some(a), Some(b)) = (lhs.as_rational(), rhs.as_rational()) {
-            return if rel.holds(a, b) { Formula::True } else { Formula::False };
+            return if rel.holds(a, b) {
+                Formula::True
+            } else {
+                Formula::False
+            };
         }
         Formula::Rel(lhs, rel, rhs)
     }

@@ -10,6 +10,7 @@ pub mod eval;
 pub mod expr;
 pub mod formula;
 pub mod number;
+pub mod print;
 
 pub use assume::{Assumptions, Sign};
 pub use eval::{Env, EvalError};

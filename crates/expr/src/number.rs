@@ -17,6 +17,7 @@ pub mod serde_rational {
     /// Deserialise from `"p/q"` or `"p"`.
     pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Rational, D::Error> {
         let text = String::deserialize(d)?;
-        Rational::from_str(&text).map_err(|e| D::Error::custom(format!("bad rational {text:?}: {e}")))
+        Rational::from_str(&text)
+            .map_err(|e| D::Error::custom(format!("bad rational {text:?}: {e}")))
     }
 }
