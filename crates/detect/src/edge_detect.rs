@@ -1,0 +1,182 @@
+//! Detection against one moving, possibly warping edge: `edge_detect_simp` and
+//! `edge_detect` (Narkawicz & Hagen, Sec. II.I, Eq. 1 and Eq. 2).
+
+use crate::dot_nn::{dot_coefficients, nonneg_set};
+use crate::error::{check_fraction, check_time, finite_v, DetectError};
+use crate::{Interval, Vect2};
+
+/// Whether some choice of one interval from each of the four sets meets.
+#[inline]
+fn four_sets_meet(s: &[[Interval; 2]; 4]) -> bool {
+    for i1 in &s[0] {
+        for i2 in &s[1] {
+            let a = i1.intersect(*i2);
+            if a.is_empty() {
+                continue;
+            }
+            for i3 in &s[2] {
+                let b = a.intersect(*i3);
+                if b.is_empty() {
+                    continue;
+                }
+                for i4 in &s[3] {
+                    if !b.intersect(*i4).is_empty() {
+                        return true;
+                    }
+                }
+            }
+        }
+    }
+    false
+}
+
+/// `edge_detect_simp` without input checks; see [`edge_detect_simp`].
+pub(crate) fn edge_detect_simp_raw(
+    t: f64,
+    ww: Vect2,
+    vv: Vect2,
+    aa: Vect2,
+    bb: Vect2,
+    f: f64,
+) -> bool {
+    // |aa + t·bb|² = an·t² + bn·t + cn.
+    let (an, bn, cn) = (bb.sqv(), 2.0 * aa.dot(bb), aa.sqv());
+    let (ag, bg, cg) = dot_coefficients(ww, vv, aa, bb);
+    let (ap, bp, cp) = dot_coefficients(ww, vv, aa.perp_r(), bb.perp_r());
+    let g = 1.0 + f;
+    // The four dot_nn sets of Sec. II.I, each the union of its two dot_nn_lin intervals:
+    // (1+F)|a|² ± along ≥ 0 and F|a|² ± perpendicular ≥ 0.
+    let sets = [
+        nonneg_set(g * an + ag, g * bn + bg, g * cn + cg, t),
+        nonneg_set(g * an - ag, g * bn - bg, g * cn - cg, t),
+        nonneg_set(f * an + ap, f * bn + bp, f * cn + cp, t),
+        nonneg_set(f * an - ap, f * bn - bp, f * cn - cp, t),
+    ];
+    four_sets_meet(&sets)
+}
+
+/// `edge_detect_simp(T, ww, vv, aa, bb, F)` (Sec. II.I, Eq. 1): is there `t ∈ [0, T]` with
+/// `|(ww + t·vv)·(aa + t·bb)| ≤ (1 + F)·‖aa + t·bb‖²` and
+/// `|(ww + t·vv)·(aa + t·bb)⊥| ≤ F·‖aa + t·bb‖²`?
+///
+/// In the frame of the edge's midpoint (`ww + t·vv` is the point, `aa + t·bb` the edge's half
+/// vector) this asks whether the point enters the rectangle that extends the edge by `F` of its
+/// half length along it and `F` of its half length across it.
+///
+/// **Exact** over the reals (the paper's six-sign enumeration: of its 64 sign choices, 16
+/// distinct interval intersections, all checked). Note that an instant where the edge is a
+/// single point (`aa + t·bb = 0`) satisfies both inequalities trivially. Errors on non-finite
+/// input, `T < 0` or `F <= 0`.
+///
+/// ```
+/// use corners_detect::{edge_detect_simp, Vect2};
+/// let z = Vect2::ZERO;
+/// // A point moving from (0, 5) to (0, -5) crosses the fixed edge from (-1, 0) to (1, 0).
+/// let hit = edge_detect_simp(10.0, Vect2::new(0.0, 5.0), Vect2::new(0.0, -1.0), Vect2::new(1.0, 0.0), z, 1e-3);
+/// assert_eq!(hit, Ok(true));
+/// ```
+pub fn edge_detect_simp(
+    t: f64,
+    ww: Vect2,
+    vv: Vect2,
+    aa: Vect2,
+    bb: Vect2,
+    f: f64,
+) -> Result<bool, DetectError> {
+    check_time(t)?;
+    finite_v(ww, "ww")?;
+    finite_v(vv, "vv")?;
+    finite_v(aa, "aa")?;
+    finite_v(bb, "bb")?;
+    check_fraction(f)?;
+    Ok(edge_detect_simp_raw(t, ww, vv, aa, bb, f))
+}
+
+/// Whether the boxes `[lo1, hi1]` and `[lo2 − m, hi2 + m]` are disjoint on an axis.
+#[inline]
+fn disjoint(lo1: f64, hi1: f64, lo2: f64, hi2: f64, m: f64) -> bool {
+    hi1 < lo2 - m || lo1 > hi2 + m
+}
+
+/// `edge_detect` without input checks; see [`edge_detect`].
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn edge_detect_raw(
+    t: f64,
+    s: Vect2,
+    v: Vect2,
+    pi: Vect2,
+    pj: Vect2,
+    vi: Vect2,
+    vj: Vect2,
+    f: f64,
+) -> bool {
+    let aa = 0.5 * pj - 0.5 * pi;
+    let bb = 0.5 * vj - 0.5 * vi;
+    // Bounding-box rejection. Over [0, T] the edge stays in the hull of its four endpoint
+    // positions, and the rectangle of Eq. 1 is within √2·F·‖aa + t·bb‖ ≤ √2·F·max(‖aa‖,
+    // ‖aa + T·bb‖) of the edge; the margin 2·F·max(...) covers that with room for rounding.
+    let aa_t = aa.linear(bb, t);
+    let m = 2.0 * f * libm::sqrt(aa.sqv().max(aa_t.sqv()));
+    let s_t = s.linear(v, t);
+    let pi_t = pi.linear(vi, t);
+    let pj_t = pj.linear(vj, t);
+    let ex_lo = pi.x.min(pj.x).min(pi_t.x.min(pj_t.x));
+    let ex_hi = pi.x.max(pj.x).max(pi_t.x.max(pj_t.x));
+    let ey_lo = pi.y.min(pj.y).min(pi_t.y.min(pj_t.y));
+    let ey_hi = pi.y.max(pj.y).max(pi_t.y.max(pj_t.y));
+    if disjoint(s.x.min(s_t.x), s.x.max(s_t.x), ex_lo, ex_hi, m)
+        || disjoint(s.y.min(s_t.y), s.y.max(s_t.y), ey_lo, ey_hi, m)
+    {
+        return false;
+    }
+    // Eq. 2: the frame of the edge's midpoint.
+    let ww = s - (0.5 * pj + 0.5 * pi);
+    let vv = v - (0.5 * vj + 0.5 * vi);
+    edge_detect_simp_raw(t, ww, vv, aa, bb, f)
+}
+
+/// `edge_detect(T, s, v, p_i, p_j, v_i, v_j, F)` (Sec. II.I, Eq. 2): may the point `s + t·v`
+/// meet the moving (possibly warping) edge from `p_i + t·v_i` to `p_j + t·v_j` for some
+/// `t ∈ [0, T]`?
+///
+/// **Conservative** (no missed detection; PVS `edge_detect_def`): if the point is on the
+/// edge at some `t ∈ [0, T]`, the result is `true`. A `true` means that at some `t` the point is
+/// in the rectangle of [`edge_detect_simp`], i.e. within `F·‖p_j − p_i‖(t)/√2` of the edge: the
+/// false alarms are bounded by `F`. A bounding-box prefilter (exact over the reals) skips far
+/// edges. Errors on non-finite input, `T < 0` or `F <= 0`.
+///
+/// ```
+/// use corners_detect::{edge_detect, Vect2};
+/// let v = Vect2::new;
+/// // The edge from (0, 0) to (2, 0) moves up at speed 1; the point waits at (1, 3).
+/// let hit = edge_detect(5.0, v(1.0, 3.0), v(0.0, 0.0), v(0.0, 0.0), v(2.0, 0.0), v(0.0, 1.0), v(0.0, 1.0), 1e-3);
+/// assert_eq!(hit, Ok(true));
+/// let early = edge_detect(2.0, v(1.0, 3.0), v(0.0, 0.0), v(0.0, 0.0), v(2.0, 0.0), v(0.0, 1.0), v(0.0, 1.0), 1e-3);
+/// assert_eq!(early, Ok(false));
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn edge_detect(
+    t: f64,
+    s: Vect2,
+    v: Vect2,
+    pi: Vect2,
+    pj: Vect2,
+    vi: Vect2,
+    vj: Vect2,
+    f: f64,
+) -> Result<bool, DetectError> {
+    check_time(t)?;
+    for (x, n) in [
+        (s, "s"),
+        (v, "v"),
+        (pi, "pi"),
+        (pj, "pj"),
+        (vi, "vi"),
+        (vj, "vj"),
+    ] {
+        finite_v(x, n)?;
+    }
+    check_fraction(f)?;
+    Ok(edge_detect_raw(t, s, v, pi, pj, vi, vj, f))
+}

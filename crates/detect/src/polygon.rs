@@ -1,0 +1,280 @@
+//! Containment of a point in a 2D polygon by ray casting with a buffer: the `BUFF`
+//! perturbation (Sec. II.B), `num_cross` (Sec. II.D), `definitely_outside` (Sec. II.E) and
+//! PolyCARP's `definitely_inside`.
+
+use crate::edge::near_edge_raw;
+use crate::error::{check_buff, finite_v, DetectError};
+use crate::Vect2;
+
+/// How the vertices of a possibly moving polygon are read at one instant.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Vels<'a> {
+    /// The polygon does not move.
+    None,
+    /// Every vertex has this velocity (a statically shaped polygon, Sec. II.F).
+    Same(Vect2),
+    /// Vertex `i` has velocity `vels[i]` (a warping polygon, Sec. II.F).
+    Each(&'a [Vect2]),
+}
+
+/// The polygon `P + t·V` of Sec. II, read vertex by vertex without allocating.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Frame<'a> {
+    /// The vertices at time 0.
+    pub poly: &'a [Vect2],
+    /// Their velocities.
+    pub vels: Vels<'a>,
+    /// The instant read.
+    pub t: f64,
+}
+
+impl<'a> Frame<'a> {
+    /// The polygon itself, at rest.
+    #[inline]
+    pub fn fixed(poly: &'a [Vect2]) -> Self {
+        Frame {
+            poly,
+            vels: Vels::None,
+            t: 0.0,
+        }
+    }
+
+    /// The number of vertices.
+    #[inline]
+    pub fn len(&self) -> usize {
+        self.poly.len()
+    }
+
+    /// The velocity of vertex `i`.
+    #[inline]
+    pub fn vel(&self, i: usize) -> Vect2 {
+        match self.vels {
+            Vels::None => Vect2::ZERO,
+            Vels::Same(v) => v,
+            Vels::Each(v) => v[i],
+        }
+    }
+
+    /// Vertex `i` at the instant read.
+    #[inline]
+    pub fn vertex(&self, i: usize) -> Vect2 {
+        match self.vels {
+            Vels::None => self.poly[i],
+            _ => self.poly[i].linear(self.vel(i), self.t),
+        }
+    }
+
+    /// The same polygon read at time `t`.
+    #[inline]
+    pub fn at(self, t: f64) -> Self {
+        Frame { t, ..self }
+    }
+}
+
+/// Twice the signed area of the polygon (positive when counterclockwise), by the shoelace
+/// formula relative to the first vertex.
+pub(crate) fn twice_signed_area(p: &Frame<'_>) -> f64 {
+    let n = p.len();
+    let o = p.vertex(0);
+    let mut sum = 0.0;
+    let mut prev = p.vertex(1) - o;
+    for i in 2..n {
+        let cur = p.vertex(i) - o;
+        sum += prev.det(cur);
+        prev = cur;
+    }
+    sum
+}
+
+/// Checks a polygon argument: at least 3 finite vertices, counterclockwise (positive area).
+pub(crate) fn check_polygon(poly: &[Vect2]) -> Result<(), DetectError> {
+    if poly.len() < 3 {
+        return Err(DetectError::TooFewVertices { found: poly.len() });
+    }
+    for &p in poly {
+        finite_v(p, "poly")?;
+    }
+    let a = twice_signed_area(&Frame::fixed(poly));
+    if a > 0.0 {
+        Ok(())
+    } else if a < 0.0 {
+        Err(DetectError::Clockwise)
+    } else {
+        Err(DetectError::ZeroArea)
+    }
+}
+
+/// The perturbation `P → P*_BUFF` of Sec. II.B, applied to one vertex `p` for the point `s`:
+/// a vertex with `p_y ≥ s_y − BUFF` and `|p_x − s_x| ≤ BUFF` moves to `p − (2·BUFF, 0)`, every
+/// other vertex stays.
+///
+/// After it no vertex of `P*` lies within `BUFF` horizontally of the upward ray from `s`
+/// (nor just below its base), so the ray meets every edge it crosses away from its ends.
+///
+/// ```
+/// use corners_detect::{buff_perturbation, Vect2};
+/// let s = Vect2::new(0.0, 0.0);
+/// assert_eq!(buff_perturbation(Vect2::new(0.0625, 3.0), s, 0.125), Vect2::new(-0.1875, 3.0));
+/// assert_eq!(buff_perturbation(Vect2::new(0.0625, -3.0), s, 0.125), Vect2::new(0.0625, -3.0));
+/// ```
+#[inline]
+pub fn buff_perturbation(p: Vect2, s: Vect2, buff: f64) -> Vect2 {
+    if p.y >= s.y - buff && (p.x - s.x).abs() <= buff {
+        Vect2::new(p.x - 2.0 * buff, p.y)
+    } else {
+        p
+    }
+}
+
+/// The crossing test of `num_cross` (Sec. II.D) for one edge: does the segment `[a, b]` cross
+/// the upward ray `{(s_x, s_y + z) : z ≥ 0}`? The half-open rule (exactly one endpoint with
+/// `x ≥ s_x`) counts a vertex on the ray's line once.
+#[inline]
+fn crosses(a: Vect2, b: Vect2, s: Vect2) -> bool {
+    if (a.x >= s.x) == (b.x >= s.x) {
+        return false;
+    }
+    let d = b - a;
+    // d.x != 0 here. (d_x)·((s − a)·d⊥) ≥ 0 ⇔ the crossing height is ≥ s_y.
+    d.x * (s - a).dot(d.perp_r()) >= 0.0
+}
+
+/// The height at which the segment `[a, b]`, known to cross the vertical line `x = s_x`,
+/// meets it.
+#[inline]
+fn crossing_height(a: Vect2, b: Vect2, s: Vect2) -> f64 {
+    a.y + (s.x - a.x) * ((b.y - a.y) / (b.x - a.x))
+}
+
+/// `num_cross(P, s)` (Sec. II.D): the number of edges of `P` that cross the upward ray from
+/// `s`.
+///
+/// **Exact** over the reals with the half-open rule for vertices on the ray's line; the paper
+/// assumes `P` already perturbed (Sec. II.B) so that no vertex lies on the ray, which makes the
+/// count robust in floating point too. Errors on non-finite input or fewer than 3 vertices.
+///
+/// ```
+/// use corners_detect::{num_cross, Vect2};
+/// let sq = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]].map(Vect2::from);
+/// assert_eq!(num_cross(&sq, Vect2::new(1.0, 1.0)), Ok(1));
+/// assert_eq!(num_cross(&sq, Vect2::new(1.0, -1.0)), Ok(2));
+/// ```
+pub fn num_cross(poly: &[Vect2], s: Vect2) -> Result<usize, DetectError> {
+    if poly.len() < 3 {
+        return Err(DetectError::TooFewVertices { found: poly.len() });
+    }
+    for &p in poly {
+        finite_v(p, "poly")?;
+    }
+    finite_v(s, "s")?;
+    let n = poly.len();
+    Ok((0..n)
+        .filter(|&i| crosses(poly[i], poly[(i + 1) % n], s))
+        .count())
+}
+
+/// What ray casting says about one point, with the buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Containment {
+    /// Farther than `BUFF` from `P` and `P*`, and every test agrees it is outside.
+    Outside,
+    /// Farther than `BUFF` from `P` and `P*`, and every test agrees it is inside.
+    Inside,
+    /// Near an edge, or the tests disagree: no verdict.
+    Unknown,
+}
+
+/// Ray casting with the buffer: the common core of `definitely_outside` and
+/// `definitely_inside`. One pass over the edges, no allocation.
+pub(crate) fn classify(p: &Frame<'_>, s: Vect2, buff: f64) -> Containment {
+    let n = p.len();
+    let mut winding: i64 = 0;
+    let mut crossings = 0usize;
+    // The lowest crossing of P* and whether it runs left to right.
+    let mut lowest = f64::INFINITY;
+    let mut lowest_left_to_right = false;
+    let mut a = p.vertex(0);
+    let mut a_star = buff_perturbation(a, s, buff);
+    for i in 0..n {
+        let b = p.vertex(if i + 1 == n { 0 } else { i + 1 });
+        let b_star = buff_perturbation(b, s, buff);
+        // Sec. II.E steps 2-3: within BUFF of an edge of P or of P*.
+        if near_edge_raw(a, b, s, buff) {
+            return Containment::Unknown;
+        }
+        if (a_star != a || b_star != b) && near_edge_raw(a_star, b_star, s, buff) {
+            return Containment::Unknown;
+        }
+        // The winding number of the original P, by signed crossings of the upward ray.
+        if crosses(a, b, s) {
+            winding += if a.x < b.x { -1 } else { 1 };
+        }
+        // Sec. II.E step 4: crossings of the perturbed P*, and the lowest one.
+        if crosses(a_star, b_star, s) {
+            crossings += 1;
+            let h = crossing_height(a_star, b_star, s);
+            if h < lowest {
+                lowest = h;
+                lowest_left_to_right = a_star.x < b_star.x;
+            }
+        }
+        a = b;
+        a_star = b_star;
+    }
+    let even = crossings % 2 == 0;
+    if winding == 0 && even && (crossings == 0 || lowest_left_to_right) {
+        Containment::Outside
+    } else if winding == 1 && !even && !lowest_left_to_right {
+        Containment::Inside
+    } else {
+        Containment::Unknown
+    }
+}
+
+/// `definitely_outside(P, s, BUFF)` (Sec. II.E): is `s` certainly outside the closed
+/// counterclockwise polygon `P`, and farther than `BUFF` from its edges?
+///
+/// **Conservative**: `true` implies `s ∉ P` (exact arithmetic; in floating point with the
+/// margin `BUFF`). `false` means "possibly inside": it happens inside `P`, within `BUFF` of an
+/// edge of `P` or of the perturbed `P*` (so within `3·BUFF` of `P`), or where the paper's
+/// ray parity, the winding number of `P` and the direction of the lowest crossed edge (the
+/// last two from PolyCARP) disagree. For a simple `P` and `s` farther than `3·BUFF` from it,
+/// the answer is exact.
+///
+/// Errors on non-finite input, `BUFF <= 0`, fewer than 3 vertices, or a clockwise polygon.
+///
+/// ```
+/// use corners_detect::{definitely_outside, Vect2};
+/// let sq = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]].map(Vect2::from);
+/// assert_eq!(definitely_outside(&sq, Vect2::new(1.0, 1.0), 0.001), Ok(false));
+/// assert_eq!(definitely_outside(&sq, Vect2::new(3.0, 1.0), 0.001), Ok(true));
+/// assert_eq!(definitely_outside(&sq, Vect2::new(2.0005, 1.0), 0.001), Ok(false)); // in the buffer
+/// ```
+pub fn definitely_outside(poly: &[Vect2], s: Vect2, buff: f64) -> Result<bool, DetectError> {
+    check_polygon(poly)?;
+    finite_v(s, "s")?;
+    check_buff(buff)?;
+    Ok(classify(&Frame::fixed(poly), s, buff) == Containment::Outside)
+}
+
+/// `definitely_inside(P, s, BUFF)` (PolyCARP; the dual of Sec. II.E): is `s` certainly in
+/// the interior of the counterclockwise polygon `P`, farther than `BUFF` from its edges?
+///
+/// **Conservative**: `true` implies `s` is in the interior of `P`; `false` means "possibly
+/// outside". Never both `definitely_inside` and `definitely_outside`. For a simple `P` and `s`
+/// inside, farther than `3·BUFF` from its edges, the answer is exact.
+///
+/// Errors as [`definitely_outside`].
+///
+/// ```
+/// use corners_detect::{definitely_inside, Vect2};
+/// let sq = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]].map(Vect2::from);
+/// assert_eq!(definitely_inside(&sq, Vect2::new(1.0, 1.0), 0.001), Ok(true));
+/// assert_eq!(definitely_inside(&sq, Vect2::new(1.9995, 1.0), 0.001), Ok(false));
+/// ```
+pub fn definitely_inside(poly: &[Vect2], s: Vect2, buff: f64) -> Result<bool, DetectError> {
+    check_polygon(poly)?;
+    finite_v(s, "s")?;
+    check_buff(buff)?;
+    Ok(classify(&Frame::fixed(poly), s, buff) == Containment::Inside)
+}
