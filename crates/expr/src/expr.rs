@@ -235,9 +235,20 @@ impl Expr {
             }
         }
         out.retain(|f| !f.is_one());
+        merge_numeric_radicals(&mut out, &mut constant);
         out.sort();
         if out.is_empty() {
             return Expr::Num(constant);
+        }
+        // A numeric coefficient times a sum distributes (the canonical choice: `2*(x + 1)` is
+        // `2*x + 2`, so that sums cancel termwise).
+        if out.len() == 1 && !constant.is_one() && matches!(out[0], Expr::Add(_)) {
+            if let Some(Expr::Add(ts)) = out.pop() {
+                return Expr::add_all(
+                    ts.into_iter()
+                        .map(|t| Expr::mul_all([Expr::Num(constant.clone()), t])),
+                );
+            }
         }
         if !constant.is_one() {
             // A numeric coefficient distributes over nothing; it stays in front.
@@ -273,6 +284,12 @@ impl Expr {
     }
 
     /// The canonical power `base ^ exp`.
+    ///
+    /// Rational powers of rationals are exact ([`crate::radical`]); `(b^p)^q` combines where
+    /// the real-root convention allows (`sqrt(x^2) = abs(x)`, `(x^(1/3))^(1/2) = x^(1/6)`);
+    /// an integer power of a product distributes; a rational power of a product distributes
+    /// over a positive numeric coefficient (`sqrt(4*x) = 2*sqrt(x)`); `exp(u)^v = exp(u*v)`;
+    /// `abs(u)^(2k) = u^(2k)`. `x^0 = 1` and `(x^(1/2))^2 = x` assume the power is defined.
     pub fn pow(base: Expr, exp: Expr) -> Expr {
         if exp.is_zero() {
             return Expr::one();
@@ -283,29 +300,57 @@ impl Expr {
         if base.is_one() {
             return Expr::one();
         }
-        if let (Expr::Num(b), Expr::Num(e)) = (&base, &exp) {
-            if e.is_integer() {
-                if b.is_zero() {
-                    return if e.is_positive() {
-                        Expr::zero()
-                    } else {
-                        Expr::Pow(Box::new(base), Box::new(exp))
-                    };
-                }
-                if let Ok(n) = i32::try_from(e.to_integer()) {
-                    return Expr::Num(num_traits::pow::Pow::pow(b, n));
+        let r = match &exp {
+            Expr::Num(r) => r.clone(),
+            _ => {
+                return match base {
+                    Expr::Func(Func::Exp, u) => Expr::func(Func::Exp, Expr::mul_all([*u, exp])),
+                    base => Expr::Pow(Box::new(base), Box::new(exp)),
                 }
             }
-        }
+        };
         match base {
-            // (a^p)^q = a^(p q) for integer q; kept otherwise (branch cuts).
-            Expr::Pow(b, e) if matches!(&exp, Expr::Num(q) if q.is_integer()) => {
-                Expr::pow(*b, Expr::mul_all([*e, exp]))
-            }
-            // (a b)^n = a^n b^n for integer n.
-            Expr::Mul(fs) if matches!(&exp, Expr::Num(q) if q.is_integer()) => {
+            Expr::Num(b) => match crate::radical::rational_power(&b, &r) {
+                Some(v) => v,
+                None => Expr::Pow(Box::new(Expr::Num(b)), Box::new(exp)),
+            },
+            Expr::Pow(b, e1) => match &*e1 {
+                Expr::Num(q1) if !r.is_integer() => {
+                    let product = Expr::Num(q1 * &r);
+                    let q1_odd = q1.denom().bit(0);
+                    let r_even = !r.denom().bit(0);
+                    let p1_even = !q1.numer().bit(0);
+                    if q1_odd && r_even && p1_even {
+                        Expr::pow(Expr::func(Func::Abs, *b), product)
+                    } else {
+                        Expr::pow(*b, product)
+                    }
+                }
+                _ if r.is_integer() => Expr::pow(*b, Expr::mul_all([*e1, exp])),
+                _ => Expr::Pow(Box::new(Expr::Pow(b, e1)), Box::new(exp)),
+            },
+            Expr::Mul(fs) if r.is_integer() => {
                 Expr::mul_all(fs.into_iter().map(|f| Expr::pow(f, exp.clone())))
             }
+            Expr::Mul(mut fs) => {
+                let splittable = match fs.first() {
+                    Some(Expr::Num(c)) => c.is_positive() || r.denom().bit(0),
+                    _ => false,
+                };
+                if splittable {
+                    let c = fs.remove(0);
+                    let rest = if fs.len() == 1 {
+                        fs.pop().unwrap_or_else(Expr::one)
+                    } else {
+                        Expr::Mul(fs)
+                    };
+                    Expr::mul_all([Expr::pow(c, exp.clone()), Expr::pow(rest, exp)])
+                } else {
+                    Expr::Pow(Box::new(Expr::Mul(fs)), Box::new(exp))
+                }
+            }
+            Expr::Func(Func::Exp, u) => Expr::func(Func::Exp, Expr::mul_all([*u, exp])),
+            Expr::Func(Func::Abs, u) if r.is_integer() && !r.numer().bit(0) => Expr::pow(*u, exp),
             base => Expr::Pow(Box::new(base), Box::new(exp)),
         }
     }
@@ -315,14 +360,66 @@ impl Expr {
         Expr::pow(self, Expr::rat(1, 2))
     }
 
-    /// `f(self)`.
+    /// `f(self)`, canonical (see [`Expr::func`]).
     pub fn apply(self, f: Func) -> Expr {
-        Expr::Func(f, Box::new(self))
+        Expr::func(f, self)
     }
 
     /// `self ^ n` for an integer `n`.
     pub fn powi(self, n: i64) -> Expr {
         Expr::pow(self, Expr::int(n))
+    }
+}
+
+/// Merge the numeric radicals `m1^(1/j) * m2^(1/j)` of a product into `(m1 m2)^(1/j)`.
+fn merge_numeric_radicals(out: &mut Vec<Expr>, constant: &mut Rational) {
+    loop {
+        let mut pair = None;
+        'search: for i in 0..out.len() {
+            for k in (i + 1)..out.len() {
+                if let (Some((m1, j1)), Some((m2, j2))) =
+                    (numeric_radical(&out[i]), numeric_radical(&out[k]))
+                {
+                    if j1 == j2 {
+                        pair = Some((i, k, m1 * m2, j1));
+                        break 'search;
+                    }
+                }
+            }
+        }
+        let Some((i, k, m, j)) = pair else { return };
+        out.remove(k);
+        out.remove(i);
+        match Expr::pow(Expr::Num(m), Expr::Num(j)) {
+            Expr::Num(q) => *constant *= q,
+            Expr::Mul(fs) => {
+                for g in fs {
+                    match g {
+                        Expr::Num(q) => *constant *= q,
+                        g => out.push(g),
+                    }
+                }
+            }
+            p => out.push(p),
+        }
+    }
+}
+
+/// `(m, 1/j)` when `e` is `m^(1/j)` for a positive integer `m` (small enough to merge).
+fn numeric_radical(e: &Expr) -> Option<(Rational, Rational)> {
+    match e {
+        Expr::Pow(b, x) => match (&**b, &**x) {
+            (Expr::Num(m), Expr::Num(j))
+                if m.is_integer()
+                    && m.is_positive()
+                    && j.numer().is_one()
+                    && m.numer().bits() < 512 =>
+            {
+                Some((m.clone(), j.clone()))
+            }
+            _ => None,
+        },
+        _ => None,
     }
 }
 

@@ -9,11 +9,18 @@ pub mod assume;
 pub mod eval;
 pub mod expr;
 pub mod formula;
+pub mod func;
+pub mod interval;
 pub mod number;
+pub mod piecewise;
 pub mod print;
+pub mod radical;
+pub mod simplify;
+pub mod subs;
 
 pub use assume::{Assumptions, Sign};
 pub use eval::{Env, EvalError};
 pub use expr::{Expr, Func};
 pub use formula::{Formula, Rel};
+pub use interval::Interval;
 pub use number::Rational;

@@ -1,0 +1,86 @@
+//! Simplification: canonical rebuilding, and rewriting under assumptions.
+//!
+//! The constructors of [`Expr`] already produce the canonical form (see [`Expr::pow`],
+//! [`Expr::func`], [`Expr::add_all`], [`Expr::mul_all`]); [`Expr::simplify`] rebuilds a tree
+//! made by other means (variants built directly, deserialised input) through them. Nothing is
+//! expanded ([`Expr::expand`] is explicit). Cancellations (`x/x = 1`, `x - x = 0`,
+//! `(sqrt(x))^2 = x`) assume the expression is defined.
+//!
+//! [`Expr::simplify_under`] also uses the sign of subexpressions under [`Assumptions`]:
+//! `abs(u) = u` when `u >= 0` (so `sqrt(x^2) = abs(x) = x` when `x >= 0`), `abs(u) = -u` when
+//! `u <= 0`, and piecewise conditions and relations decided by the assumptions are folded.
+
+use crate::assume::Assumptions;
+use crate::expr::{Expr, Func};
+use crate::formula::Formula;
+
+impl Expr {
+    /// The canonical form.
+    pub fn simplify(&self) -> Expr {
+        self.map_symbols(&|_| None)
+    }
+
+    /// The canonical form, with signs and conditions decided under `facts`.
+    pub fn simplify_under(&self, facts: &Assumptions) -> Expr {
+        match self {
+            Expr::Num(_) | Expr::Pi | Expr::Sym(_) => self.clone(),
+            Expr::Add(ts) => Expr::add_all(ts.iter().map(|t| t.simplify_under(facts))),
+            Expr::Mul(ts) => Expr::mul_all(ts.iter().map(|t| t.simplify_under(facts))),
+            Expr::Pow(b, e) => {
+                let p = Expr::pow(b.simplify_under(facts), e.simplify_under(facts));
+                // The power may have become `abs(..)^r` (sqrt(x^2) = abs(x)).
+                match p {
+                    Expr::Func(Func::Abs, u) => abs_under(*u, facts),
+                    Expr::Pow(b, e) => match *b {
+                        Expr::Func(Func::Abs, u) => Expr::pow(abs_under(*u, facts), *e),
+                        b => Expr::Pow(Box::new(b), e),
+                    },
+                    p => p,
+                }
+            }
+            Expr::Func(Func::Abs, a) => abs_under(a.simplify_under(facts), facts),
+            Expr::Func(f, a) => Expr::func(*f, a.simplify_under(facts)),
+            Expr::Piecewise(bs) => Expr::piecewise(
+                bs.iter()
+                    .map(|(v, c)| (v.simplify_under(facts), c.simplify_under(facts))),
+            ),
+        }
+    }
+}
+
+/// `abs(u)` with the sign of `u` decided under `facts` where possible.
+fn abs_under(u: Expr, facts: &Assumptions) -> Expr {
+    let s = facts.sign(&u);
+    if s.is_nonnegative() {
+        u
+    } else if s.is_nonpositive() {
+        -u
+    } else {
+        Expr::func(Func::Abs, u)
+    }
+}
+
+impl Formula {
+    /// The canonical form: both sides of every relation simplified, connectives folded.
+    pub fn simplify(&self) -> Formula {
+        self.map_symbols(&|_| None)
+    }
+
+    /// The canonical form, with relations that `facts` decide replaced by `true`/`false`.
+    pub fn simplify_under(&self, facts: &Assumptions) -> Formula {
+        match self {
+            Formula::True | Formula::False => self.clone(),
+            Formula::Rel(a, r, b) => {
+                let rel = Formula::rel(a.simplify_under(facts), *r, b.simplify_under(facts));
+                match facts.implies(&rel) {
+                    Some(true) => Formula::True,
+                    Some(false) => Formula::False,
+                    None => rel,
+                }
+            }
+            Formula::And(ps) => Formula::and(ps.iter().map(|p| p.simplify_under(facts))),
+            Formula::Or(ps) => Formula::or(ps.iter().map(|p| p.simplify_under(facts))),
+            Formula::Not(p) => p.simplify_under(facts).not(),
+        }
+    }
+}

@@ -1,0 +1,128 @@
+//! Free symbols and substitution, for expressions and formulas.
+
+use crate::expr::Expr;
+use crate::formula::Formula;
+use std::collections::BTreeSet;
+
+impl Expr {
+    /// The symbols occurring in the expression (including in piecewise conditions).
+    pub fn free_symbols(&self) -> BTreeSet<String> {
+        let mut out = BTreeSet::new();
+        self.collect_symbols(&mut out);
+        out
+    }
+
+    /// Add the symbols of `self` to `out`.
+    fn collect_symbols(&self, out: &mut BTreeSet<String>) {
+        match self {
+            Expr::Num(_) | Expr::Pi => {}
+            Expr::Sym(s) => {
+                out.insert(s.clone());
+            }
+            Expr::Add(ts) | Expr::Mul(ts) => ts.iter().for_each(|t| t.collect_symbols(out)),
+            Expr::Pow(b, e) => {
+                b.collect_symbols(out);
+                e.collect_symbols(out);
+            }
+            Expr::Func(_, a) => a.collect_symbols(out),
+            Expr::Piecewise(bs) => {
+                for (v, c) in bs {
+                    v.collect_symbols(out);
+                    c.collect_symbols(out);
+                }
+            }
+        }
+    }
+
+    /// Whether the expression has no free symbols.
+    pub fn is_constant(&self) -> bool {
+        match self {
+            Expr::Num(_) | Expr::Pi => true,
+            Expr::Sym(_) => false,
+            Expr::Add(ts) | Expr::Mul(ts) => ts.iter().all(Expr::is_constant),
+            Expr::Pow(b, e) => b.is_constant() && e.is_constant(),
+            Expr::Func(_, a) => a.is_constant(),
+            Expr::Piecewise(_) => self.free_symbols().is_empty(),
+        }
+    }
+
+    /// Whether the symbol `var` occurs in the expression.
+    pub fn contains_symbol(&self, var: &str) -> bool {
+        match self {
+            Expr::Num(_) | Expr::Pi => false,
+            Expr::Sym(s) => s == var,
+            Expr::Add(ts) | Expr::Mul(ts) => ts.iter().any(|t| t.contains_symbol(var)),
+            Expr::Pow(b, e) => b.contains_symbol(var) || e.contains_symbol(var),
+            Expr::Func(_, a) => a.contains_symbol(var),
+            Expr::Piecewise(_) => self.free_symbols().contains(var),
+        }
+    }
+
+    /// `self` with every occurrence of the symbol `var` replaced by `value`, canonicalised.
+    pub fn subs(&self, var: &str, value: &Expr) -> Expr {
+        self.map_symbols(&|s| if s == var { Some(value.clone()) } else { None })
+    }
+
+    /// `self` with the simultaneous substitutions `pairs` (no substitution sees another's result).
+    pub fn subs_all(&self, pairs: &[(String, Expr)]) -> Expr {
+        self.map_symbols(&|s| pairs.iter().find(|(n, _)| n == s).map(|(_, v)| v.clone()))
+    }
+
+    /// Rebuild through the canonical constructors, replacing symbols where `f` says.
+    pub(crate) fn map_symbols(&self, f: &dyn Fn(&str) -> Option<Expr>) -> Expr {
+        match self {
+            Expr::Num(_) | Expr::Pi => self.clone(),
+            Expr::Sym(s) => f(s).unwrap_or_else(|| self.clone()),
+            Expr::Add(ts) => Expr::add_all(ts.iter().map(|t| t.map_symbols(f))),
+            Expr::Mul(ts) => Expr::mul_all(ts.iter().map(|t| t.map_symbols(f))),
+            Expr::Pow(b, e) => Expr::pow(b.map_symbols(f), e.map_symbols(f)),
+            Expr::Func(g, a) => Expr::func(*g, a.map_symbols(f)),
+            Expr::Piecewise(bs) => {
+                Expr::piecewise(bs.iter().map(|(v, c)| (v.map_symbols(f), c.map_symbols(f))))
+            }
+        }
+    }
+}
+
+impl Formula {
+    /// The symbols occurring in the formula.
+    pub fn free_symbols(&self) -> BTreeSet<String> {
+        let mut out = BTreeSet::new();
+        self.collect_symbols(&mut out);
+        out
+    }
+
+    /// Add the symbols of `self` to `out`.
+    fn collect_symbols(&self, out: &mut BTreeSet<String>) {
+        match self {
+            Formula::True | Formula::False => {}
+            Formula::Rel(a, _, b) => {
+                a.collect_symbols(out);
+                b.collect_symbols(out);
+            }
+            Formula::And(ps) | Formula::Or(ps) => ps.iter().for_each(|p| p.collect_symbols(out)),
+            Formula::Not(p) => p.collect_symbols(out),
+        }
+    }
+
+    /// `self` with every occurrence of the symbol `var` replaced by `value`.
+    pub fn subs(&self, var: &str, value: &Expr) -> Formula {
+        self.map_symbols(&|s| if s == var { Some(value.clone()) } else { None })
+    }
+
+    /// `self` with the simultaneous substitutions `pairs`.
+    pub fn subs_all(&self, pairs: &[(String, Expr)]) -> Formula {
+        self.map_symbols(&|s| pairs.iter().find(|(n, _)| n == s).map(|(_, v)| v.clone()))
+    }
+
+    /// Rebuild through the canonical constructors, replacing symbols where `f` says.
+    pub(crate) fn map_symbols(&self, f: &dyn Fn(&str) -> Option<Expr>) -> Formula {
+        match self {
+            Formula::True | Formula::False => self.clone(),
+            Formula::Rel(a, r, b) => Formula::rel(a.map_symbols(f), *r, b.map_symbols(f)),
+            Formula::And(ps) => Formula::and(ps.iter().map(|p| p.map_symbols(f))),
+            Formula::Or(ps) => Formula::or(ps.iter().map(|p| p.map_symbols(f))),
+            Formula::Not(p) => p.map_symbols(f).not(),
+        }
+    }
+}

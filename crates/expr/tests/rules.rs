@@ -1,0 +1,155 @@
+//! Table-style tests of the rewrite rules: each line is an expression built with the
+//! constructors and the printed canonical form it must take.
+
+use corners_expr::{Assumptions, Expr, Formula, Func, Rel};
+
+fn s(n: &str) -> Expr {
+    Expr::sym(n)
+}
+fn n(k: i64) -> Expr {
+    Expr::int(k)
+}
+fn r(p: i64, q: i64) -> Expr {
+    Expr::rat(p, q)
+}
+fn pi() -> Expr {
+    Expr::Pi
+}
+fn f(g: Func, a: Expr) -> Expr {
+    a.apply(g)
+}
+
+fn check(rules: Vec<(Expr, &str)>) {
+    for (i, (e, want)) in rules.into_iter().enumerate() {
+        assert_eq!(e.to_string(), want, "rule {i}: {e:?}");
+        // Canonical forms are fixed points of simplify.
+        assert_eq!(
+            e.simplify(),
+            e,
+            "rule {i}: simplify is not idempotent on {e}"
+        );
+    }
+}
+
+#[test]
+fn arithmetic() {
+    use Func::*;
+    let _ = Abs;
+    check(vec![
+        (s("x") * s("y") - s("y") * s("x"), "0"),
+        (n(2) * s("x") + n(3) * s("x"), "5*x"),
+        (s("x") - s("x"), "0"),
+        (s("x") / s("x"), "1"),
+        (s("x") * s("x"), "x^2"),
+        (s("x").powi(2) / s("x"), "x"),
+        (n(2) * (s("x") + n(1)), "2*x + 2"),
+        (-(s("x") - s("y")), "y - x"),
+        ((s("x") + n(1)) - (s("x") + n(1)), "0"),
+        (r(1, 2) + r(1, 3), "5/6"),
+        (pi() + pi(), "2*pi"),
+        (n(2).powi(10), "1024"),
+        (r(2, 3).powi(-2), "9/4"),
+        ((s("x") * s("y")).powi(2), "x^2*y^2"),
+        (s("x").powi(2).powi(3), "x^6"),
+    ]);
+}
+
+#[test]
+fn radicals() {
+    check(vec![
+        (n(12).sqrt(), "2*sqrt(3)"),
+        (r(4, 9).sqrt(), "2/3"),
+        (Expr::pow(n(8), r(1, 3)), "2"),
+        (Expr::pow(n(-8), r(1, 3)), "-2"),
+        (n(3).sqrt().powi(2), "3"),
+        (n(3).sqrt() * n(3).sqrt(), "3"),
+        (n(2).sqrt() * n(3).sqrt(), "sqrt(6)"),
+        (n(2).sqrt() * n(6).sqrt(), "2*sqrt(3)"),
+        (r(1, 2).sqrt(), "sqrt(2)/2"),
+        (n(1) / n(3).sqrt(), "sqrt(3)/3"),
+        (Expr::pow(n(2), r(3, 2)), "2*sqrt(2)"),
+        (Expr::pow(n(4), r(1, 4)), "sqrt(2)"),
+        (Expr::pow(n(16), r(3, 4)), "8"),
+        (n(-4).sqrt(), "sqrt(-4)"),
+        (n(0).sqrt(), "0"),
+        (n(8).sqrt() - n(2) * n(2).sqrt(), "0"),
+        (s("x").powi(2).sqrt(), "abs(x)"),
+        (Expr::pow(s("x").powi(3), r(1, 3)), "x"),
+        (Expr::pow(s("x").sqrt(), r(1, 3)), "x^(1/6)"),
+        ((n(4) * s("x")).sqrt(), "2*sqrt(x)"),
+        ((n(-8) * s("x")).powi(1).sqrt(), "sqrt(-8*x)"),
+        (Expr::pow(n(-8) * s("x"), r(1, 3)), "-2*x^(1/3)"),
+        (s("x").sqrt().powi(2), "x"),
+    ]);
+}
+
+#[test]
+fn functions() {
+    use Func::*;
+    check(vec![
+        (f(Tan, pi() / n(3)), "sqrt(3)"),
+        (f(Cos, n(2) * pi() / n(3)), "-1/2"),
+        (f(Sin, pi() / n(6)), "1/2"),
+        (f(Sin, pi() / n(4)), "sqrt(2)/2"),
+        (f(Cos, pi()), "-1"),
+        (f(Sin, n(7) * pi() / n(3)), "sqrt(3)/2"),
+        (f(Cos, -(n(5) * pi()) / n(3)), "1/2"),
+        (f(Tan, pi() / n(6)), "sqrt(3)/3"),
+        (f(Tan, n(3) * pi() / n(4)), "-1"),
+        (f(Tan, pi() / n(2)), "tan(pi/2)"),
+        (f(Sin, pi() / n(5)), "sin(pi/5)"),
+        (f(Sin, -s("x")), "-sin(x)"),
+        (f(Cos, -s("x")), "cos(x)"),
+        (f(Tan, -s("x")), "-tan(x)"),
+        (f(Sin, s("x") + n(2) * pi()), "sin(x)"),
+        (f(Sin, s("x") + pi()), "-sin(x)"),
+        (f(Cos, n(1) - s("x")), "cos(x - 1)"),
+        (f(Exp, n(0)), "1"),
+        (f(Log, n(1)), "0"),
+        (f(Log, f(Exp, s("x"))), "x"),
+        (f(Exp, f(Log, s("x"))), "x"),
+        (f(Exp, s("x")).powi(2), "exp(2*x)"),
+        (f(Abs, n(-3)), "3"),
+        (f(Abs, -s("x")), "abs(x)"),
+        (f(Abs, n(-2) * s("x")), "2*abs(x)"),
+        (f(Abs, s("x").powi(2)), "x^2"),
+        (f(Abs, n(3).sqrt() - n(2)), "2 - sqrt(3)"),
+        (f(Abs, pi() - n(4)), "4 - pi"),
+        (f(Abs, s("x")).powi(2), "x^2"),
+        (f(Asin, r(1, 2)), "pi/6"),
+        (f(Acos, r(-1, 2)), "2*pi/3"),
+        (f(Atan, n(1)), "pi/4"),
+        (f(Atan, -n(3).sqrt()), "-pi/3"),
+        (f(Asin, -s("x")), "-asin(x)"),
+    ]);
+}
+
+#[test]
+fn rewriting_under_assumptions() {
+    let mut facts = Assumptions::new();
+    facts.assume(Formula::rel(s("x"), Rel::Ge, n(0)));
+    facts.assume(Formula::rel(s("b"), Rel::Lt, s("p")));
+    facts.assume(Formula::rel(s("b"), Rel::Gt, n(0)));
+    let rules = vec![
+        (s("x").powi(2).sqrt(), "x"),
+        (f(Func::Abs, s("x") + n(1)), "x + 1"),
+        (f(Func::Abs, s("b") - s("p")), "p - b"),
+        (f(Func::Abs, s("y")), "abs(y)"),
+        (Expr::pow(s("x").powi(2), r(3, 2)), "x^3"),
+        (
+            Expr::piecewise([
+                (s("b"), Formula::rel(s("p"), Rel::Lt, s("b"))),
+                (s("p"), Formula::rel(s("p"), Rel::Gt, s("b"))),
+            ]),
+            "p",
+        ),
+    ];
+    for (i, (e, want)) in rules.into_iter().enumerate() {
+        assert_eq!(e.simplify_under(&facts).to_string(), want, "rule {i}: {e}");
+    }
+    let cond = Formula::and([
+        Formula::rel(s("b"), Rel::Le, s("p")),
+        Formula::rel(s("y"), Rel::Gt, n(0)),
+    ]);
+    assert_eq!(cond.simplify_under(&facts).to_string(), "y > 0");
+}
