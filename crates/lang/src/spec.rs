@@ -112,4 +112,42 @@ pub struct Spec {
     pub obstacle: Shape,
     /// Trajectory pieces in source order.
     pub pieces: Vec<Piece>,
+    /// Where the spec was read from (file, text, statement spans), for error messages.
+    #[serde(default)]
+    pub origin: Origin,
+}
+
+/// Provenance of a [`Spec`]: the file and text it was parsed from and the spans of its
+/// statements. It does not change what the spec means; [`Spec::without_provenance`] clears it.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Origin {
+    /// The file name given to [`crate::parse`].
+    pub file: String,
+    /// The source text (not serialised).
+    #[serde(skip)]
+    pub source: String,
+    /// The `vehicle` statement.
+    pub vehicle: Span,
+    /// The `obstacle` statement (default span when absent).
+    pub obstacle: Span,
+    /// The `trajectory` line.
+    pub trajectory: Span,
+    /// The domain (`for ...` condition) of each piece, parallel to [`Spec::pieces`].
+    pub domains: Vec<Span>,
+}
+
+impl Spec {
+    /// The same spec with every span and the origin cleared: what the spec means, not where
+    /// it was written. Two specs are the same model exactly when these are equal.
+    pub fn without_provenance(&self) -> Spec {
+        let mut s = self.clone();
+        s.origin = Origin::default();
+        for p in &mut s.params {
+            p.span = Span::default();
+        }
+        for p in &mut s.pieces {
+            p.span = Span::default();
+        }
+        s
+    }
 }
