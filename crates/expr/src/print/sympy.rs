@@ -1,0 +1,323 @@
+//! SymPy source of a formula: one expression that `sympy.parsing.sympy_parser.parse_expr`
+//! reads, in the names SymPy itself prints.
+//!
+//! Symbols keep their names (`xo`, `yo`, the parameters), except names SymPy's namespace or
+//! Python already gives a meaning (`gamma`, `E`, `lambda`, ...), which become `Symbol('name')`.
+//! Numbers are exact (`Rational(3, 4)`, `pi`, `sqrt(3)`); relations are `Le(a, b)`, `Lt`, `Eq`,
+//! `Ne`, `Ge`, `Gt`; connectives `And(...)`, `Or(...)`, `Not(...)`, `true`, `false`;
+//! `Piecewise((v, c), ..., (nan, True))` is undefined (`nan`) where no branch applies, as in
+//! [`crate::eval`]. A real odd root `x^(p/q)` (odd `q`) is written `sign(x)*Abs(x)**Rational(p, q)`
+//! (odd `p`) or `Abs(x)**Rational(p, q)` (even `p`), because SymPy's `x**Rational(1, 3)` is the
+//! complex principal root.
+
+use crate::expr::{Expr, Func};
+use crate::formula::{Formula, Rel};
+use crate::number::Rational;
+use num_traits::{One, Signed};
+
+/// The formula as one SymPy expression.
+///
+/// ```
+/// use corners_expr::{print, Expr, Formula, Rel};
+/// let f = Formula::rel(Expr::sym("xo").sqrt(), Rel::Le, Expr::rat(3, 4));
+/// assert_eq!(print::sympy::formula(&f), "Le(sqrt(xo), Rational(3, 4))");
+/// ```
+pub fn formula(f: &Formula) -> String {
+    let mut out = String::new();
+    write_formula(&mut out, f);
+    out
+}
+
+/// The expression as SymPy source.
+///
+/// ```
+/// use corners_expr::{print, Expr};
+/// assert_eq!(print::sympy::expr(&(Expr::sym("xo") * Expr::rat(-1, 2))), "-Rational(1, 2)*xo");
+/// ```
+pub fn expr(e: &Expr) -> String {
+    let mut out = String::new();
+    write_expr(&mut out, e, Prec::Lowest);
+    out
+}
+
+/// Names that `parse_expr` would not turn into plain symbols.
+const RESERVED: &[&str] = &[
+    // Python keywords and builtins that parse_expr's namespace keeps.
+    "and", "as", "assert", "async", "await", "break", "class", "continue", "def", "del", "elif", "else",
+    "except", "finally", "for", "from", "global", "if", "import", "in", "is", "lambda", "nonlocal", "not",
+    "or", "pass", "raise", "return", "try", "while", "with", "yield", "None", "True", "False", "abs",
+    "max", "min", "sum", "range", "print", "type", "id", "len", "list", "set", "dict", "tuple", "int",
+    "float", "str", "bool", "map", "filter", "round", "pow", "hash", "all", "any", "iter", "next",
+    "complex", "object", "eval", "exec", "input", "open", "vars", "dir", "format", "slice", "zip",
+    // SymPy's single letters and common function/constant names.
+    "E", "I", "N", "O", "Q", "S", "pi", "oo", "nan", "zoo", "true", "false", "beta", "gamma", "zeta", "sqrt",
+    "exp", "log", "ln", "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "sinh", "cosh",
+    "tanh", "sign", "re", "im", "arg", "li", "Li", "Ei", "Si", "Ci", "erf", "factorial", "binomial",
+    "Symbol", "Rational", "Integer", "Float", "Abs", "And", "Or", "Not", "Eq", "Ne", "Le", "Lt", "Ge",
+    "Gt", "Piecewise", "root", "real_root", "cbrt", "floor", "ceiling", "diff", "limit", "series",
+    "integrate", "solve", "simplify", "expand", "factor", "Max", "Min", "Function", "Poly", "Matrix",
+    "var", "symbols", "lowergamma", "uppergamma", "polygamma", "digamma", "loggamma", "mod", "Mod",
+    "Heaviside", "DiracDelta", "KroneckerDelta", "LeviCivita", "euler", "catalan", "EulerGamma",
+    "GoldenRatio", "Catalan", "stieltjes", "bernoulli", "fibonacci", "lucas", "harmonic", "bell",
+    "tribonacci", "partition", "totient", "prime", "divisors", "test", "plot", "latex", "pprint",
+];
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    Lowest,
+    Sum,
+    Product,
+    Neg,
+    Power,
+    Atom,
+}
+
+fn half() -> Rational {
+    Rational::new(1.into(), 2.into())
+}
+
+fn rational(q: &Rational) -> String {
+    if q.is_integer() {
+        q.numer().to_string()
+    } else {
+        format!("Rational({}, {})", q.numer(), q.denom())
+    }
+}
+
+fn symbol(name: &str) -> String {
+    if RESERVED.contains(&name) || name.starts_with("__") {
+        format!("Symbol('{name}')")
+    } else {
+        name.to_string()
+    }
+}
+
+fn func_name(f: Func) -> &'static str {
+    match f {
+        Func::Abs => "Abs",
+        Func::Sin => "sin",
+        Func::Cos => "cos",
+        Func::Tan => "tan",
+        Func::Asin => "asin",
+        Func::Acos => "acos",
+        Func::Atan => "atan",
+        Func::Exp => "exp",
+        Func::Log => "log",
+    }
+}
+
+fn prec(e: &Expr) -> Prec {
+    match e {
+        Expr::Num(q) if q.is_negative() => Prec::Neg,
+        Expr::Num(q) if !q.is_integer() => Prec::Atom,
+        Expr::Num(_) | Expr::Pi | Expr::Sym(_) | Expr::Func(..) | Expr::Piecewise(_) => Prec::Atom,
+        Expr::Add(_) => Prec::Sum,
+        Expr::Mul(fs) => match fs.first() {
+            Some(Expr::Num(q)) if q.is_negative() => Prec::Neg,
+            _ => Prec::Product,
+        },
+        Expr::Pow(b, x) => match x.as_rational() {
+            Some(q) if *q == half() => Prec::Atom,
+            Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => Prec::Product,
+            _ => Prec::Power,
+        },
+    }
+}
+
+fn write_expr(out: &mut String, e: &Expr, min: Prec) {
+    let p = prec(e);
+    if p < min {
+        out.push('(');
+    }
+    match e {
+        Expr::Num(q) => out.push_str(&if q.is_negative() { format!("-{}", rational(&-q)) } else { rational(q) }),
+        Expr::Pi => out.push_str("pi"),
+        Expr::Sym(s) => out.push_str(&symbol(s)),
+        Expr::Add(ts) => {
+            for (i, t) in ts.iter().enumerate() {
+                let (neg, mag) = split_sign(t);
+                match (i, neg) {
+                    (0, true) => out.push('-'),
+                    (0, false) => {}
+                    (_, true) => out.push_str(" - "),
+                    (_, false) => out.push_str(" + "),
+                }
+                write_expr(out, &mag, Prec::Product);
+            }
+        }
+        Expr::Mul(_) => {
+            let (neg, mag) = split_sign(e);
+            if neg {
+                out.push('-');
+            }
+            write_product(out, &mag);
+        }
+        Expr::Pow(b, x) => write_power(out, b, x),
+        Expr::Func(f, a) => {
+            out.push_str(func_name(*f));
+            out.push('(');
+            write_expr(out, a, Prec::Lowest);
+            out.push(')');
+        }
+        Expr::Piecewise(bs) => {
+            out.push_str("Piecewise(");
+            for (v, c) in bs {
+                out.push('(');
+                write_expr(out, v, Prec::Lowest);
+                out.push_str(", ");
+                write_formula(out, c);
+                out.push_str("), ");
+            }
+            out.push_str("(nan, True))");
+        }
+    }
+    if p < min {
+        out.push(')');
+    }
+}
+
+/// `(negative?, magnitude)` of a term.
+fn split_sign(e: &Expr) -> (bool, Expr) {
+    match e {
+        Expr::Num(q) if q.is_negative() => (true, Expr::Num(-q)),
+        Expr::Mul(fs) => match fs.first() {
+            Some(Expr::Num(q)) if q.is_negative() => {
+                let m = -q;
+                let mut rest: Vec<Expr> = fs[1..].to_vec();
+                if !m.is_one() {
+                    rest.insert(0, Expr::Num(m));
+                }
+                let mag = if rest.len() == 1 { rest.pop().unwrap_or_else(Expr::one) } else { Expr::Mul(rest) };
+                (true, mag)
+            }
+            _ => (false, e.clone()),
+        },
+        _ => (false, e.clone()),
+    }
+}
+
+/// A product with nonnegative coefficient, `a*b/(c*d)`.
+fn write_product(out: &mut String, e: &Expr) {
+    let fs = match e {
+        Expr::Mul(fs) => fs.clone(),
+        e => vec![e.clone()],
+    };
+    let mut num = Vec::new();
+    let mut den = Vec::new();
+    for f in fs {
+        match &f {
+            Expr::Pow(b, x) if x.as_rational().is_some_and(|q| q.is_negative()) => {
+                let q = x.as_rational().cloned().unwrap_or_else(Rational::one);
+                den.push(Expr::Pow(b.clone(), Box::new(Expr::Num(-q))));
+            }
+            Expr::Num(q) if !q.is_integer() => {
+                // Rational(p, q) is one atom; keep it as a factor.
+                num.push(f.clone());
+            }
+            _ => num.push(f),
+        }
+    }
+    let den: Vec<Expr> = den.into_iter().map(|d| if let Expr::Pow(b, x) = &d { if x.is_one() { (**b).clone() } else { d } } else { d }).collect();
+    if num.is_empty() {
+        out.push('1');
+    }
+    for (i, f) in num.iter().enumerate() {
+        if i > 0 {
+            out.push('*');
+        }
+        write_expr(out, f, Prec::Power);
+    }
+    if !den.is_empty() {
+        out.push('/');
+        if den.len() > 1 {
+            out.push('(');
+        }
+        for (i, f) in den.iter().enumerate() {
+            if i > 0 {
+                out.push('*');
+            }
+            write_expr(out, f, Prec::Power);
+        }
+        if den.len() > 1 {
+            out.push(')');
+        }
+    }
+}
+
+fn write_power(out: &mut String, b: &Expr, x: &Expr) {
+    match x.as_rational() {
+        Some(q) if *q == half() => {
+            out.push_str("sqrt(");
+            write_expr(out, b, Prec::Lowest);
+            out.push(')');
+        }
+        Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => {
+            // Real odd root, as crate::eval.
+            if q.numer().bit(0) {
+                out.push_str("sign(");
+                write_expr(out, b, Prec::Lowest);
+                out.push_str(")*");
+            }
+            out.push_str("Abs(");
+            write_expr(out, b, Prec::Lowest);
+            out.push_str(")**");
+            out.push_str(&rational(q));
+        }
+        _ => {
+            write_expr(out, b, Prec::Atom);
+            out.push_str("**");
+            match x.as_rational() {
+                Some(q) if q.is_integer() && !q.is_negative() => out.push_str(&rational(q)),
+                Some(q) if q.is_integer() => out.push_str(&format!("({})", q)),
+                Some(q) => out.push_str(&rational(q)),
+                None => write_expr(out, x, Prec::Atom),
+            }
+        }
+    }
+}
+
+/// Whether `b` is a positive number or pi (whose real and principal roots agree).
+fn positive_constant(b: &Expr) -> bool {
+    matches!(b, Expr::Num(n) if n.is_positive()) || *b == Expr::Pi
+}
+
+fn rel_name(r: Rel) -> &'static str {
+    match r {
+        Rel::Lt => "Lt",
+        Rel::Le => "Le",
+        Rel::Eq => "Eq",
+        Rel::Ne => "Ne",
+        Rel::Ge => "Ge",
+        Rel::Gt => "Gt",
+    }
+}
+
+fn write_formula(out: &mut String, f: &Formula) {
+    match f {
+        Formula::True => out.push_str("true"),
+        Formula::False => out.push_str("false"),
+        Formula::Rel(a, r, b) => {
+            out.push_str(rel_name(*r));
+            out.push('(');
+            write_expr(out, a, Prec::Lowest);
+            out.push_str(", ");
+            write_expr(out, b, Prec::Lowest);
+            out.push(')');
+        }
+        Formula::And(ps) | Formula::Or(ps) => {
+            out.push_str(if matches!(f, Formula::And(_)) { "And(" } else { "Or(" });
+            for (i, p) in ps.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(", ");
+                }
+                write_formula(out, p);
+            }
+            out.push(')');
+        }
+        Formula::Not(p) => {
+            out.push_str("Not(");
+            write_formula(out, p);
+            out.push(')');
+        }
+    }
+}
