@@ -188,11 +188,11 @@ pub enum SpecError {
         first_line: u32,
     },
     /// A required statement is missing.
-    #[error("{}", render(loc, &format!("missing `{what}`: {hint}"), &format!("expected a `{what}` statement")))]
+    #[error("{}", render(loc, &format!("missing {what}: {hint}"), &format!("expected {what}")))]
     Missing {
         /// Where (the end of the file).
         loc: Loc,
-        /// The keyword.
+        /// What is missing, e.g. "a `vehicle` statement".
         what: String,
         /// What to write.
         hint: String,
