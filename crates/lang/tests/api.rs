@@ -1,0 +1,165 @@
+//! Instantiation, shape vertices and the statement-level API.
+
+use corners_expr::Expr;
+use corners_lang::shape::vertices;
+use corners_lang::{parse, parse_expr, Shape, SpecError};
+
+/// The example `name` of `examples/`.
+fn example(name: &str) -> corners_lang::Spec {
+    let path = format!(
+        "{}/../../examples/{name}.corners",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let src = std::fs::read_to_string(&path).expect("example");
+    parse(&src, &format!("examples/{name}.corners")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// `(name, value)` pairs from `NAME=VALUE` texts.
+fn sets(items: &[&str]) -> Vec<(String, Expr)> {
+    items
+        .iter()
+        .map(|s| {
+            let (n, v) = s.split_once('=').expect("NAME=VALUE");
+            (n.to_string(), parse_expr(v).expect("value"))
+        })
+        .collect()
+}
+
+#[test]
+fn symbolic_acasx_instantiates_to_the_numeric_one() {
+    let sym = example("acasx_symbolic");
+    let inst = sym
+        .instantiate(&sets(&["c=1/4", "b=2", "w=2", "h=1"]))
+        .expect("instantiate");
+    assert!(inst.params.is_empty());
+    assert_eq!(
+        inst.without_provenance(),
+        example("acasx").without_provenance()
+    );
+}
+
+#[test]
+fn violated_assumption_is_named() {
+    let sym = example("acasx_symbolic");
+    let err = sym.instantiate(&sets(&["c=-1"])).unwrap_err();
+    assert!(matches!(err, SpecError::Violates { .. }));
+    let text = err.to_string();
+    assert!(
+        text.starts_with("error: c = -1 violates the assumption c > 0 (line 3)"),
+        "{text}"
+    );
+    assert!(
+        text.contains("--> examples/acasx_symbolic.corners:3:7"),
+        "{text}"
+    );
+}
+
+#[test]
+fn bad_sets_are_rejected() {
+    let sym = example("acasx_symbolic");
+    assert!(matches!(
+        sym.instantiate(&sets(&["q=1"])),
+        Err(SpecError::UnknownSet { .. })
+    ));
+    assert!(matches!(
+        sym.instantiate(&sets(&["c=1", "c=2"])),
+        Err(SpecError::SetTwice { .. })
+    ));
+    assert!(matches!(
+        sym.instantiate(&sets(&["c=b", "b=1"])),
+        Err(SpecError::BadSetValue { .. })
+    ));
+    // A value that makes a size zero is caught by the re-check.
+    assert!(matches!(
+        sym.instantiate(&sets(&["w=0"])),
+        Err(SpecError::Violates { .. })
+    ));
+}
+
+#[test]
+fn residual_assumptions_move_to_remaining_parameters() {
+    let sym = example("dubins_symbolic");
+    let inst = sym.instantiate(&sets(&["p=3"])).expect("instantiate");
+    let names: Vec<&str> = inst.params.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["R", "theta", "b", "w", "h"]);
+    let printed = inst.to_string();
+    let back = parse(&printed, "inst").unwrap_or_else(|e| panic!("{printed}\n{e}"));
+    assert_eq!(back.without_provenance(), inst.without_provenance());
+    // `p < R*cos(theta)` with p = 3 now constrains theta, the last parameter it mentions.
+    assert!(
+        printed.contains("param theta > 0, theta < pi/2, "),
+        "{printed}"
+    );
+    let bad = inst.instantiate(&sets(&["b=4"])).unwrap_err();
+    assert!(
+        bad.to_string()
+            .contains("b = 4 violates the assumption b < 3"),
+        "{bad}"
+    );
+}
+
+#[test]
+fn hexagon_vertices_are_exact_and_counterclockwise() {
+    let r = Expr::sym("r");
+    let v = vertices(&Shape::Regular { n: 6, r: r.clone() });
+    assert_eq!(v.len(), 6);
+    assert_eq!(v[0], (r.clone(), Expr::zero()));
+    assert_eq!(
+        v[1],
+        (
+            r.clone() * Expr::rat(1, 2),
+            r.clone() * Expr::int(3).sqrt() * Expr::rat(1, 2)
+        )
+    );
+    assert_eq!(v[3], (-r.clone(), Expr::zero()));
+    let sq = vertices(&Shape::Regular {
+        n: 4,
+        r: Expr::one(),
+    });
+    assert_eq!(sq[1], (Expr::zero(), Expr::one()));
+    let rect = vertices(&Shape::Rectangle {
+        w: Expr::int(4),
+        h: Expr::int(2),
+    });
+    assert_eq!(
+        rect,
+        vec![
+            (Expr::int(2), Expr::int(-1)),
+            (Expr::int(2), Expr::int(1)),
+            (Expr::int(-2), Expr::int(1)),
+            (Expr::int(-2), Expr::int(-1))
+        ]
+    );
+    // A heptagon has no radical form: its vertices are numerically on the circle, CCW.
+    let hept = vertices(&Shape::Regular {
+        n: 7,
+        r: Expr::int(2),
+    });
+    let empty: [(&str, f64); 0] = [];
+    for (k, (x, y)) in hept.iter().enumerate() {
+        let a = 2.0 * std::f64::consts::PI * k as f64 / 7.0;
+        assert!((x.eval(&empty).unwrap() - 2.0 * a.cos()).abs() < 1e-12);
+        assert!((y.eval(&empty).unwrap() - 2.0 * a.sin()).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn clockwise_polygons_are_reversed() {
+    let spec = example("asymmetric");
+    let v = vertices(&spec.vehicle);
+    let Shape::Polygon(written) = &spec.vehicle else {
+        panic!("polygon")
+    };
+    let mut rev = written.clone();
+    rev.reverse();
+    assert_eq!(v, rev);
+    let empty: [(&str, f64); 0] = [];
+    let area: f64 = (0..v.len())
+        .map(|i| {
+            let (a, b) = (&v[i], &v[(i + 1) % v.len()]);
+            a.0.eval(&empty).unwrap() * b.1.eval(&empty).unwrap()
+                - b.0.eval(&empty).unwrap() * a.1.eval(&empty).unwrap()
+        })
+        .sum();
+    assert!(area > 0.0);
+}
