@@ -6,6 +6,7 @@
 //! exact arithmetic), so structural equality is a cheap, sound (not complete) equality test.
 
 pub mod assume;
+pub mod diff;
 pub mod eval;
 pub mod expr;
 pub mod formula;
@@ -13,6 +14,7 @@ pub mod func;
 pub mod interval;
 pub mod number;
 pub mod piecewise;
+pub mod poly;
 pub mod print;
 pub mod radical;
 pub mod simplify;
