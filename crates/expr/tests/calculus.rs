@@ -26,7 +26,7 @@ fn derivatives() {
         ((n(2) * x()).apply(Sin), "2*cos(2*x)"),
         (x() * x().apply(Log), "log(x) + 1"),
         (s("y"), "0"),
-        (Expr::pow(n(2), x()), "log(2)*2^x"),
+        (Expr::pow(n(2), x()), "2^x*log(2)"),
         (Expr::pow(x(), x()), "(log(x) + 1)*x^x"),
         (
             (s("R").powi(2) - (x() - s("a")).powi(2)).sqrt(),
@@ -109,10 +109,10 @@ fn numerator_and_denominator() {
         ("y + 2*x".to_string(), "2*y".to_string())
     );
     let (num, den) = (Expr::rat(3, 4) * x() / n(2).sqrt()).as_numer_denom();
-    // 3*x/(4*sqrt(2)) is canonically 3*sqrt(2)*x/8.
+    // 3*x/(4*sqrt(2)) is canonically 3*x*sqrt(2)/8.
     assert_eq!(
         (num.to_string(), den.to_string()),
-        ("3*sqrt(2)*x".to_string(), "8".to_string())
+        ("3*x*sqrt(2)".to_string(), "8".to_string())
     );
     let e = x().powi(2) / (x() + n(1)) - n(1);
     let (num, den) = e.as_numer_denom();

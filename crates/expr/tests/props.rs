@@ -106,7 +106,29 @@ fn defined_at(e: &Expr, env: &[(&str, f64)]) -> bool {
         Expr::Add(ts) | Expr::Mul(ts) => ts.iter().all(|t| defined_at(t, env)),
         Expr::Pow(b, x) => defined_at(b, env) && defined_at(x, env),
         Expr::Func(_, a) => defined_at(a, env),
+        // The conditions up to the selected branch, and the selected value, must be defined.
+        Expr::Piecewise(bs) => {
+            for (v, c) in bs {
+                if !condition_defined_at(c, env) {
+                    return false;
+                }
+                if c.eval(env).unwrap_or(false) {
+                    return defined_at(v, env);
+                }
+            }
+            false
+        }
         _ => true,
+    }
+}
+
+/// Whether both sides of every relation of `c` are defined at `env`.
+fn condition_defined_at(c: &Formula, env: &[(&str, f64)]) -> bool {
+    match c {
+        Formula::True | Formula::False => true,
+        Formula::Rel(a, _, b) => defined_at(a, env) && defined_at(b, env),
+        Formula::And(ps) | Formula::Or(ps) => ps.iter().all(|p| condition_defined_at(p, env)),
+        Formula::Not(p) => condition_defined_at(p, env),
     }
 }
 
@@ -123,7 +145,7 @@ proptest! {
         for p in pts {
             let env = point(p);
             let (Ok(a), Ok(b)) = (e.eval(&env), s.eval(&env)) else { continue };
-            if !a.is_finite() {
+            if !defined_at(&e, &env) {
                 continue;
             }
             let sc = scale(&e, &env);
@@ -140,6 +162,9 @@ proptest! {
         let e = e.simplify();
         let d = e.diff("x");
         for (x, y, z) in pts {
+            if !defined_at(&e, &point((x, y, z))) {
+                continue;
+            }
             let f = |t: f64| e.eval(&point((t, y, z))).unwrap_or(f64::NAN);
             let h = 1e-4;
             let vals: Vec<f64> = [-2.0, -1.0, -0.5, 0.5, 1.0, 2.0].iter().map(|k| f(x + k * h)).collect();

@@ -125,10 +125,7 @@ fn write_product(f: &mut Formatter<'_>, coefficient: &Rational, factors: &[Expr]
     if !c.denom().is_one() {
         denom.push(Expr::Num(Rational::from_integer(c.denom().clone())));
     }
-    // Constant factors (`sqrt(2)`, `pi`) print before the others: `3*sqrt(2)*x`.
-    let (constants, others): (Vec<&Expr>, Vec<&Expr>) =
-        factors.iter().partition(|g| g.is_constant());
-    for g in constants.into_iter().chain(others) {
+    for g in factors {
         match g {
             Expr::Pow(b, e) if e.as_rational().is_some_and(|q| q.is_negative()) => {
                 let positive = e.as_rational().map(|q| -q).unwrap_or_else(Rational::one);
