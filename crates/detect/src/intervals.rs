@@ -93,16 +93,29 @@ impl Polygon3d<'_> {
             }
         }
         let is_relevant = |e: usize| e >= 256 || relevant[e / 64] & (1 << (e % 64)) != 0;
-        let flagged =
-            |tau: f64| classify(&p.at(tau), s.linear(v, tau), buff) != Containment::Outside;
+        let state = |tau: f64| classify(&p.at(tau), s.linear(v, tau), buff);
+        let flagged = |tau: f64| state(tau) != Containment::Outside;
+        // Containment is constant on the open gap between two candidate times, so the first
+        // sample of the gap with a definite verdict decides it; a gap that stays within the
+        // buffer at every sample counts as a conflict.
+        let gap_flagged = |lo: f64, hi: f64| {
+            for k in [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875] {
+                match state(lo + k * (hi - lo)) {
+                    Containment::Inside => return true,
+                    Containment::Outside => return false,
+                    Containment::Unknown => {}
+                }
+            }
+            true
+        };
         let slack = |x: f64| END_SLACK * x.abs().max(b - a);
         let mut push = |lo: f64, hi: f64| {
             let lo = if lo > a { (lo - slack(lo)).max(a) } else { lo };
             let hi = if hi < b { (hi + slack(hi)).min(b) } else { hi };
             out.push(Interval::new(lo, hi));
         };
-        // Sweep the candidate times in order: classify every candidate time and the midpoint
-        // of every gap between two (PolyCARP classifies the midpoints only).
+        // Sweep the candidate times in order: classify every candidate time and every gap
+        // between two (PolyCARP classifies the gaps' midpoints only).
         let mut start = if flagged(a) { Some(a) } else { None };
         let mut tau = a;
         while tau < b {
@@ -110,8 +123,7 @@ impl Polygon3d<'_> {
             for e in (0..n).filter(|&e| is_relevant(e)) {
                 next_swap_time(&p, e, s, v, tau, b, &mut next);
             }
-            let mid = 0.5 * (tau + next);
-            match (start, flagged(mid)) {
+            match (start, gap_flagged(tau, next)) {
                 (None, true) => start = Some(tau),
                 (Some(st), false) => {
                     push(st, tau);
@@ -142,10 +154,11 @@ impl Polygon3d<'_> {
 ///
 /// Within the altitude window, the candidate times are the window's ends and the swap times
 /// of every edge the point may meet (PVS `swap_times_ivt`: containment is constant between
-/// consecutive ones). Each gap is classified at its midpoint *and each candidate time itself*
-/// by "not `definitely_outside`", so a point that starts in the buffer and leaves before the
-/// first swap time yields `[0, 0]`-like intervals instead of nothing (PolyCARP's midpoint-only
-/// classification misses those). Interval ends that come from roots are widened outward by
+/// consecutive ones). Each gap is classified by its first sample (midpoint, quarters, eighths)
+/// that is `definitely_inside` or `definitely_outside` (a conflict if none is), *and each
+/// candidate time itself* by "not `definitely_outside`", so a point that starts in the buffer
+/// and leaves before the first swap time yields an interval such as `[0, 0]` instead of
+/// nothing (PolyCARP classifies the midpoints only, by "not `definitely_outside`"). Interval ends that come from roots are widened outward by
 /// their rounding bound.
 ///
 /// **Conservative**: every `t ∈ [0, T]` at which the point is in the closed 3D polygon lies in

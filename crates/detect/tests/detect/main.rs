@@ -1,0 +1,11 @@
+//! The detectors' tests, in one binary: property tests against independent brute force
+//! (`oracle`), the proved properties of the paper and of PolyCARP's PVS, adversarial cases,
+//! and bad input.
+
+mod adversarial;
+mod bad_input;
+mod gen;
+mod oracle;
+mod props_detect;
+mod props_geometry;
+mod pvs;
