@@ -9,7 +9,9 @@ impl Expr {
     /// `abs(u)' = u' * u/abs(u)` (undefined at `u = 0`); piecewise expressions differentiate
     /// branchwise under the same conditions (the one-sided derivatives at branch boundaries
     /// are not checked to agree). A power with a symbolic exponent differentiates as
-    /// `exp(e*log(b))`.
+    /// `exp(e*log(b))`. The chain rule's formula may be undefined at points where the
+    /// expression is smooth (`u^(1/3)` where `u` vanishes identically), never wrong where it
+    /// is defined.
     pub fn diff(&self, var: &str) -> Expr {
         if !self.contains_symbol(var) {
             return Expr::zero();

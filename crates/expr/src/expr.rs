@@ -199,6 +199,12 @@ impl Expr {
                         }
                     }
                 }
+                Expr::Add(ts) => {
+                    // A sum factor is made primitive: 2*a - 2*x is 2*(a - x).
+                    let (g, p) = primitive_sum(ts);
+                    constant *= g;
+                    flat.push(p);
+                }
                 f => flat.push(f),
             }
         }
@@ -329,6 +335,15 @@ impl Expr {
                 _ if r.is_integer() => Expr::pow(*b, Expr::mul_all([*e1, exp])),
                 _ => Expr::Pow(Box::new(Expr::Pow(b, e1)), Box::new(exp)),
             },
+            Expr::Add(ts) => {
+                // (g*p)^r = g^r * p^r for the positive content g of the sum.
+                let (g, p) = primitive_sum(ts);
+                if g.is_one() {
+                    Expr::Pow(Box::new(p), Box::new(exp))
+                } else {
+                    Expr::mul_all([Expr::pow(Expr::Num(g), exp.clone()), Expr::pow(p, exp)])
+                }
+            }
             Expr::Mul(fs) if r.is_integer() => {
                 Expr::mul_all(fs.into_iter().map(|f| Expr::pow(f, exp.clone())))
             }
@@ -369,6 +384,36 @@ impl Expr {
     pub fn powi(self, n: i64) -> Expr {
         Expr::pow(self, Expr::int(n))
     }
+}
+
+/// The positive rational content `g` of a sum (gcd of the numerators of its coefficients over
+/// the lcm of their denominators) and the primitive sum `terms / g`.
+fn primitive_sum(terms: Vec<Expr>) -> (Rational, Expr) {
+    use num_integer::Integer;
+    let mut num = num_bigint::BigInt::zero();
+    let mut den = num_bigint::BigInt::one();
+    for t in &terms {
+        let c = match t {
+            Expr::Num(q) => q.clone(),
+            Expr::Mul(fs) => match fs.first() {
+                Some(Expr::Num(q)) => q.clone(),
+                _ => Rational::one(),
+            },
+            _ => Rational::one(),
+        };
+        num = num.gcd(c.numer());
+        den = den.lcm(c.denom());
+    }
+    if num.is_zero() {
+        return (Rational::one(), Expr::Add(terms));
+    }
+    let g = Rational::new(num, den);
+    if g.is_one() {
+        return (g, Expr::Add(terms));
+    }
+    let inv = Expr::Num(g.recip());
+    let p = Expr::add_all(terms.into_iter().map(|t| Expr::mul_all([inv.clone(), t])));
+    (g, p)
 }
 
 /// Merge the numeric radicals `m1^(1/j) * m2^(1/j)` of a product into `(m1 m2)^(1/j)`.

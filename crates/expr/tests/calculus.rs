@@ -30,7 +30,7 @@ fn derivatives() {
         (Expr::pow(x(), x()), "(log(x) + 1)*x^x"),
         (
             (s("R").powi(2) - (x() - s("a")).powi(2)).sqrt(),
-            "(2*a - 2*x)/(2*sqrt(R^2 - (x - a)^2))",
+            "(a - x)/sqrt(R^2 - (x - a)^2)",
         ),
     ];
     for (e, want) in table {

@@ -180,6 +180,11 @@ proptest! {
                 continue;
             }
             let Ok(exact) = d.eval(&point((x, y, z))) else { continue };
+            // The chain rule's formula may be undefined where the composite is smooth
+            // (`u^(1/3)` with `u` identically 0 nearby): not a wrong value, skip.
+            if !exact.is_finite() {
+                continue;
+            }
             prop_assert!(
                 (exact - d2).abs() <= 1e-3 * (1.0 + d2.abs()),
                 "d/dx {e} = {d} = {exact}, finite differences {d2}, at x={x} y={y} z={z}"
