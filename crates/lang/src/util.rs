@@ -123,11 +123,31 @@ pub(crate) fn decide(e: &Expr, asm: &Assumptions) -> Decision {
             _ => Decision::Unknown,
         };
     }
+    // `Assumptions::sign` can be slow on large expressions (trigonometric differences of the
+    // Dubins path take seconds); beyond this size the answer is "undecided", which every
+    // check treats as acceptance, never as a proof.
+    if node_count(e) > MAX_SIGN_NODES {
+        return Decision::Unknown;
+    }
     match asm.sign(e) {
         Sign::Positive => Decision::Exact(Ordering::Greater),
         Sign::Negative => Decision::Exact(Ordering::Less),
         Sign::Zero => Decision::Exact(Ordering::Equal),
         _ => Decision::Unknown,
+    }
+}
+
+/// The largest expression handed to `Assumptions::sign`, in nodes.
+const MAX_SIGN_NODES: usize = 24;
+
+/// The number of nodes of `e`.
+fn node_count(e: &Expr) -> usize {
+    1 + match e {
+        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => 0,
+        Expr::Add(ts) | Expr::Mul(ts) => ts.iter().map(node_count).sum(),
+        Expr::Pow(b, x) => node_count(b) + node_count(x),
+        Expr::Func(_, a) => node_count(a),
+        Expr::Piecewise(bs) => bs.iter().map(|(v, _)| node_count(v) + 1).sum(),
     }
 }
 
