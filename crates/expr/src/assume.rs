@@ -205,6 +205,59 @@ fn fact_difference(f: &Formula) -> Option<(Expr, Rel)> {
     }
 }
 
+/// The exact sign of `a + b*sqrt(m)` (rationals `a`, `b`, `m > 0`), decided by comparing
+/// `a^2` with `b^2 m` where `a` and `b` have opposite signs; `None` for other forms.
+fn quadratic_surd_sign(e: &Expr) -> Option<Sign> {
+    use crate::number::Rational;
+    use num_traits::{One, Zero};
+    fn surd(t: &Expr) -> Option<(Rational, Rational)> {
+        let root = |p: &Expr| match p {
+            Expr::Pow(m, x) => match (&**m, x.as_rational()) {
+                (Expr::Num(m), Some(h))
+                    if *h == Rational::new(1.into(), 2.into()) && m.is_positive() =>
+                {
+                    Some(m.clone())
+                }
+                _ => None,
+            },
+            _ => None,
+        };
+        match t {
+            Expr::Mul(fs) if fs.len() == 2 => Some((fs[0].as_rational()?.clone(), root(&fs[1])?)),
+            t => Some((Rational::one(), root(t)?)),
+        }
+    }
+    let (a, (b, m)) = match e {
+        Expr::Add(ts) if ts.len() == 2 => (ts[0].as_rational()?.clone(), surd(&ts[1])?),
+        t => (Rational::zero(), surd(t)?),
+    };
+    let of = |q: &Rational| {
+        if q.is_positive() {
+            Sign::Positive
+        } else if q.is_negative() {
+            Sign::Negative
+        } else {
+            Sign::Zero
+        }
+    };
+    let (sa, sb) = (of(&a), of(&b));
+    if sa == Sign::Zero || sa == sb {
+        return Some(if sa == Sign::Zero { sb } else { sa });
+    }
+    if sb == Sign::Zero {
+        return Some(sa);
+    }
+    let lhs = &a * &a;
+    let rhs = &b * &b * m;
+    Some(if lhs > rhs {
+        sa
+    } else if lhs < rhs {
+        sb
+    } else {
+        Sign::Zero
+    })
+}
+
 impl Assumptions {
     /// No assumptions (every symbol is an unconstrained real).
     pub fn new() -> Assumptions {
@@ -348,6 +401,11 @@ impl Assumptions {
         let env = |name: &str| Some(self.symbol_interval(name, depth.max(1)));
         if let Some(iv) = e.eval_interval(&env) {
             s = s.meet(Sign::of_f64_interval(&iv));
+        }
+        if !matches!(s, Sign::Positive | Sign::Negative | Sign::Zero) {
+            if let Some(exact) = quadratic_surd_sign(e) {
+                s = s.meet(exact);
+            }
         }
         s
     }

@@ -71,6 +71,25 @@ fn signs_under_the_papers_assumptions() {
         (n(3).sqrt() - Expr::rat(7, 4), Negative),
         (n(2).sqrt() - Expr::rat(141, 100), Positive),
         (Expr::Pi - Expr::rat(355, 113), Negative),
+        // Closer than any f64 enclosure can tell (sqrt(2) = 1.41421356237309504880168872420969807...):
+        // decided exactly, a^2 against b^2 m.
+        (
+            n(2).sqrt()
+                - Expr::num(
+                    "14142135623730950488016887242097/10000000000000000000000000000000"
+                        .parse()
+                        .expect("a rational"),
+                ),
+            Negative,
+        ),
+        (
+            Expr::num(
+                "14142135623730950488016887242097/10000000000000000000000000000000"
+                    .parse()
+                    .expect("a rational"),
+            ) - n(2).sqrt(),
+            Positive,
+        ),
         // Exactly zero but not syntactically: must not be called positive or negative.
         (
             (n(2).sqrt() + n(3).sqrt()).powi(2) - n(5) - n(2) * n(6).sqrt(),
