@@ -1,0 +1,812 @@
+//! The region generator against the independent brute-force oracle of the implicit
+//! formulation (issue #4), and the oracle's own self-tests on hand-derived instances.
+//!
+//! Heavier runs (more points per instance, more instances): `CORNERS_ORACLE_HEAVY=1`.
+
+mod oracle;
+
+use corners::expr::{Expr, Formula};
+use corners::lang::{Axis, Shape, Spec};
+use oracle::build::{bound, piece, poly, q, rect, spec, yx};
+use oracle::random_instances::{instance, instances};
+use oracle::{polygon_level, spec_text, Oracle, Pt, Rng, Verdict};
+use std::time::Instant;
+
+fn heavy() -> bool {
+    std::env::var("CORNERS_ORACLE_HEAVY").is_ok_and(|v| v == "1")
+}
+
+fn x() -> Expr {
+    Expr::sym("x")
+}
+
+fn y() -> Expr {
+    Expr::sym("y")
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hand-derived instances: the unsafe region as a union of convex polygons given by half-planes
+// ---------------------------------------------------------------------------------------------
+
+/// Half-plane `a x + b y <= c`.
+type Half = (f64, f64, f64);
+
+/// `min over convex parts of max over their half-planes of the normalised excess`: `<= 0` iff
+/// in the union; `|level| >= e` implies the point is at least `e` from the union's boundary.
+fn union_level(parts: &[Vec<Half>], p: Pt) -> f64 {
+    parts
+        .iter()
+        .map(|hs| {
+            hs.iter()
+                .map(|&(a, b, c)| (a * p.0 + b * p.1 - c) / a.hypot(b))
+                .fold(f64::NEG_INFINITY, f64::max)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+struct Hand {
+    name: &'static str,
+    spec: Spec,
+    truth: Vec<Vec<Half>>,
+    window: (f64, f64, f64, f64),
+}
+
+fn hand_instances() -> Vec<Hand> {
+    let sq = || rect(q(2, 1), q(2, 1));
+    vec![
+        Hand {
+            name: "horizontal segment, square",
+            spec: spec(sq(), Shape::Point, vec![yx(q(0, 1), q(0, 1), q(4, 1))]),
+            truth: vec![vec![
+                (-1.0, 0.0, 1.0),
+                (1.0, 0.0, 5.0),
+                (0.0, -1.0, 1.0),
+                (0.0, 1.0, 1.0),
+            ]],
+            window: (-3.0, 7.0, -3.0, 3.0),
+        },
+        Hand {
+            name: "diagonal segment parallel to two sides of a diamond",
+            spec: spec(
+                poly(1, &[(1, 0), (0, 1), (-1, 0), (0, -1)]),
+                Shape::Point,
+                vec![yx(x(), q(0, 1), q(4, 1))],
+            ),
+            truth: vec![vec![
+                (-1.0, 1.0, 1.0),
+                (1.0, -1.0, 1.0),
+                (1.0, 1.0, 9.0),
+                (-1.0, -1.0, 1.0),
+            ]],
+            window: (-3.0, 7.0, -3.0, 7.0),
+        },
+        Hand {
+            name: "x = f(y): vertical segment, clockwise rectangle polygon",
+            spec: spec(
+                poly(1, &[(-1, 2), (1, 2), (1, -2), (-1, -2)]),
+                Shape::Point,
+                vec![piece(
+                    Axis::Y,
+                    q(2, 1),
+                    bound(q(-1, 1), true),
+                    bound(q(3, 1), true),
+                )],
+            ),
+            truth: vec![vec![
+                (-1.0, 0.0, -1.0),
+                (1.0, 0.0, 3.0),
+                (0.0, -1.0, 3.0),
+                (0.0, 1.0, 5.0),
+            ]],
+            window: (-1.0, 5.0, -5.0, 7.0),
+        },
+        Hand {
+            name: "unbounded ray, square",
+            spec: spec(
+                sq(),
+                Shape::Point,
+                vec![piece(Axis::X, q(0, 1), bound(q(0, 1), true), None)],
+            ),
+            truth: vec![vec![(-1.0, 0.0, 1.0), (0.0, -1.0, 1.0), (0.0, 1.0, 1.0)]],
+            window: (-3.0, 40.0, -3.0, 3.0),
+        },
+        Hand {
+            name: "two segments with a gap, half-open ends",
+            spec: spec(
+                rect(q(1, 2), q(1, 2)),
+                Shape::Point,
+                vec![
+                    piece(
+                        Axis::X,
+                        q(0, 1),
+                        bound(q(0, 1), true),
+                        bound(q(1, 1), false),
+                    ),
+                    piece(
+                        Axis::X,
+                        q(0, 1),
+                        bound(q(3, 1), false),
+                        bound(q(4, 1), true),
+                    ),
+                ],
+            ),
+            truth: vec![
+                vec![
+                    (-1.0, 0.0, 0.25),
+                    (1.0, 0.0, 1.25),
+                    (0.0, -1.0, 0.25),
+                    (0.0, 1.0, 0.25),
+                ],
+                vec![
+                    (-1.0, 0.0, -2.75),
+                    (1.0, 0.0, 4.25),
+                    (0.0, -1.0, 0.25),
+                    (0.0, 1.0, 0.25),
+                ],
+            ],
+            window: (-1.0, 5.0, -1.0, 1.0),
+        },
+        Hand {
+            // P + (-Q) for the square [-1,1]^2 and Q = triangle (0,0),(1,0),(0,1): the cut corner
+            // is at the bottom left (with +Q it would be at the top right).
+            name: "obstacle with area (asymmetric triangle)",
+            spec: spec(
+                sq(),
+                poly(1, &[(0, 0), (1, 0), (0, 1)]),
+                vec![yx(q(0, 1), q(0, 1), q(4, 1))],
+            ),
+            truth: vec![vec![
+                (-1.0, 0.0, 2.0),
+                (1.0, 0.0, 5.0),
+                (0.0, -1.0, 2.0),
+                (0.0, 1.0, 1.0),
+                (-1.0, -1.0, 3.0),
+            ]],
+            window: (-4.0, 7.0, -4.0, 3.0),
+        },
+        Hand {
+            name: "Figure 1 (w = 2, h = 1) against Eq. 15",
+            spec: figure1_spec(q(2, 1), q(1, 1)),
+            truth: eq15_parts(2.0, 1.0),
+            window: (-6.0, 30.0, -14.0, 18.0),
+        },
+        Hand {
+            name: "Figure 1 shape with w = 1/2, h = 3",
+            spec: figure1_spec(q(1, 2), q(3, 1)),
+            truth: eq15_parts(0.5, 3.0),
+            window: (-6.0, 30.0, -16.0, 20.0),
+        },
+    ]
+}
+
+/// The Figure 1 instance (Sec. II, Eq. 2): a `2w x 2h` rectangle on `y = -2x` for `0 <= x <= 5`
+/// and `y = x - 15` for `x > 5` (the paper writes `[5, inf)`; the shared end belongs to the
+/// first piece here so that the domains do not overlap).
+fn figure1_spec(w: Expr, h: Expr) -> Spec {
+    spec(
+        rect(Expr::int(2) * w, Expr::int(2) * h),
+        Shape::Point,
+        vec![
+            yx(Expr::int(-2) * x(), q(0, 1), q(5, 1)),
+            piece(Axis::X, x() - q(15, 1), bound(q(5, 1), false), None),
+        ],
+    )
+}
+
+/// Appendix A, Eq. 15, transcribed by hand: the unsafe region of Figure 1.
+fn eq15(xo: f64, yo: f64, w: f64, h: f64) -> bool {
+    ((xo >= -w)
+        && (yo <= h)
+        && (yo >= -2.0 * xo - 2.0 * w - h)
+        && (xo <= 5.0 + w)
+        && (yo <= -2.0 * xo + 2.0 * w + h)
+        && (yo >= -10.0 - h))
+        || ((xo >= 5.0 - w)
+            && (yo >= -10.0 - h)
+            && (yo <= xo + w + h - 15.0)
+            && (yo >= xo - w - h - 15.0))
+}
+
+/// Eq. 15's two conjunctions as half-planes `a x + b y <= c` (for distances to the boundary).
+fn eq15_parts(w: f64, h: f64) -> Vec<Vec<Half>> {
+    vec![
+        vec![
+            (-1.0, 0.0, w),
+            (0.0, 1.0, h),
+            (-2.0, -1.0, 2.0 * w + h),
+            (1.0, 0.0, 5.0 + w),
+            (2.0, 1.0, 2.0 * w + h),
+            (0.0, -1.0, 10.0 + h),
+        ],
+        vec![
+            (-1.0, 0.0, w - 5.0),
+            (0.0, -1.0, 10.0 + h),
+            (-1.0, 1.0, w + h - 15.0),
+            (1.0, -1.0, w + h + 15.0),
+        ],
+    ]
+}
+
+fn random_point(rng: &mut Rng, w: (f64, f64, f64, f64)) -> Pt {
+    (rng.range(w.0, w.1), rng.range(w.2, w.3))
+}
+
+/// Points near the boundary of a region known by `level`: bisect on random segments between an
+/// inside and an outside point, then step off the boundary by log-uniform distances.
+fn near_points_by_level(
+    rng: &mut Rng,
+    level: &dyn Fn(Pt) -> f64,
+    window: (f64, f64, f64, f64),
+    n: usize,
+) -> Vec<Pt> {
+    let mut out = Vec::new();
+    let mut guard = 0;
+    while out.len() < n && guard < 100 * n {
+        guard += 1;
+        let (a, b) = (random_point(rng, window), random_point(rng, window));
+        let (la, lb) = (level(a), level(b));
+        if (la <= 0.0) == (lb <= 0.0) {
+            continue;
+        }
+        let (mut u, mut s) = if la <= 0.0 { (a, b) } else { (b, a) };
+        for _ in 0..80 {
+            let m = (0.5 * (u.0 + s.0), 0.5 * (u.1 + s.1));
+            if level(m) <= 0.0 {
+                u = m;
+            } else {
+                s = m;
+            }
+        }
+        let len = (b.0 - a.0).hypot(b.1 - a.1);
+        let dir = ((b.0 - a.0) / len, (b.1 - a.1) / len);
+        for _ in 0..4 {
+            let d = rng.log_range(1e-10, 1e-4) * if rng.chance(0.5) { 1.0 } else { -1.0 };
+            out.push((u.0 + d * dir.0, u.1 + d * dir.1));
+        }
+    }
+    out
+}
+
+/// Check the oracle against a hand-derived region: no certain verdict may be wrong, and every
+/// point at least `1e-9` from the boundary must be certified.
+fn check_oracle_against_truth(h: &Hand, random: usize, near: usize, seed: u64) -> (usize, usize) {
+    let o = Oracle::new(&h.spec).unwrap_or_else(|e| panic!("{}: {e}", h.name));
+    let level = |p: Pt| union_level(&h.truth, p);
+    let mut rng = Rng::new(seed);
+    let mut pts: Vec<Pt> = (0..random)
+        .map(|_| random_point(&mut rng, h.window))
+        .collect();
+    pts.extend(near_points_by_level(&mut rng, &level, h.window, near));
+    let (mut wrong, mut uncertain_far, mut uncertain) = (Vec::new(), Vec::new(), 0usize);
+    for &p in &pts {
+        let l = level(p);
+        let v = o.classify(p);
+        match v {
+            Verdict::Unsafe if l > 1e-12 => wrong.push((p, v, l)),
+            Verdict::Safe if l < -1e-12 => wrong.push((p, v, l)),
+            Verdict::Uncertain => {
+                uncertain += 1;
+                if l.abs() >= 1e-9 {
+                    uncertain_far.push((p, l));
+                }
+            }
+            _ => {}
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{}: the oracle is wrong at {} points, e.g. {:?}\n{}",
+        h.name,
+        wrong.len(),
+        &wrong[..wrong.len().min(5)],
+        spec_text(&h.spec)
+    );
+    assert!(
+        uncertain_far.is_empty(),
+        "{}: the oracle is uncertain at {} points farther than 1e-9 from the boundary, e.g. {:?}",
+        h.name,
+        uncertain_far.len(),
+        &uncertain_far[..uncertain_far.len().min(5)]
+    );
+    (pts.len(), uncertain)
+}
+
+#[test]
+fn oracle_matches_hand_derived_regions() {
+    let start = Instant::now();
+    let (random, near) = if heavy() {
+        (20_000, 4_000)
+    } else {
+        (3_000, 1_000)
+    };
+    for (i, h) in hand_instances().iter().enumerate() {
+        let (n, unc) = check_oracle_against_truth(h, random, near, 1000 + i as u64);
+        eprintln!("{}: {n} points, {unc} uncertain", h.name);
+    }
+    eprintln!("oracle_matches_hand_derived_regions: {:?}", start.elapsed());
+}
+
+/// Eq. 15 against the oracle on at least 100,000 points of Figure 1 (w = 2, h = 1).
+#[test]
+fn figure1_eq15_agrees_with_oracle_on_100k_points() {
+    let start = Instant::now();
+    let o = Oracle::new(&figure1_spec(q(2, 1), q(1, 1))).expect("oracle");
+    let parts = eq15_parts(2.0, 1.0);
+    let mut rng = Rng::new(15);
+    let window = (-6.0, 30.0, -14.0, 18.0);
+    let (mut disagree, mut uncertain) = (Vec::new(), 0usize);
+    let n = 100_000;
+    for _ in 0..n {
+        let p = random_point(&mut rng, window);
+        let e = eq15(p.0, p.1, 2.0, 1.0);
+        match o.classify(p) {
+            Verdict::Unsafe if !e => {
+                disagree.push((p, "oracle unsafe, Eq. 15 safe", union_level(&parts, p)))
+            }
+            Verdict::Safe if e => {
+                disagree.push((p, "oracle safe, Eq. 15 unsafe", union_level(&parts, p)))
+            }
+            Verdict::Uncertain => uncertain += 1,
+            _ => {}
+        }
+    }
+    assert!(
+        disagree.is_empty(),
+        "{} disagreements, e.g. {:?}",
+        disagree.len(),
+        &disagree[..disagree.len().min(5)]
+    );
+    assert!(uncertain <= n / 10_000, "{uncertain} uncertain points");
+    eprintln!(
+        "figure 1: {n} points, {uncertain} uncertain, {:?}",
+        start.elapsed()
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Curved instances: the oracle against naive dense sampling with a Lipschitz bound
+// ---------------------------------------------------------------------------------------------
+
+/// A naive, independent classification: sample the curve `c(s)`, `s in [s0, s1]`, uniformly;
+/// `|d/ds c| <= lip`. Unsafe if a sample puts `o` in `c + P`; safe if every sample is farther
+/// than `lip * step / 2` (in the polygon's half-plane metric, which is 1-Lipschitz).
+fn naive(
+    poly: &[Pt],
+    c: &dyn Fn(f64) -> Pt,
+    s0: f64,
+    s1: f64,
+    lip: f64,
+    n: usize,
+    o: Pt,
+) -> Verdict {
+    let step = (s1 - s0) / n as f64;
+    let mut best = f64::INFINITY;
+    for k in 0..=n {
+        let p = c(s0 + step * k as f64);
+        let l = polygon_level(poly, (o.0 - p.0, o.1 - p.1));
+        if l < -1e-12 {
+            return Verdict::Unsafe;
+        }
+        best = best.min(l);
+    }
+    if best > lip * step / 2.0 + 1e-12 {
+        Verdict::Safe
+    } else {
+        Verdict::Uncertain
+    }
+}
+
+#[test]
+fn oracle_matches_naive_sampling_on_curves() {
+    type Curve = Box<dyn Fn(f64) -> Pt>;
+    let start = Instant::now();
+    let hexagon = Shape::Regular { n: 6, r: q(2, 1) };
+    let skew = poly(4, &[(3, -2), (5, 4), (-2, 5), (-6, -1), (-1, -5)]);
+    let cases: Vec<(&str, Spec, Curve, f64, f64, f64)> = vec![
+        (
+            "parabola y = x^2/4, skew pentagon",
+            spec(
+                skew.clone(),
+                Shape::Point,
+                vec![yx(q(1, 4) * x().powi(2), q(-4, 1), q(4, 1))],
+            ),
+            Box::new(|s| (s, s * s / 4.0)),
+            -4.0,
+            4.0,
+            5f64.sqrt(),
+        ),
+        (
+            "quarter circle y = sqrt(100 - x^2) (vertical tangent at x = 10), hexagon",
+            spec(
+                hexagon.clone(),
+                Shape::Point,
+                vec![yx((q(100, 1) - x().powi(2)).sqrt(), q(0, 1), q(10, 1))],
+            ),
+            Box::new(|s: f64| (10.0 * s.cos(), 10.0 * s.sin())),
+            0.0,
+            std::f64::consts::FRAC_PI_2,
+            10.0,
+        ),
+        (
+            "x = sqrt(100 - y^2) (vertical tangent at y = 0 ... horizontal in x = f(y) form), skew",
+            spec(
+                skew.clone(),
+                Shape::Point,
+                vec![piece(
+                    Axis::Y,
+                    (q(100, 1) - y().powi(2)).sqrt(),
+                    bound(q(-10, 1), true),
+                    bound(q(6, 1), false),
+                )],
+            ),
+            Box::new(|s: f64| (10.0 * s.cos(), 10.0 * s.sin())),
+            -std::f64::consts::FRAC_PI_2,
+            0.6f64.asin(),
+            10.0,
+        ),
+        (
+            "y = 2 sin(x) + 1 with a triangle obstacle",
+            spec(
+                rect(q(3, 1), q(1, 1)),
+                poly(2, &[(0, 0), (1, 0), (0, 1)]),
+                vec![yx(
+                    Expr::int(2) * x().apply(corners::expr::Func::Sin) + q(1, 1),
+                    q(-3, 1),
+                    q(5, 1),
+                )],
+            ),
+            Box::new(|s: f64| (s, 2.0 * s.sin() + 1.0)),
+            -3.0,
+            5.0,
+            5f64.sqrt(),
+        ),
+    ];
+    let n_points = if heavy() { 4_000 } else { 600 };
+    for (name, sp, curve, s0, s1, lip) in &cases {
+        let o = Oracle::new(sp).expect("oracle");
+        let poly = o.polygon.clone();
+        let w = o.window(0.0, 1.0);
+        let mut rng = Rng::new(77);
+        let (mut both, mut unc) = (0, 0);
+        for _ in 0..n_points {
+            let p = random_point(&mut rng, w);
+            let a = o.classify(p);
+            let b = naive(&poly, curve.as_ref(), *s0, *s1, *lip, 5_000, p);
+            if a != Verdict::Uncertain && b != Verdict::Uncertain {
+                assert_eq!(a, b, "{name}: at {p:?}\n{}", spec_text(sp));
+                both += 1;
+            }
+            if a == Verdict::Uncertain {
+                unc += 1;
+            }
+        }
+        assert_eq!(unc, 0, "{name}: uncertain oracle verdicts on random points");
+        assert!(
+            both > n_points * 9 / 10,
+            "{name}: only {both} points compared"
+        );
+    }
+    eprintln!(
+        "oracle_matches_naive_sampling_on_curves: {:?}",
+        start.elapsed()
+    );
+}
+
+/// Near the vertical tangent of `sqrt(100 - x^2)` at `x = 10` with a square, the boundary is known
+/// exactly: for `|y| <= 1` it is the vertical line `x = 11` (the square's right side at (10, 0)).
+#[test]
+fn oracle_certifies_near_a_vertical_tangent() {
+    let sp = spec(
+        rect(q(2, 1), q(2, 1)),
+        Shape::Point,
+        vec![yx((q(100, 1) - x().powi(2)).sqrt(), q(0, 1), q(10, 1))],
+    );
+    let o = Oracle::new(&sp).expect("oracle");
+    let mut rng = Rng::new(3);
+    for _ in 0..500 {
+        let yv = rng.range(-0.9, 0.9);
+        let d = rng.log_range(1e-9, 1e-2);
+        assert_eq!(
+            o.classify((11.0 - d, yv)),
+            Verdict::Unsafe,
+            "inside at d = {d}, y = {yv}"
+        );
+        assert_eq!(
+            o.classify((11.0 + d, yv)),
+            Verdict::Safe,
+            "outside at d = {d}, y = {yv}"
+        );
+    }
+}
+
+#[test]
+fn random_instances_are_valid_and_reproducible() {
+    let all = instances(0, 250);
+    for inst in &all {
+        let o = Oracle::new(&inst.spec)
+            .unwrap_or_else(|e| panic!("seed {}: {e}\n{}", inst.seed, spec_text(&inst.spec)));
+        assert!(o.polygon.len() >= 3);
+        // Every piece is defined (finite) on its whole sampled domain.
+        for p in o.trajectory_samples(50, 5.0) {
+            assert!(p.0.is_finite() && p.1.is_finite(), "seed {}", inst.seed);
+        }
+        assert_eq!(
+            format!("{:?}", instance(inst.seed).spec),
+            format!("{:?}", inst.spec)
+        );
+    }
+    let count = |f: &str| {
+        all.iter()
+            .flat_map(|i| i.families.iter())
+            .filter(|g| **g == f)
+            .count()
+    };
+    for f in [
+        "constant",
+        "linear",
+        "polynomial",
+        "trigonometric",
+        "exponential",
+        "radical",
+        "circle",
+    ] {
+        assert!(count(f) >= 10, "family {f}: {}", count(f));
+    }
+    assert!(all
+        .iter()
+        .any(|i| i.spec.pieces.iter().any(|p| p.var == Axis::Y)));
+    assert!(all.iter().any(|i| i
+        .spec
+        .pieces
+        .iter()
+        .any(|p| p.hi.is_none() || p.lo.is_none())));
+    assert!(all.iter().any(|i| i.spec.obstacle != Shape::Point));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The generator against the oracle
+// ---------------------------------------------------------------------------------------------
+
+/// Tally of one comparison between a formula and the oracle.
+#[derive(Debug, Default)]
+struct Tally {
+    points: usize,
+    uncertain: usize,
+    /// Formula safe where the oracle is certain the point is unsafe: the critical failure.
+    missed: Vec<(Pt, bool)>,
+    /// Formula unsafe where the oracle is certain the point is safe.
+    false_alarms: Vec<(Pt, bool)>,
+    eval_errors: Vec<(Pt, String)>,
+}
+
+impl Tally {
+    fn ok(&self) -> bool {
+        self.missed.is_empty() && self.false_alarms.is_empty() && self.eval_errors.is_empty()
+    }
+
+    fn add(&mut self, o: &Tally) {
+        self.points += o.points;
+        self.uncertain += o.uncertain;
+        self.missed.extend(o.missed.iter().cloned());
+        self.false_alarms.extend(o.false_alarms.iter().cloned());
+        self.eval_errors.extend(o.eval_errors.iter().cloned());
+    }
+}
+
+fn formula_unsafe(f: &Formula, p: Pt) -> Result<bool, String> {
+    f.eval(&[("xo", p.0), ("yo", p.1)])
+        .map_err(|e| e.to_string())
+}
+
+fn compare(o: &Oracle, f: &Formula, pts: &[Pt]) -> Tally {
+    let mut t = Tally::default();
+    for &p in pts {
+        t.points += 1;
+        let v = o.classify(p);
+        let fv = match formula_unsafe(f, p) {
+            Ok(b) => b,
+            Err(e) => {
+                t.eval_errors.push((p, e));
+                continue;
+            }
+        };
+        match v {
+            Verdict::Uncertain => t.uncertain += 1,
+            Verdict::Unsafe if !fv => t.missed.push((p, fv)),
+            Verdict::Safe if fv => t.false_alarms.push((p, fv)),
+            _ => {}
+        }
+    }
+    t
+}
+
+/// Random obstacles in the window around the trajectory, plus points near the boundary found by
+/// bisection between an unsafe and a safe oracle point.
+fn test_points(o: &Oracle, rng: &mut Rng, random: usize, near: usize) -> Vec<Pt> {
+    let w = o.window(6.0, 1.0);
+    let mut pts: Vec<Pt> = (0..random).map(|_| random_point(rng, w)).collect();
+    let samples = o.trajectory_samples(64, 6.0);
+    let diag = (w.1 - w.0).hypot(w.3 - w.2);
+    let mut guard = 0;
+    let target = pts.len() + near;
+    while pts.len() < target && guard < 50 * near.max(1) {
+        guard += 1;
+        // An unsafe point: a trajectory point plus a random interior point of P.
+        let c = samples[rng.int(0, samples.len() as i64 - 1) as usize];
+        let (mut ix, mut iy, mut tw) = (0.0, 0.0, 0.0);
+        for v in &o.polygon {
+            let wgt = rng.unit() + 0.05;
+            ix += wgt * v.0;
+            iy += wgt * v.1;
+            tw += wgt;
+        }
+        let u = (c.0 + ix / tw, c.1 + iy / tw);
+        if o.classify(u) != Verdict::Unsafe {
+            continue;
+        }
+        // A safe point along a random ray.
+        let th = rng.range(0.0, std::f64::consts::TAU);
+        let dir = (th.cos(), th.sin());
+        let mut r = 0.25 * o.radius.max(0.1);
+        let mut s = None;
+        while r < 2.0 * diag + 4.0 * o.radius {
+            let p = (u.0 + r * dir.0, u.1 + r * dir.1);
+            if o.classify(p) == Verdict::Safe {
+                s = Some(p);
+                break;
+            }
+            r *= 2.0;
+        }
+        let Some(s) = s else { continue };
+        let b = o.boundary_point(u, s, 1e-13);
+        for _ in 0..5 {
+            let d = rng.log_range(1e-10, 1e-4) * if rng.chance(0.5) { 1.0 } else { -1.0 };
+            pts.push((b.0 + d * dir.0, b.1 + d * dir.1));
+        }
+    }
+    pts
+}
+
+/// Print a failure report: the instance as `.corners` text, the points, the verdicts.
+fn report(name: &str, sp: &Spec, t: &Tally) -> String {
+    let mut s = format!(
+        "{name}: {} points, {} uncertain, {} MISSED DETECTIONS (formula safe, oracle unsafe), {} false alarms (formula unsafe, oracle safe), {} evaluation errors\n--- instance ---\n{}",
+        t.points,
+        t.uncertain,
+        t.missed.len(),
+        t.false_alarms.len(),
+        t.eval_errors.len(),
+        spec_text(sp)
+    );
+    for (p, _) in t.missed.iter().take(5) {
+        s += &format!(
+            "missed detection at ({:.17e}, {:.17e}): oracle unsafe, formula safe\n",
+            p.0, p.1
+        );
+    }
+    for (p, _) in t.false_alarms.iter().take(5) {
+        s += &format!(
+            "false alarm at ({:.17e}, {:.17e}): oracle safe, formula unsafe\n",
+            p.0, p.1
+        );
+    }
+    for (p, e) in t.eval_errors.iter().take(5) {
+        s += &format!("evaluation error at ({:.17e}, {:.17e}): {e}\n", p.0, p.1);
+    }
+    s
+}
+
+#[test]
+#[ignore = "generator not landed"]
+fn generated_regions_match_oracle_on_hand_instances() {
+    let mut failures = Vec::new();
+    for (i, h) in hand_instances().iter().enumerate() {
+        let region = corners::region::generate(&h.spec)
+            .unwrap_or_else(|e| panic!("{}: generate failed: {e}\n{}", h.name, spec_text(&h.spec)));
+        let o = Oracle::new(&h.spec).expect("oracle");
+        let mut rng = Rng::new(500 + i as u64);
+        let pts = test_points(&o, &mut rng, 3_000, 500);
+        let t = compare(&o, &region.formula, &pts);
+        eprintln!("{}: {} points, {} uncertain", h.name, t.points, t.uncertain);
+        if !t.ok() {
+            failures.push(report(h.name, &h.spec, &t));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The generated formula for Figure 1 is equivalent to Appendix A, Eq. 15, on 100,000 points.
+#[test]
+#[ignore = "generator not landed"]
+fn figure1_generated_formula_equals_eq15_on_100k_points() {
+    let specs: Vec<(String, Spec)> = vec![(
+        "Figure 1 (hand-built spec)".into(),
+        figure1_spec(q(2, 1), q(1, 1)),
+    )];
+    // TODO(parser): add examples/figure1.corners parsed with corners::lang::parse once it lands.
+    for (name, sp) in specs {
+        let region = corners::region::generate(&sp)
+            .unwrap_or_else(|e| panic!("{name}: generate failed: {e}"));
+        let parts = eq15_parts(2.0, 1.0);
+        let mut rng = Rng::new(1515);
+        let window = (-6.0, 30.0, -14.0, 18.0);
+        let mut bad = Vec::new();
+        for _ in 0..100_000 {
+            let p = random_point(&mut rng, window);
+            if union_level(&parts, p).abs() < 1e-10 {
+                continue;
+            }
+            let f = formula_unsafe(&region.formula, p)
+                .unwrap_or_else(|e| panic!("{name}: eval at {p:?}: {e}"));
+            if f != eq15(p.0, p.1, 2.0, 1.0) {
+                bad.push((p, f));
+            }
+        }
+        assert!(
+            bad.is_empty(),
+            "{name}: {} disagreements with Eq. 15 (formula verdict shown), e.g. {:?}",
+            bad.len(),
+            &bad[..bad.len().min(5)]
+        );
+    }
+}
+
+/// The generated formulas of the random instances against the oracle.
+#[test]
+#[ignore = "generator not landed"]
+fn generated_regions_match_oracle_on_random_instances() {
+    let start = Instant::now();
+    let (n, random, near) = if heavy() {
+        (1_000, 2_000, 300)
+    } else {
+        (220, 300, 50)
+    };
+    let mut total = Tally::default();
+    let mut failures = Vec::new();
+    let mut unsupported = Vec::new();
+    for inst in instances(0, n) {
+        let region = match corners::region::generate(&inst.spec) {
+            Ok(r) => r,
+            Err(e) => {
+                unsupported.push(format!("seed {}: {e}", inst.seed));
+                continue;
+            }
+        };
+        let o = Oracle::new(&inst.spec).expect("oracle");
+        let mut rng = Rng::new(inst.seed ^ 0xABCD);
+        let pts = test_points(&o, &mut rng, random, near);
+        let t = compare(&o, &region.formula, &pts);
+        if !t.ok() {
+            failures.push(report(
+                &format!("random instance seed {} ({:?})", inst.seed, inst.families),
+                &inst.spec,
+                &t,
+            ));
+        }
+        total.add(&t);
+    }
+    eprintln!(
+        "random instances: {n} ({} unsupported), {} points, {} uncertain, {} missed detections, {} false alarms, {} eval errors, {:?}",
+        unsupported.len(),
+        total.points,
+        total.uncertain,
+        total.missed.len(),
+        total.false_alarms.len(),
+        total.eval_errors.len(),
+        start.elapsed()
+    );
+    for u in &unsupported {
+        eprintln!("unsupported: {u}");
+    }
+    assert!(
+        failures.is_empty(),
+        "{} failing instances:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+    assert!(
+        unsupported.len() * 2 <= n,
+        "most random instances are unsupported: {}",
+        unsupported.join("\n")
+    );
+}
