@@ -43,12 +43,19 @@ impl Ctx<'_> {
     }
 }
 
-/// All assumptions of the spec's parameters.
+/// The assumptions the checks decide signs under: the parameters' bounds by constants
+/// (`c > 0`, `theta < pi/2`). Relations between parameters (`b < p`) are left out: sign
+/// determination through chains of them is too slow for a parser (seconds on the Dubins
+/// path), and leaving facts out only makes more questions undecided, which the checks accept.
 pub(crate) fn assumptions(spec: &Spec) -> Assumptions {
     let mut a = Assumptions::new();
     for p in &spec.params {
         for f in &p.assumptions {
-            a.assume(f.clone());
+            if let Formula::Rel(l, _, r) = f {
+                if symbol_set(l).len() + symbol_set(r).len() == 1 {
+                    a.assume(f.clone());
+                }
+            }
         }
     }
     a
