@@ -10,6 +10,7 @@ use corners::lang::{Axis, Shape, Spec};
 use oracle::build::{bound, piece, poly, q, rect, spec, yx};
 use oracle::random_instances::{instance, instances};
 use oracle::{polygon_level, spec_text, Oracle, Pt, Rng, Verdict};
+use std::path::Path;
 use std::time::Instant;
 
 fn heavy() -> bool {
@@ -330,7 +331,17 @@ fn oracle_matches_hand_derived_regions() {
 #[test]
 fn figure1_eq15_agrees_with_oracle_on_100k_points() {
     let start = Instant::now();
-    let o = Oracle::new(&figure1_spec(q(2, 1), q(1, 1))).expect("oracle");
+    let file = examples()
+        .into_iter()
+        .find(|(n, _)| n == "figure1.corners")
+        .expect("examples/figure1.corners exists")
+        .1;
+    assert_eq!(
+        file.without_provenance(),
+        figure1_spec(q(2, 1), q(1, 1)),
+        "examples/figure1.corners is not the Figure 1 instance"
+    );
+    let o = Oracle::new(&file).expect("oracle");
     let parts = eq15_parts(2.0, 1.0);
     let mut rng = Rng::new(15);
     let window = (-6.0, 30.0, -14.0, 18.0);
@@ -445,6 +456,23 @@ fn oracle_matches_naive_sampling_on_curves() {
             10.0,
         ),
         (
+            "y = (x^2 - 4)^2/16 + sin(2x)/2 (chain rule through powers and functions)",
+            spec(
+                skew.clone(),
+                Shape::Point,
+                vec![yx(
+                    q(1, 16) * (x().powi(2) - q(4, 1)).powi(2)
+                        + q(1, 2) * (Expr::int(2) * x()).apply(corners::expr::Func::Sin),
+                    q(-3, 1),
+                    q(3, 1),
+                )],
+            ),
+            Box::new(|s: f64| (s, (s * s - 4.0).powi(2) / 16.0 + (2.0 * s).sin() / 2.0)),
+            -3.0,
+            3.0,
+            5.0,
+        ),
+        (
             "y = 2 sin(x) + 1 with a triangle obstacle",
             spec(
                 rect(q(3, 1), q(1, 1)),
@@ -492,6 +520,92 @@ fn oracle_matches_naive_sampling_on_curves() {
     );
 }
 
+/// A naive classification of a numeric spec straight from its `Expr`s (the expr crate's own
+/// evaluator, not the oracle's compiled functions): dense uniform samples of each piece near
+/// `o`; unsafe if a sample puts `o` in `c + P`, safe if every sample is farther than the longest
+/// chord between consecutive samples (a heuristic bound for these smooth pieces).
+fn naive_spec(sp: &Spec, poly: &[Pt], radius: f64, o: Pt, per_piece: usize) -> Verdict {
+    let mut best = f64::INFINITY;
+    let mut chord: f64 = 0.0;
+    for p in &sp.pieces {
+        let v = p.var.name();
+        let centre = if p.var == Axis::X { o.0 } else { o.1 };
+        let lo = p.lo.as_ref().map_or(f64::NEG_INFINITY, |b| {
+            b.value.eval(&[("_", 0.0)]).expect("numeric")
+        });
+        let hi = p.hi.as_ref().map_or(f64::INFINITY, |b| {
+            b.value.eval(&[("_", 0.0)]).expect("numeric")
+        });
+        let (lo, hi) = (lo.max(centre - radius), hi.min(centre + radius));
+        if lo > hi {
+            continue;
+        }
+        let mut prev: Option<Pt> = None;
+        for k in 0..=per_piece {
+            let t = lo + (hi - lo) * k as f64 / per_piece as f64;
+            let f = p.f.eval(&[(v, t)]).expect("numeric");
+            if !f.is_finite() {
+                continue;
+            }
+            let c = if p.var == Axis::X { (t, f) } else { (f, t) };
+            let l = polygon_level(poly, (o.0 - c.0, o.1 - c.1));
+            if l < -1e-12 {
+                return Verdict::Unsafe;
+            }
+            best = best.min(l);
+            if let Some(q) = prev {
+                chord = chord.max((c.0 - q.0).hypot(c.1 - q.1));
+            }
+            prev = Some(c);
+        }
+    }
+    if best > chord + 1e-12 {
+        Verdict::Safe
+    } else {
+        Verdict::Uncertain
+    }
+}
+
+/// The oracle against naive sampling on the random instances (every family, `x = f(y)`, gaps,
+/// unbounded tails, obstacles with area).
+#[test]
+fn oracle_matches_naive_sampling_on_random_instances() {
+    let start = Instant::now();
+    let (n, per) = if heavy() { (250, 200) } else { (60, 40) };
+    let (mut compared, mut unc) = (0usize, 0usize);
+    for inst in instances(0, n) {
+        let o = Oracle::new(&inst.spec).expect("oracle");
+        let mut rng = Rng::new(inst.seed + 31);
+        let w = o.window(6.0, 1.0);
+        for _ in 0..per {
+            let p = random_point(&mut rng, w);
+            let a = o.classify(p);
+            if a == Verdict::Uncertain {
+                unc += 1;
+                continue;
+            }
+            let b = naive_spec(&inst.spec, &o.polygon, o.radius, p, 800);
+            if b != Verdict::Uncertain {
+                assert_eq!(
+                    a, b,
+                    "seed {} ({:?}): at {p:?}\n{}",
+                    inst.seed, inst.families, inst.spec
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(
+        unc * 1000 <= n * per,
+        "{unc} uncertain oracle verdicts on random points"
+    );
+    assert!(
+        compared * 10 >= n * per * 8,
+        "only {compared} points compared"
+    );
+    eprintln!("oracle_matches_naive_sampling_on_random_instances: {compared} compared, {unc} uncertain, {:?}", start.elapsed());
+}
+
 /// Near the vertical tangent of `sqrt(100 - x^2)` at `x = 10` with a square, the boundary is known
 /// exactly: for `|y| <= 1` it is the vertical line `x = 11` (the square's right side at (10, 0)).
 #[test]
@@ -526,9 +640,27 @@ fn random_instances_are_valid_and_reproducible() {
         let o = Oracle::new(&inst.spec)
             .unwrap_or_else(|e| panic!("seed {}: {e}\n{}", inst.seed, spec_text(&inst.spec)));
         assert!(o.polygon.len() >= 3);
-        // Every piece is defined (finite) on its whole sampled domain.
-        for p in o.trajectory_samples(50, 5.0) {
-            assert!(p.0.is_finite() && p.1.is_finite(), "seed {}", inst.seed);
+        // Every piece is defined (finite) on its whole domain (sampled, ends included).
+        for p in &inst.spec.pieces {
+            let end = |b: &Option<corners::lang::Bound>, d: f64| {
+                b.as_ref()
+                    .map_or(d, |b| b.value.eval(&[("_", 0.0)]).expect("numeric"))
+            };
+            let (lo, hi) = (
+                end(&p.lo, end(&p.hi, 0.0) - 10.0),
+                end(&p.hi, end(&p.lo, 0.0) + 10.0),
+            );
+            for k in 0..=200 {
+                let t = lo + (hi - lo) * k as f64 / 200.0;
+                let f = p.f.eval(&[(p.var.name(), t)]).expect("numeric");
+                assert!(
+                    f.is_finite(),
+                    "seed {}: {} undefined at {t}\n{}",
+                    inst.seed,
+                    p.f,
+                    inst.spec
+                );
+            }
         }
         assert_eq!(
             format!("{:?}", instance(inst.seed).spec),
@@ -561,6 +693,163 @@ fn random_instances_are_valid_and_reproducible() {
         .iter()
         .any(|p| p.hi.is_none() || p.lo.is_none())));
     assert!(all.iter().any(|i| i.spec.obstacle != Shape::Point));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The examples
+// ---------------------------------------------------------------------------------------------
+
+/// Plausible values for the symbolic examples' parameters (the papers' instances where they
+/// give them: R = 10, theta = pi/3, p = 3, b = 1 for Dubins; c = 1/4, b = 2 for ACAS X).
+const PARAM_VALUES: &[(&str, &str)] = &[
+    ("R", "10"),
+    ("theta", "pi/3"),
+    ("p", "3"),
+    ("b", "1"),
+    ("c", "1/4"),
+    ("w", "2"),
+    ("h", "1"),
+    ("wo", "1/2"),
+    ("ho", "1/4"),
+    ("r", "1/2"),
+    ("a", "3/2"),
+];
+
+/// Per-example overrides of [`PARAM_VALUES`].
+fn param_value(file: &str, name: &str) -> Option<&'static str> {
+    match (file, name) {
+        ("acasx_symbolic.corners", "b") => Some("2"),
+        ("uav_symbolic.corners", "r") => Some("2"),
+        ("dubins_symbolic.corners", "w") => Some("1"),
+        ("dubins_symbolic.corners", "h") => Some("1/2"),
+        _ => PARAM_VALUES
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, v)| *v),
+    }
+}
+
+/// Every `examples/*.corners`, parsed, with parameters instantiated: `(file name, spec)`.
+fn examples() -> Vec<(String, Spec)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .map(|rd| {
+            rd.filter_map(|e| e.ok())
+                .map(|e| e.path())
+                .filter(|p| p.extension().is_some_and(|x| x == "corners"))
+                .collect()
+        })
+        .unwrap_or_default();
+    files.sort();
+    let mut out = Vec::new();
+    for path in files {
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let src = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let sp = corners::lang::parse(&src, &name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let sets: Vec<(String, Expr)> = sp
+            .params
+            .iter()
+            .map(|p| {
+                let v = param_value(&name, &p.name).unwrap_or_else(|| {
+                    panic!(
+                        "{name}: no test value for the parameter `{}`: add one to PARAM_VALUES",
+                        p.name
+                    )
+                });
+                (
+                    p.name.clone(),
+                    corners::lang::parse_expr(v).expect("a value"),
+                )
+            })
+            .collect();
+        let sp = if sets.is_empty() {
+            sp
+        } else {
+            sp.instantiate(&sets)
+                .unwrap_or_else(|e| panic!("{name}: {e}"))
+        };
+        out.push((name, sp));
+    }
+    out
+}
+
+/// The oracle runs on every example and is certain almost everywhere (this also measures the
+/// cost of the example suite's points).
+#[test]
+fn oracle_is_certain_on_the_examples() {
+    let start = Instant::now();
+    let exs = examples();
+    assert!(
+        exs.iter().any(|(n, _)| n == "figure1.corners"),
+        "examples/figure1.corners is missing"
+    );
+    let (random, near) = if heavy() {
+        (10_000, 1_000)
+    } else {
+        (1_500, 150)
+    };
+    for (i, (name, sp)) in exs.iter().enumerate() {
+        let t0 = Instant::now();
+        let o = Oracle::new(sp).unwrap_or_else(|e| panic!("{name}: {e}\n{sp}"));
+        let mut rng = Rng::new(9000 + i as u64);
+        let pts = test_points(&o, &mut rng, random, near);
+        let unc_random = pts[..random]
+            .iter()
+            .filter(|p| o.classify(**p) == Verdict::Uncertain)
+            .count();
+        let unc_near = pts[random..]
+            .iter()
+            .filter(|p| o.classify(**p) == Verdict::Uncertain)
+            .count();
+        eprintln!(
+            "{name}: {} points, uncertain {unc_random} random + {unc_near} near, {:?}",
+            pts.len(),
+            t0.elapsed()
+        );
+        assert!(
+            pts.len() >= random + near,
+            "{name}: only {} near-boundary points found",
+            pts.len() - random
+        );
+        assert!(
+            unc_random * 1000 <= random,
+            "{name}: {unc_random} uncertain random points"
+        );
+        assert!(
+            unc_near * 3 <= near,
+            "{name}: {unc_near} uncertain near-boundary points"
+        );
+    }
+    eprintln!("oracle_is_certain_on_the_examples: {:?}", start.elapsed());
+}
+
+/// Random instances print as `.corners` text that the parser accepts (so every instance is a
+/// valid spec: convex vehicle, non-overlapping domains) and that means the same trajectory.
+#[test]
+fn random_instances_print_and_parse_back() {
+    for inst in instances(0, 250) {
+        let text = inst.spec.to_string();
+        let back = corners::lang::parse(&text, "random.corners")
+            .unwrap_or_else(|e| panic!("seed {}: {e}\n{text}", inst.seed));
+        let (a, b) = (
+            Oracle::new(&inst.spec).expect("oracle"),
+            Oracle::new(&back).expect("oracle"),
+        );
+        let mut rng = Rng::new(inst.seed);
+        let w = a.window(3.0, 0.5);
+        for _ in 0..20 {
+            let p = random_point(&mut rng, w);
+            let (va, vb) = (a.classify(p), b.classify(p));
+            assert!(
+                va == vb || va == Verdict::Uncertain || vb == Verdict::Uncertain,
+                "seed {}: {va:?} vs {vb:?} at {p:?}\n{text}",
+                inst.seed
+            );
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -676,7 +965,7 @@ fn report(name: &str, sp: &Spec, t: &Tally) -> String {
         t.missed.len(),
         t.false_alarms.len(),
         t.eval_errors.len(),
-        spec_text(sp)
+        sp
     );
     for (p, _) in t.missed.iter().take(5) {
         s += &format!(
@@ -809,4 +1098,42 @@ fn generated_regions_match_oracle_on_random_instances() {
         "most random instances are unsupported: {}",
         unsupported.join("\n")
     );
+}
+
+/// Every example (parameters instantiated) against the oracle: 10,000 random obstacles around
+/// the trajectory and 1,000 within 1e-4 of the boundary each.
+#[test]
+#[ignore = "generator not landed"]
+fn generated_regions_match_oracle_on_examples() {
+    let start = Instant::now();
+    let mut failures = Vec::new();
+    let mut total = Tally::default();
+    for (i, (name, sp)) in examples().iter().enumerate() {
+        let region = corners::region::generate(sp)
+            .unwrap_or_else(|e| panic!("{name}: generate failed: {e}\n{sp}"));
+        let o = Oracle::new(sp).expect("oracle");
+        let mut rng = Rng::new(7000 + i as u64);
+        let pts = test_points(&o, &mut rng, 10_000, 1_000);
+        let t = compare(&o, &region.formula, &pts);
+        eprintln!(
+            "{name}: {} points, {} uncertain, {} missed, {} false alarms",
+            t.points,
+            t.uncertain,
+            t.missed.len(),
+            t.false_alarms.len()
+        );
+        if !t.ok() {
+            failures.push(report(name, sp, &t));
+        }
+        total.add(&t);
+    }
+    eprintln!(
+        "examples: {} points, {} uncertain, {} missed detections, {} false alarms, {:?}",
+        total.points,
+        total.uncertain,
+        total.missed.len(),
+        total.false_alarms.len(),
+        start.elapsed()
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

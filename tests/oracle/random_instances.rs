@@ -196,7 +196,8 @@ pub fn instance(seed: u64) -> Instance {
                 if i == 0 && rng.chance(0.3) {
                     lo_b = None;
                 }
-                if i == k - 1 && rng.chance(0.3) {
+                // (A piece needs at least one bound: the language has no `for all x`.)
+                if i == k - 1 && lo_b.is_some() && rng.chance(0.3) {
                     hi_b = None;
                 }
                 rdy(&mut rng, -3.0, 3.0, 8).0 + m * shifted(axis, &centre.0)
@@ -252,8 +253,9 @@ pub fn instance(seed: u64) -> Instance {
                     _ => (re, r),
                 };
                 let a = match rng.int(0, 2) {
-                    0 => lo + r,       // left end vertical
-                    1 => lo + len - r, // right end vertical
+                    _ if r * 2.0 <= len => lo + r, // the full half circle
+                    0 => lo + r,                   // left end vertical
+                    1 => lo + len - r,             // right end vertical
                     _ => lo + len / 2.0 + rng.range(-0.8, 0.8) * (r - len / 2.0 - 0.125),
                 };
                 let (ae, _) = dy(a, 8);
