@@ -138,7 +138,7 @@ pub(crate) fn decide(e: &Expr, asm: &Assumptions) -> Decision {
 }
 
 /// The largest expression handed to `Assumptions::sign`, in nodes.
-const MAX_SIGN_NODES: usize = 24;
+const MAX_SIGN_NODES: usize = 12;
 
 /// The number of nodes of `e`.
 fn node_count(e: &Expr) -> usize {

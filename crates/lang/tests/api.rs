@@ -163,3 +163,32 @@ fn clockwise_polygons_are_reversed() {
         .sum();
     assert!(area > 0.0);
 }
+
+#[test]
+fn fuzz_regressions_finish_quickly() {
+    // Inputs the fuzzer found slow (sign determination under assumptions): each must give an
+    // answer, either way, in well under the fuzzer's 10 s (debug build included).
+    let dir = format!("{}/tests/fuzz_regressions", env!("CARGO_MANIFEST_DIR"));
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).expect("fuzz_regressions") {
+        let path = entry.expect("entry").path();
+        let Ok(src) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let start = std::time::Instant::now();
+        let result = parse(&src, "fuzz.corners");
+        if let Ok(spec) = &result {
+            let again = parse(&spec.to_string(), "again")
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            assert_eq!(again.without_provenance(), spec.without_provenance());
+        }
+        assert!(
+            start.elapsed().as_secs() < 5,
+            "{}: {:?}",
+            path.display(),
+            start.elapsed()
+        );
+        n += 1;
+    }
+    assert!(n >= 1);
+}
