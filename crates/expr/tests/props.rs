@@ -122,6 +122,18 @@ fn defined_at(e: &Expr, env: &[(&str, f64)]) -> bool {
     }
 }
 
+/// Whether some power or exponential of `e` underflows to 0 at `env` (its true value is not 0).
+fn underflows(e: &Expr, env: &[(&str, f64)]) -> bool {
+    let zero = |x: &Expr| x.eval(env).is_ok_and(|v| v == 0.0);
+    match e {
+        Expr::Add(ts) | Expr::Mul(ts) => ts.iter().any(|t| underflows(t, env)),
+        Expr::Pow(b, x) => (zero(e) && !zero(b)) || underflows(b, env) || underflows(x, env),
+        Expr::Func(Func::Exp, a) => zero(e) || underflows(a, env),
+        Expr::Func(_, a) => underflows(a, env),
+        _ => false,
+    }
+}
+
 /// Whether both sides of every relation of `c` are defined at `env`.
 fn condition_defined_at(c: &Formula, env: &[(&str, f64)]) -> bool {
     match c {
@@ -137,7 +149,15 @@ fn point(vals: (f64, f64, f64)) -> [(&'static str, f64); 3] {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(1000))]
+    // A fixed seed keeps CI deterministic; set CORNERS_PROPTEST_RANDOM=1 to explore new cases.
+    #![proptest_config(ProptestConfig {
+        rng_seed: if std::env::var_os("CORNERS_PROPTEST_RANDOM").is_some() {
+            proptest::test_runner::RngSeed::Random
+        } else {
+            proptest::test_runner::RngSeed::Fixed(0x00c0_44e5)
+        },
+        ..ProptestConfig::with_cases(1000)
+    })]
 
     #[test]
     fn simplify_preserves_value(e in raw(), pts in prop::collection::vec((-3.0f64..3.0, -3.0f64..3.0, -3.0f64..3.0), 4)) {
@@ -229,7 +249,7 @@ proptest! {
             let z = if z_zero { 0.0 } else { w };
             let env = point((x, x + v, z));
             let Ok(val) = e.eval(&env) else { continue };
-            if !defined_at(&e, &env) {
+            if !defined_at(&e, &env) || underflows(&e, &env) {
                 continue;
             }
             let sc = scale(&e, &env);
