@@ -45,12 +45,21 @@ pub(crate) fn edge_detect_simp_raw(
     let (ap, bp, cp) = dot_coefficients(ww, vv, aa.perp_r(), bb.perp_r());
     let g = 1.0 + f;
     // The four dot_nn sets of Sec. II.I, each the union of its two dot_nn_lin intervals:
-    // (1+F)|a|² ± along ≥ 0 and F|a|² ± perpendicular ≥ 0.
+    // F|a|² ± perpendicular ≥ 0 (the selective ones, first) and (1+F)|a|² ± along ≥ 0.
+    let empty = |s: &[Interval; 2]| s[0].is_empty() && s[1].is_empty();
+    let p1 = nonneg_set(f * an + ap, f * bn + bp, f * cn + cp, t);
+    if empty(&p1) {
+        return false;
+    }
+    let p2 = nonneg_set(f * an - ap, f * bn - bp, f * cn - cp, t);
+    if empty(&p2) {
+        return false;
+    }
     let sets = [
+        p1,
+        p2,
         nonneg_set(g * an + ag, g * bn + bg, g * cn + cg, t),
         nonneg_set(g * an - ag, g * bn - bg, g * cn - cg, t),
-        nonneg_set(f * an + ap, f * bn + bp, f * cn + cp, t),
-        nonneg_set(f * an - ap, f * bn - bp, f * cn - cp, t),
     ];
     four_sets_meet(&sets)
 }

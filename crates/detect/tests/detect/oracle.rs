@@ -149,6 +149,7 @@ pub fn step(
 
 /// The least distance from the point to the boundary over the sample times (only those where
 /// the point is inside, with `inside_only`), and the longest edge seen.
+#[allow(clippy::too_many_arguments)]
 pub fn min_dist(
     poly: &[Vect2],
     vels: &[Vect2],
