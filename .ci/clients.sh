@@ -12,10 +12,10 @@ if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
     apt-get update -qq && apt-get install -y -qq nodejs npm >/dev/null
 fi
 
-if ! "$py" -c 'import sympy, numpy, mathics.session' >/dev/null 2>&1; then
+if ! "$py" -c 'import sympy, numpy, packaging, mathics.session' >/dev/null 2>&1; then
     echo "clients.sh: installing sympy, numpy, Mathics3 with pip" >&2
     "$py" -m pip install --quiet --disable-pip-version-check --root-user-action=ignore \
-        sympy numpy Mathics3
+        sympy numpy packaging Mathics3
 fi
 
 if [ ! -f "$here/node/node_modules/katex/package.json" ]; then

@@ -94,8 +94,12 @@ fn display_lines(f: &Formula) -> String {
                     let mut body = String::new();
                     write_formula(&mut body, c, FPrec::Not);
                     let line = match (j, j + 1 == cs.len()) {
-                        (0, last) => format!("{lead}& {open}{body}{}", if last { close } else { "" }),
-                        (_, last) => format!("& \\qquad \\land {body}{}", if last { close } else { "" }),
+                        (0, last) => {
+                            format!("{lead}& {open}{body}{}", if last { close } else { "" })
+                        }
+                        (_, last) => {
+                            format!("& \\qquad \\land {body}{}", if last { close } else { "" })
+                        }
                     };
                     lines.push(line);
                 }
@@ -107,7 +111,10 @@ fn display_lines(f: &Formula) -> String {
             }
         }
     }
-    format!("\\begin{{align*}}\n{}\n\\end{{align*}}\n", lines.join(" \\\\\n"))
+    format!(
+        "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
+        lines.join(" \\\\\n")
+    )
 }
 
 /// `s` with LaTeX's special characters escaped, for running text.
@@ -129,9 +136,10 @@ fn escape_text(s: &str) -> String {
 }
 
 const GREEK: &[&str] = &[
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa", "lambda", "mu", "nu",
-    "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi", "omega", "Gamma", "Delta", "Theta",
-    "Lambda", "Xi", "Pi", "Sigma", "Upsilon", "Phi", "Psi", "Omega",
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
+    "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon", "Phi", "Psi",
+    "Omega",
 ];
 
 /// A symbol name in mathematical notation.
@@ -219,7 +227,11 @@ fn split_sign(e: &Expr) -> (bool, Expr) {
                 if !m.is_one() {
                     rest.insert(0, Expr::Num(m));
                 }
-                let mag = if rest.len() == 1 { rest.pop().unwrap_or_else(Expr::one) } else { Expr::Mul(rest) };
+                let mag = if rest.len() == 1 {
+                    rest.pop().unwrap_or_else(Expr::one)
+                } else {
+                    Expr::Mul(rest)
+                };
                 (true, mag)
             }
             _ => (false, e.clone()),
@@ -328,7 +340,11 @@ fn join_factors(out: &mut String, fs: &[Expr]) {
         let mut s = String::new();
         write_expr(&mut s, f, Prec::Power);
         if i > 0 {
-            out.push_str(if s.starts_with(|c: char| c.is_ascii_digit()) { " \\cdot " } else { " " });
+            out.push_str(if s.starts_with(|c: char| c.is_ascii_digit()) {
+                " \\cdot "
+            } else {
+                " "
+            });
         }
         out.push_str(&s);
     }
@@ -348,7 +364,11 @@ fn write_product(out: &mut String, e: &Expr) {
             Expr::Num(q) => coeff *= q,
             Expr::Pow(b, x) if x.as_rational().is_some_and(|q| q.is_negative()) => {
                 let q = -x.as_rational().cloned().unwrap_or_else(Rational::one);
-                den.push(if q.is_one() { (**b).clone() } else { Expr::Pow(b.clone(), Box::new(Expr::Num(q))) });
+                den.push(if q.is_one() {
+                    (**b).clone()
+                } else {
+                    Expr::Pow(b.clone(), Box::new(Expr::Num(q)))
+                });
             }
             _ => num.push(f),
         }
@@ -406,7 +426,12 @@ fn write_power(out: &mut String, b: &Expr, x: &Expr) {
             out.push_str("^{");
             match x.as_rational() {
                 Some(q) if q.is_integer() => out.push_str(&q.numer().to_string()),
-                Some(q) => out.push_str(&format!("{}{}/{}", if q.is_negative() { "-" } else { "" }, q.numer().abs(), q.denom())),
+                Some(q) => out.push_str(&format!(
+                    "{}{}/{}",
+                    if q.is_negative() { "-" } else { "" },
+                    q.numer().abs(),
+                    q.denom()
+                )),
                 None => write_expr(out, x, Prec::Lowest),
             }
             out.push('}');
@@ -437,7 +462,11 @@ fn write_formula(out: &mut String, f: &Formula, min: FPrec) {
             write_expr(out, b, Prec::Lowest);
         }
         Formula::And(ps) | Formula::Or(ps) => {
-            let (own, sep) = if matches!(f, Formula::And(_)) { (FPrec::And, " \\land ") } else { (FPrec::Or, " \\lor ") };
+            let (own, sep) = if matches!(f, Formula::And(_)) {
+                (FPrec::And, " \\land ")
+            } else {
+                (FPrec::Or, " \\lor ")
+            };
             let body = |out: &mut String| {
                 for (i, p) in ps.iter().enumerate() {
                     if i > 0 {

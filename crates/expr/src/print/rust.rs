@@ -70,8 +70,16 @@ pub fn module(formula: &Formula, params: &[String], fn_name: &str) -> String {
     if names.iter().any(|n| !is_snake_case(n)) {
         let _ = writeln!(out, "#[allow(non_snake_case)]");
     }
-    let args: Vec<String> = names.iter().map(|n| format!("{}: f64", g.ident(n))).collect();
-    let _ = writeln!(out, "pub fn {}({}) -> bool {{", rust_ident(fn_name), args.join(", "));
+    let args: Vec<String> = names
+        .iter()
+        .map(|n| format!("{}: f64", g.ident(n)))
+        .collect();
+    let _ = writeln!(
+        out,
+        "pub fn {}({}) -> bool {{",
+        rust_ident(fn_name),
+        args.join(", ")
+    );
     for bad in &g.unknown {
         let _ = writeln!(
             out,
@@ -253,7 +261,10 @@ impl Gen {
         self.zero_sign = vec![false; self.exprs.len()];
         self.count_formula(root);
         self.shared = (0..self.exprs.len())
-            .map(|i| self.count[i] >= 2 && !matches!(self.exprs[i], ENode::Num(_) | ENode::Pi | ENode::Sym(_)))
+            .map(|i| {
+                self.count[i] >= 2
+                    && !matches!(self.exprs[i], ENode::Num(_) | ENode::Pi | ENode::Sym(_))
+            })
             .collect();
         // Sign-of-zero sensitivity flows from bases of odd negative powers (and of powers with a
         // symbolic exponent) down through the operations that preserve a zero's sign. Parents
@@ -280,7 +291,9 @@ impl Gen {
                         self.zero_sign[f] = true;
                     }
                 }
-                ENode::Func(Func::Sin | Func::Tan | Func::Asin | Func::Atan, a) if self.zero_sign[id] => {
+                ENode::Func(Func::Sin | Func::Tan | Func::Asin | Func::Atan, a)
+                    if self.zero_sign[id] =>
+                {
                     self.zero_sign[a] = true;
                 }
                 ENode::Piecewise(bs) if self.zero_sign[id] => {
@@ -354,7 +367,12 @@ impl Gen {
     fn new_scope(&mut self, parent: Option<SId>, kind: Kind) -> SId {
         let depth = parent.map_or(0, |p| self.scopes[p].depth + 1);
         let id = self.scopes.len();
-        self.scopes.push(Scope { parent, depth, kind, children: Vec::new() });
+        self.scopes.push(Scope {
+            parent,
+            depth,
+            kind,
+            children: Vec::new(),
+        });
         if let Some(p) = parent {
             self.scopes[p].children.push(id);
         }
@@ -485,7 +503,11 @@ impl Gen {
     fn child_index(&self, anc: SId, mut s: SId) -> usize {
         while let Some(p) = self.scopes[s].parent {
             if p == anc {
-                return self.scopes[anc].children.iter().position(|&c| c == s).unwrap_or(0);
+                return self.scopes[anc]
+                    .children
+                    .iter()
+                    .position(|&c| c == s)
+                    .unwrap_or(0);
             }
             s = p;
         }
@@ -518,19 +540,32 @@ impl Gen {
                     sites.push((s, Some(k)));
                 }
             }
-            let Some(&(first, _)) = sites.first() else { continue };
+            let Some(&(first, _)) = sites.first() else {
+                continue;
+            };
             let scope = sites.iter().fold(first, |acc, &(s, _)| self.lca(acc, s));
             let index = if self.scopes[scope].kind == Kind::Seq {
                 sites
                     .iter()
-                    .map(|&(s, k)| if s == scope { k.unwrap_or(0) } else { self.child_index(scope, s) })
+                    .map(|&(s, k)| {
+                        if s == scope {
+                            k.unwrap_or(0)
+                        } else {
+                            self.child_index(scope, s)
+                        }
+                    })
                     .min()
                     .unwrap_or(0)
             } else {
                 0
             };
             self.bind.insert(id, (scope, index));
-            self.at.entry(scope).or_default().entry(index).or_default().push(id);
+            self.at
+                .entry(scope)
+                .or_default()
+                .entry(index)
+                .or_default()
+                .push(id);
         }
         for groups in self.at.values_mut() {
             for ids in groups.values_mut() {
@@ -561,11 +596,20 @@ impl Gen {
         if ids.is_empty() {
             return body;
         }
-        format!("({{\n{}{}{}\n{}}})", pad(indent + 1), self.lets(ids, indent + 1), body, pad(indent))
+        format!(
+            "({{\n{}{}{}\n{}}})",
+            pad(indent + 1),
+            self.lets(ids, indent + 1),
+            body,
+            pad(indent)
+        )
     }
 
     fn bindings(&self, s: Option<SId>, index: usize) -> Vec<EId> {
-        s.and_then(|s| self.at.get(&s)).and_then(|g| g.get(&index)).cloned().unwrap_or_default()
+        s.and_then(|s| self.at.get(&s))
+            .and_then(|g| g.get(&index))
+            .cloned()
+            .unwrap_or_default()
     }
 
     fn emit_formula(&self, f: FId, indent: usize) -> String {
@@ -585,29 +629,42 @@ impl Gen {
             }
             FNode::Not(p) => {
                 let inner = self.emit_formula(*p, indent);
-                let body = if inner.starts_with('(') && is_wrapped(&inner) { format!("!{inner}") } else { format!("!({inner})") };
+                let body = if inner.starts_with('(') && is_wrapped(&inner) {
+                    format!("!{inner}")
+                } else {
+                    format!("!({inner})")
+                };
                 self.block(&self.bindings(s, 0), body, indent)
             }
             FNode::And(ps) | FNode::Or(ps) => {
-                let op = if matches!(self.forms[f], FNode::And(_)) { "&&" } else { "||" };
-                self.emit_seq(f, s, ps, op, 0, indent)
+                let op = if matches!(self.forms[f], FNode::And(_)) {
+                    "&&"
+                } else {
+                    "||"
+                };
+                self.emit_seq(s, ps, op, 0, indent)
             }
         }
     }
 
-    fn emit_seq(&self, f: FId, s: Option<SId>, ps: &[FId], op: &str, from: usize, indent: usize) -> String {
+    fn emit_seq(&self, s: Option<SId>, ps: &[FId], op: &str, from: usize, indent: usize) -> String {
         let lets = self.bindings(s, from);
         let inner = indent + usize::from(!lets.is_empty());
         let mut parts = Vec::new();
         let mut i = from;
         while i < ps.len() {
             if i > from && !self.bindings(s, i).is_empty() {
-                parts.push(self.emit_seq(f, s, ps, op, i, inner));
+                parts.push(self.emit_seq(s, ps, op, i, inner));
                 break;
             }
             let child = self.emit_formula(ps[i], inner);
-            let needs_parens = matches!(self.forms[ps[i]], FNode::And(_) | FNode::Or(_)) && !is_wrapped(&child);
-            parts.push(if needs_parens { format!("({child})") } else { child });
+            let needs_parens =
+                matches!(self.forms[ps[i]], FNode::And(_) | FNode::Or(_)) && !is_wrapped(&child);
+            parts.push(if needs_parens {
+                format!("({child})")
+            } else {
+                child
+            });
             i += 1;
         }
         let sep = format!("\n{}{} ", pad(inner), op);
@@ -648,7 +705,8 @@ impl Gen {
             ENode::Sym(s) => (self.ident(s), P::Atom),
             ENode::Add(ts) => {
                 let mut out = String::new();
-                let first_is_nonzero_num = matches!(&self.exprs[ts[0]], ENode::Num(q) if !q.is_zero());
+                let first_is_nonzero_num =
+                    matches!(&self.exprs[ts[0]], ENode::Num(q) if !q.is_zero());
                 if self.zero_sign[e] && !first_is_nonzero_num {
                     out.push_str("0.0");
                 }
@@ -746,23 +804,30 @@ impl Gen {
         match self.rational(x) {
             Some(q) if q.is_integer() => match q.to_integer().to_i32() {
                 Some(n) => format!("{base}.powi({n})"),
-                None => format!("{base}.powf({})", f64_lit(q.to_f64().unwrap_or(f64::NAN), false)),
+                None => format!(
+                    "{base}.powf({})",
+                    f64_lit(q.to_f64().unwrap_or(f64::NAN), false)
+                ),
             },
             Some(q) if *q == half() => format!("{base}.sqrt()"),
             Some(q) if !q.denom().bit(0) => {
-                format!("{base}.powf({})", f64_lit(q.to_f64().unwrap_or(f64::NAN), false))
+                format!(
+                    "{base}.powf({})",
+                    f64_lit(q.to_f64().unwrap_or(f64::NAN), false)
+                )
             }
             Some(q) => {
                 // A real odd root, as `eval`: |b|^q, negated for a negative base and odd numerator.
                 let e = f64_lit(q.to_f64().unwrap_or(f64::NAN), false);
-                let bare = self.emit_at(b, indent, P::Cmp);
+                let operand = self.emit_at(b, indent, P::Cmp);
                 let simple = self.shared[b] || matches!(self.exprs[b], ENode::Sym(_));
                 if q.numer().bit(0) {
                     if simple {
-                        format!("(if {bare} < 0.0 {{ -{base}.abs().powf({e}) }} else {{ {base}.abs().powf({e}) }})")
+                        format!("(if {operand} < 0.0 {{ -{base}.abs().powf({e}) }} else {{ {base}.abs().powf({e}) }})")
                     } else {
                         format!(
-                            "({{ let b = {bare}; let v = b.abs().powf({e}); if b < 0.0 {{ -v }} else {{ v }} }})"
+                            "({{ let b: f64 = {}; let v = b.abs().powf({e}); if b < 0.0 {{ -v }} else {{ v }} }})",
+                            bare(operand.clone())
                         )
                     }
                 } else {
@@ -778,6 +843,7 @@ impl Gen {
         let p = self.p_scope.get(&e).copied();
         let mut out = String::new();
         let mut closes = 0;
+        let mut total = false;
         for (i, (v, c)) in bs.iter().enumerate() {
             let lets = p.map(|p| {
                 let mut ids = self.bindings(Some(p), 2 * i);
@@ -808,14 +874,34 @@ impl Gen {
                         self.emit_at(*v, ind + 1, P::Lowest)
                     } else {
                         let inner = self.emit_at(*v, ind + 2, P::Lowest);
-                        format!("{{\n{}{}{}\n{}}}", pad(ind + 2), self.lets(&ids, ind + 2), inner, pad(ind + 1))
+                        format!(
+                            "{{\n{}{}{}\n{}}}",
+                            pad(ind + 2),
+                            self.lets(&ids, ind + 2),
+                            inner,
+                            pad(ind + 1)
+                        )
                     }
                 }
                 None => self.emit_at(*v, ind + 1, P::Lowest),
             };
+            if matches!(self.forms[*c], FNode::True) {
+                // A catch-all branch: no test, and no NaN fallback after it.
+                match (i, lets.is_empty()) {
+                    (0, true) => out.push_str(&value),
+                    (_, true) => {
+                        let _ = write!(out, "{{ {} }}", bare(value));
+                    }
+                    (_, false) => out.push_str(&bare(value)),
+                }
+                total = true;
+                break;
+            }
             let _ = write!(out, "if {cond} {{ {} }}", bare(value));
         }
-        out.push_str(" else { f64::NAN }");
+        if !total {
+            out.push_str(" else { f64::NAN }");
+        }
         for k in (0..closes).rev() {
             let _ = write!(out, "\n{}}}", pad(indent + k));
         }
@@ -891,7 +977,11 @@ fn f64_lit(v: f64, receiver: bool) -> String {
         return "f64::NAN".to_string();
     }
     if v.is_infinite() {
-        return if v > 0.0 { "f64::INFINITY".to_string() } else { "f64::NEG_INFINITY".to_string() };
+        return if v > 0.0 {
+            "f64::INFINITY".to_string()
+        } else {
+            "f64::NEG_INFINITY".to_string()
+        };
     }
     let t = format!("{v:e}");
     match (receiver, t.starts_with('-')) {
@@ -902,17 +992,23 @@ fn f64_lit(v: f64, receiver: bool) -> String {
 }
 
 const KEYWORDS: [&str; 39] = [
-    "as", "break", "const", "continue", "else", "enum", "extern", "false", "fn", "for", "if", "impl", "in",
-    "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "static", "struct", "trait",
-    "true", "type", "unsafe", "use", "where", "while", "async", "await", "dyn", "abstract", "become",
-    "box", "do", "gen",
+    "as", "break", "const", "continue", "else", "enum", "extern", "false", "fn", "for", "if",
+    "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "static",
+    "struct", "trait", "true", "type", "unsafe", "use", "where", "while", "async", "await", "dyn",
+    "abstract", "become", "box", "do", "gen",
 ];
 
 /// `name` as a Rust identifier: raw for keywords, suffixed for the few that cannot be raw.
 fn rust_ident(name: &str) -> String {
     match name {
         "self" | "Self" | "super" | "crate" | "_" => format!("{name}_"),
-        n if KEYWORDS.contains(&n) || ["final", "macro", "override", "priv", "try", "typeof", "unsized", "virtual", "yield"].contains(&n) => {
+        n if KEYWORDS.contains(&n)
+            || [
+                "final", "macro", "override", "priv", "try", "typeof", "unsized", "virtual",
+                "yield",
+            ]
+            .contains(&n) =>
+        {
             format!("r#{n}")
         }
         n => n.to_string(),
@@ -966,7 +1062,10 @@ fn order_by_cost(f: &Formula) -> Formula {
         Formula::True | Formula::False => f.clone(),
         Formula::Rel(a, r, b) => Formula::Rel(order_expr(a), *r, order_expr(b)),
         Formula::And(ps) | Formula::Or(ps) => {
-            let mut ps: Vec<(u64, Formula)> = ps.iter().map(|p| (formula_cost(p), order_by_cost(p))).collect();
+            let mut ps: Vec<(u64, Formula)> = ps
+                .iter()
+                .map(|p| (formula_cost(p), order_by_cost(p)))
+                .collect();
             ps.sort_by_key(|(c, _)| *c);
             let ps = ps.into_iter().map(|(_, p)| p).collect();
             if matches!(f, Formula::And(_)) {
@@ -986,7 +1085,11 @@ fn order_expr(e: &Expr) -> Expr {
         Expr::Mul(fs) => Expr::Mul(fs.iter().map(order_expr).collect()),
         Expr::Pow(b, x) => Expr::Pow(Box::new(order_expr(b)), Box::new(order_expr(x))),
         Expr::Func(f, a) => Expr::Func(*f, Box::new(order_expr(a))),
-        Expr::Piecewise(bs) => Expr::Piecewise(bs.iter().map(|(v, c)| (order_expr(v), order_by_cost(c))).collect()),
+        Expr::Piecewise(bs) => Expr::Piecewise(
+            bs.iter()
+                .map(|(v, c)| (order_expr(v), order_by_cost(c)))
+                .collect(),
+        ),
     }
 }
 
@@ -1022,7 +1125,10 @@ mod tests {
     fn unused_parameters_are_silenced() {
         let f = Formula::rel(x(), Rel::Lt, Expr::int(0));
         let src = module(&f, &["w".into(), "h".into()], "is_unsafe");
-        assert!(src.contains("let _ = w;") && src.contains("let _ = h;") && src.contains("let _ = yo;"), "{src}");
+        assert!(
+            src.contains("let _ = w;") && src.contains("let _ = h;") && src.contains("let _ = yo;"),
+            "{src}"
+        );
     }
 
     #[test]

@@ -43,23 +43,188 @@ pub fn expr(e: &Expr) -> String {
 /// Names that `parse_expr` would not turn into plain symbols.
 const RESERVED: &[&str] = &[
     // Python keywords and builtins that parse_expr's namespace keeps.
-    "and", "as", "assert", "async", "await", "break", "class", "continue", "def", "del", "elif", "else",
-    "except", "finally", "for", "from", "global", "if", "import", "in", "is", "lambda", "nonlocal", "not",
-    "or", "pass", "raise", "return", "try", "while", "with", "yield", "None", "True", "False", "abs",
-    "max", "min", "sum", "range", "print", "type", "id", "len", "list", "set", "dict", "tuple", "int",
-    "float", "str", "bool", "map", "filter", "round", "pow", "hash", "all", "any", "iter", "next",
-    "complex", "object", "eval", "exec", "input", "open", "vars", "dir", "format", "slice", "zip",
+    "and",
+    "as",
+    "assert",
+    "async",
+    "await",
+    "break",
+    "class",
+    "continue",
+    "def",
+    "del",
+    "elif",
+    "else",
+    "except",
+    "finally",
+    "for",
+    "from",
+    "global",
+    "if",
+    "import",
+    "in",
+    "is",
+    "lambda",
+    "nonlocal",
+    "not",
+    "or",
+    "pass",
+    "raise",
+    "return",
+    "try",
+    "while",
+    "with",
+    "yield",
+    "None",
+    "True",
+    "False",
+    "abs",
+    "max",
+    "min",
+    "sum",
+    "range",
+    "print",
+    "type",
+    "id",
+    "len",
+    "list",
+    "set",
+    "dict",
+    "tuple",
+    "int",
+    "float",
+    "str",
+    "bool",
+    "map",
+    "filter",
+    "round",
+    "pow",
+    "hash",
+    "all",
+    "any",
+    "iter",
+    "next",
+    "complex",
+    "object",
+    "eval",
+    "exec",
+    "input",
+    "open",
+    "vars",
+    "dir",
+    "format",
+    "slice",
+    "zip",
     // SymPy's single letters and common function/constant names.
-    "E", "I", "N", "O", "Q", "S", "pi", "oo", "nan", "zoo", "true", "false", "beta", "gamma", "zeta", "sqrt",
-    "exp", "log", "ln", "sin", "cos", "tan", "cot", "sec", "csc", "asin", "acos", "atan", "sinh", "cosh",
-    "tanh", "sign", "re", "im", "arg", "li", "Li", "Ei", "Si", "Ci", "erf", "factorial", "binomial",
-    "Symbol", "Rational", "Integer", "Float", "Abs", "And", "Or", "Not", "Eq", "Ne", "Le", "Lt", "Ge",
-    "Gt", "Piecewise", "root", "real_root", "cbrt", "floor", "ceiling", "diff", "limit", "series",
-    "integrate", "solve", "simplify", "expand", "factor", "Max", "Min", "Function", "Poly", "Matrix",
-    "var", "symbols", "lowergamma", "uppergamma", "polygamma", "digamma", "loggamma", "mod", "Mod",
-    "Heaviside", "DiracDelta", "KroneckerDelta", "LeviCivita", "euler", "catalan", "EulerGamma",
-    "GoldenRatio", "Catalan", "stieltjes", "bernoulli", "fibonacci", "lucas", "harmonic", "bell",
-    "tribonacci", "partition", "totient", "prime", "divisors", "test", "plot", "latex", "pprint",
+    "E",
+    "I",
+    "N",
+    "O",
+    "Q",
+    "S",
+    "pi",
+    "oo",
+    "nan",
+    "zoo",
+    "true",
+    "false",
+    "beta",
+    "gamma",
+    "zeta",
+    "sqrt",
+    "exp",
+    "log",
+    "ln",
+    "sin",
+    "cos",
+    "tan",
+    "cot",
+    "sec",
+    "csc",
+    "asin",
+    "acos",
+    "atan",
+    "sinh",
+    "cosh",
+    "tanh",
+    "sign",
+    "re",
+    "im",
+    "arg",
+    "li",
+    "Li",
+    "Ei",
+    "Si",
+    "Ci",
+    "erf",
+    "factorial",
+    "binomial",
+    "Symbol",
+    "Rational",
+    "Integer",
+    "Float",
+    "Abs",
+    "And",
+    "Or",
+    "Not",
+    "Eq",
+    "Ne",
+    "Le",
+    "Lt",
+    "Ge",
+    "Gt",
+    "Piecewise",
+    "root",
+    "real_root",
+    "cbrt",
+    "floor",
+    "ceiling",
+    "diff",
+    "limit",
+    "series",
+    "integrate",
+    "solve",
+    "simplify",
+    "expand",
+    "factor",
+    "Max",
+    "Min",
+    "Function",
+    "Poly",
+    "Matrix",
+    "var",
+    "symbols",
+    "lowergamma",
+    "uppergamma",
+    "polygamma",
+    "digamma",
+    "loggamma",
+    "mod",
+    "Mod",
+    "Heaviside",
+    "DiracDelta",
+    "KroneckerDelta",
+    "LeviCivita",
+    "euler",
+    "catalan",
+    "EulerGamma",
+    "GoldenRatio",
+    "Catalan",
+    "stieltjes",
+    "bernoulli",
+    "fibonacci",
+    "lucas",
+    "harmonic",
+    "bell",
+    "tribonacci",
+    "partition",
+    "totient",
+    "prime",
+    "divisors",
+    "test",
+    "plot",
+    "latex",
+    "pprint",
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -118,7 +283,9 @@ fn prec(e: &Expr) -> Prec {
         },
         Expr::Pow(b, x) => match x.as_rational() {
             Some(q) if *q == half() => Prec::Atom,
-            Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => Prec::Product,
+            Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => {
+                Prec::Product
+            }
             _ => Prec::Power,
         },
     }
@@ -130,7 +297,11 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
         out.push('(');
     }
     match e {
-        Expr::Num(q) => out.push_str(&if q.is_negative() { format!("-{}", rational(&-q)) } else { rational(q) }),
+        Expr::Num(q) => out.push_str(&if q.is_negative() {
+            format!("-{}", rational(&-q))
+        } else {
+            rational(q)
+        }),
         Expr::Pi => out.push_str("pi"),
         Expr::Sym(s) => out.push_str(&symbol(s)),
         Expr::Add(ts) => {
@@ -187,7 +358,11 @@ fn split_sign(e: &Expr) -> (bool, Expr) {
                 if !m.is_one() {
                     rest.insert(0, Expr::Num(m));
                 }
-                let mag = if rest.len() == 1 { rest.pop().unwrap_or_else(Expr::one) } else { Expr::Mul(rest) };
+                let mag = if rest.len() == 1 {
+                    rest.pop().unwrap_or_else(Expr::one)
+                } else {
+                    Expr::Mul(rest)
+                };
                 (true, mag)
             }
             _ => (false, e.clone()),
@@ -217,7 +392,20 @@ fn write_product(out: &mut String, e: &Expr) {
             _ => num.push(f),
         }
     }
-    let den: Vec<Expr> = den.into_iter().map(|d| if let Expr::Pow(b, x) = &d { if x.is_one() { (**b).clone() } else { d } } else { d }).collect();
+    let den: Vec<Expr> = den
+        .into_iter()
+        .map(|d| {
+            if let Expr::Pow(b, x) = &d {
+                if x.is_one() {
+                    (**b).clone()
+                } else {
+                    d
+                }
+            } else {
+                d
+            }
+        })
+        .collect();
     if num.is_empty() {
         out.push('1');
     }
@@ -305,7 +493,11 @@ fn write_formula(out: &mut String, f: &Formula) {
             out.push(')');
         }
         Formula::And(ps) | Formula::Or(ps) => {
-            out.push_str(if matches!(f, Formula::And(_)) { "And(" } else { "Or(" });
+            out.push_str(if matches!(f, Formula::And(_)) {
+                "And("
+            } else {
+                "Or("
+            });
             for (i, p) in ps.iter().enumerate() {
                 if i > 0 {
                     out.push_str(", ");

@@ -1,0 +1,27 @@
+"""Reads [{"expr", "names", "values", "points"}] as JSON on stdin: parses each SymPy export with
+parse_expr, lambdifies it over (names..., xo, yo) with NumPy, and prints, per case, the verdict
+(1/0) at every point, as JSON. A parse failure is reported as {"error": ...} for that case."""
+import json
+import sys
+
+import numpy as np
+from sympy import Symbol, lambdify
+from sympy.parsing.sympy_parser import parse_expr
+
+out = []
+for case in json.load(sys.stdin):
+    try:
+        f = parse_expr(case["expr"])
+        names = [Symbol(n) for n in case["names"]]
+        extra = {str(s) for s in f.free_symbols} - set(case["names"])
+        if extra:
+            raise ValueError(f"unexpected free symbols {sorted(extra)}")
+        fn = lambdify(names, f, modules="numpy")
+        pts = np.array(case["points"], dtype=float).reshape(-1, 2)
+        args = [np.full(len(pts), v) for v in case["values"]] + [pts[:, 0], pts[:, 1]]
+        with np.errstate(all="ignore"):
+            r = np.broadcast_to(np.asarray(fn(*args), dtype=bool), (len(pts),))
+        out.append({"verdicts": [int(v) for v in r]})
+    except Exception as e:  # noqa: BLE001 - report every failure to the Rust side
+        out.append({"error": f"{type(e).__name__}: {e}"})
+json.dump(out, sys.stdout)
