@@ -5,3 +5,7 @@ pub use corners_detect as detect;
 pub use corners_expr as expr;
 pub use corners_lang as lang;
 pub use corners_region as region;
+
+pub mod call;
+pub mod codegen;
+pub mod load;

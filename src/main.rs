@@ -1,3 +1,204 @@
-//! The `corners` command-line tool.
+//! The `corners` command-line tool (DESIGN.md, "The CLI").
 
-fn main() {}
+use clap::{Parser, Subcommand, ValueEnum};
+use corners::load::{load, parse_sets, read_spec, FormulaFile, Loaded};
+use std::io::{BufRead, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Exact unsafe regions for convex vehicles on piecewise trajectories, and NASA's detectors.
+#[derive(Parser)]
+#[command(name = "corners", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+/// Output formats of `corners region`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Format {
+    /// The formula in the spec language's syntax.
+    Text,
+    /// LaTeX (display-math body; `--standalone` for a document).
+    Latex,
+    /// Wolfram Language with a `RegionPlot` line.
+    Mathematica,
+    /// A self-contained Rust module with `is_unsafe`.
+    Rust,
+    /// One SymPy expression.
+    Sympy,
+    /// The serde form, read back by every subcommand.
+    Json,
+    /// The parsed spec in normal form.
+    Spec,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Generate the unsafe region of a spec (Eq. 6).
+    Region {
+        /// A `.corners` spec or a `.json` formula.
+        spec: PathBuf,
+        /// Instantiate a parameter: NAME=VALUE (VALUE is an expression such as pi/3).
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        sets: Vec<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value = "text")]
+        format: Format,
+        /// Print the numbers of pieces, transition points, clauses and atoms (standard error).
+        #[arg(long)]
+        stats: bool,
+        /// LaTeX: a complete document instead of a display-math body.
+        #[arg(long)]
+        standalone: bool,
+        /// Write to FILE instead of standard output.
+        #[arg(short, long, value_name = "FILE")]
+        output: Option<PathBuf>,
+    },
+    /// Classify points (one `x y` or `x,y` per line) as `unsafe` or `safe`.
+    Check {
+        /// A `.corners` spec or a `.json` formula.
+        spec: PathBuf,
+        /// Instantiate a parameter: NAME=VALUE.
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        sets: Vec<String>,
+        /// Read points from FILE instead of standard input.
+        #[arg(long, value_name = "FILE")]
+        points: Option<PathBuf>,
+    },
+    /// Answer JSON calls to the runtime detectors, one object per line.
+    Call,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("{}", message.trim_end());
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn run(command: Command) -> Result<(), String> {
+    match command {
+        Command::Region {
+            spec,
+            sets,
+            format,
+            stats,
+            standalone,
+            output,
+        } => region(&spec, &sets, format, stats, standalone, output.as_deref()),
+        Command::Check { spec, sets, points } => check(&spec, &sets, points.as_deref()),
+        Command::Call => {
+            let stdin = std::io::stdin();
+            let stdout = std::io::stdout();
+            corners::call::run(stdin.lock(), stdout.lock()).map_err(|e| e.to_string())
+        }
+    }
+}
+
+fn region(
+    path: &Path,
+    sets: &[String],
+    format: Format,
+    stats: bool,
+    standalone: bool,
+    output: Option<&Path>,
+) -> Result<(), String> {
+    let sets = parse_sets(sets)?;
+    if format == Format::Spec {
+        return emit(output, &format!("{}", read_spec(path, &sets)?));
+    }
+    let loaded = load(path, &sets)?;
+    let formula = loaded.formula();
+    let text = match format {
+        Format::Text => format!("{formula}\n"),
+        Format::Json => {
+            let file = FormulaFile {
+                params: loaded.params().to_vec(),
+                formula: formula.clone(),
+            };
+            serde_json::to_string_pretty(&file).map_err(|e| e.to_string())? + "\n"
+        }
+        other => {
+            let _ = standalone;
+            return Err(format!("--format {other:?} is not available yet"));
+        }
+    };
+    if stats {
+        if let Loaded::Spec { region, .. } = &loaded {
+            let s = region.stats;
+            eprintln!(
+                "pieces: {}\ntransition points: {}\nclauses: {}\natoms: {}\ncases: {}",
+                s.pieces, s.transition_points, s.clauses, s.atoms, s.cases
+            );
+        } else {
+            eprintln!("atoms: {}", formula.atom_count());
+        }
+    }
+    emit(output, &text)
+}
+
+fn emit(output: Option<&Path>, text: &str) -> Result<(), String> {
+    match output {
+        Some(path) => {
+            std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+        }
+        None => {
+            let mut out = std::io::stdout().lock();
+            out.write_all(text.as_bytes()).map_err(|e| e.to_string())
+        }
+    }
+}
+
+fn check(path: &Path, sets: &[String], points: Option<&Path>) -> Result<(), String> {
+    let sets = parse_sets(sets)?;
+    let loaded = load(path, &sets)?;
+    if !loaded.params().is_empty() {
+        return Err(format!(
+            "{}: unset parameters: {} (use --set NAME=VALUE)",
+            path.display(),
+            loaded.params().join(", ")
+        ));
+    }
+    let formula = loaded.formula();
+    let reader: Box<dyn BufRead> = match points {
+        Some(p) => Box::new(std::io::BufReader::new(
+            std::fs::File::open(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?,
+        )),
+        None => Box::new(std::io::stdin().lock()),
+    };
+    let source = points.map_or("<stdin>".to_string(), |p| p.display().to_string());
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    for (n, line) in reader.lines().enumerate() {
+        let line = line.map_err(|e| e.to_string())?;
+        let body = line.split('#').next().unwrap_or("").trim();
+        if body.is_empty() {
+            continue;
+        }
+        let (x, y) = parse_point(body).ok_or_else(|| {
+            format!(
+                "{source}:{}: expected a point `x y` or `x,y` of two finite numbers, got {body:?}",
+                n + 1
+            )
+        })?;
+        let verdict = formula
+            .eval(&[("xo", x), ("yo", y)])
+            .map_err(|e| format!("{source}:{}: {e}", n + 1))?;
+        writeln!(out, "{}", if verdict { "unsafe" } else { "safe" }).map_err(|e| e.to_string())?;
+    }
+    out.flush().map_err(|e| e.to_string())
+}
+
+/// `x y` or `x,y` with finite numbers.
+fn parse_point(s: &str) -> Option<(f64, f64)> {
+    let mut it = s
+        .split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|t| !t.is_empty());
+    let x: f64 = it.next()?.parse().ok()?;
+    let y: f64 = it.next()?.parse().ok()?;
+    (it.next().is_none() && x.is_finite() && y.is_finite()).then_some((x, y))
+}

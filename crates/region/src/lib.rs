@@ -3,6 +3,11 @@
 //! Data flows spec -> [`Region`]: the trajectory's pieces, their transition points, the active
 //! corner pairs between them, the notches, and the quantifier-free unsafe formula of Eq. 6.
 
+pub mod active_corners;
+pub mod exact;
+pub mod polygon;
 pub mod region;
+pub mod trajectory;
+pub mod transition;
 
-pub use region::{generate, Notch, Region, RegionError, Stats, TransitionPoint};
+pub use region::{generate, Notch, Region, RegionError, Stats, TransitionPoint, XO, YO};

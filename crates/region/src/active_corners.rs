@@ -1,0 +1,149 @@
+//! Active corners and the band they sweep between two consecutive split points (Eqs. 4, 5).
+//!
+//! On a sub-interval `[t0, t1]` where no transition point lies inside, the tangent stays in one
+//! closed angular sector between polygon side directions, so the vertices extreme along the
+//! normal, `v_i` (one side) and `v_j` (the other), stay the same: they are the active corners
+//! (Sec. III-B; for asymmetric polygons the two switch independently, App. B). The band
+//! `B = U_t (c(t) + [v_j, v_i])` together with the polygons at `t0` and `t1` is exactly the
+//! region swept by the polygon over the sub-interval (Sec. IV, App. C).
+//!
+//! A vertical line `a = ao` meets `B` in one segment whose ends lie on the corner curves
+//! `b = f(ao - da_k) + db_k` or, past the ends of the sub-interval, on the lines through the end
+//! chords, of slope `m = (b_i - b_j) / (a_i - a_j)`. That is the clipped `g` of Eq. 5, extended
+//! along the chord direction instead of horizontally, which makes the band exact with only the
+//! `a`-range guard (no between-lines guard is needed).
+
+use crate::exact::{approx, compare};
+use crate::polygon::{Point, Polygon};
+use crate::trajectory::LocalPiece;
+use corners_expr::{Expr, Formula, Rel};
+use std::cmp::Ordering;
+
+/// One sub-interval of a piece with its active corners (indices into the polygon).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SubInterval {
+    /// Lower end (`None`: unbounded).
+    pub t0: Option<Expr>,
+    /// Upper end (`None`: unbounded).
+    pub t1: Option<Expr>,
+    /// The active corner extreme along the normal `(-f', 1)` (local frame).
+    pub upper: usize,
+    /// The active corner extreme along `(f', -1)`.
+    pub lower: usize,
+}
+
+/// The active corners on `(t0, t1)`, read off the tangent where it is farthest from every side.
+pub fn active_corners(
+    piece: &LocalPiece,
+    polygon: &Polygon,
+    t0: Option<&Expr>,
+    t1: Option<&Expr>,
+) -> (usize, usize) {
+    let (a, b) = (t0.map(approx), t1.map(approx));
+    let samples: Vec<f64> = match (a, b) {
+        (Some(a), Some(b)) => (1..8).map(|k| a + (b - a) * k as f64 / 8.0).collect(),
+        (Some(a), None) => (0..8).map(|k| a + 2f64.powi(k)).collect(),
+        (None, Some(b)) => (0..8).map(|k| b - 2f64.powi(k)).collect(),
+        (None, None) => (-4..4).map(|k| k as f64 * 8.0).collect(),
+    };
+    let sides: Vec<(f64, f64)> = polygon
+        .sides()
+        .iter()
+        .map(|s| {
+            let (sa, sb) = piece.local(s);
+            normalise((approx(&sa), approx(&sb)))
+        })
+        .collect();
+    let mut best = (f64::NEG_INFINITY, (0.0, 1.0));
+    for t in samples {
+        let slope = piece.slope(t);
+        if !slope.is_finite() {
+            continue;
+        }
+        let tangent = normalise((1.0, slope));
+        let clearance = sides
+            .iter()
+            .map(|s| (s.0 * tangent.1 - s.1 * tangent.0).abs())
+            .fold(f64::INFINITY, f64::min);
+        if clearance > best.0 {
+            best = (clearance, tangent);
+        }
+    }
+    let tangent = best.1;
+    // The local normal (-ta, tb) mapped to global coordinates.
+    let normal_local = (-tangent.1, tangent.0);
+    let n = match piece.var {
+        corners_lang::Axis::X => normal_local,
+        corners_lang::Axis::Y => (normal_local.1, normal_local.0),
+    };
+    polygon.extremes(n)
+}
+
+fn normalise(v: (f64, f64)) -> (f64, f64) {
+    let n = v.0.hypot(v.1);
+    (v.0 / n, v.1 / n)
+}
+
+/// The band of a sub-interval: the `a`-range guard and the corner-pair product test of Eq. 4,
+/// with the clipped corner curves of Eq. 5.
+pub fn band(piece: &LocalPiece, polygon: &Polygon, sub: &SubInterval, o: &Point) -> Formula {
+    let (ao, bo) = piece.local(o);
+    let vi = piece.local(&polygon.vertices[sub.upper]);
+    let vj = piece.local(&polygon.vertices[sub.lower]);
+    let ua = (vi.0.clone() - vj.0.clone()).simplify();
+    let ub = (vi.1.clone() - vj.1.clone()).simplify();
+    let chord_vertical = compare(&ua, &Expr::zero()) == Some(Ordering::Equal);
+    let (amin, amax) = match compare(&vi.0, &vj.0) {
+        Some(Ordering::Greater) => (vj.0.clone(), vi.0.clone()),
+        _ => (vi.0.clone(), vj.0.clone()),
+    };
+    let mut parts = Vec::new();
+    if let Some(t0) = &sub.t0 {
+        parts.push(Formula::rel(
+            ao.clone(),
+            Rel::Ge,
+            (t0.clone() + amin).simplify(),
+        ));
+    }
+    if let Some(t1) = &sub.t1 {
+        parts.push(Formula::rel(
+            ao.clone(),
+            Rel::Le,
+            (t1.clone() + amax).simplify(),
+        ));
+    }
+    let slope = (!chord_vertical).then(|| (ub / ua).simplify());
+    let g = |v: &Point| clipped_g(piece, sub, &ao, v, slope.as_ref());
+    let product = (bo.clone() - g(&vi)) * (bo - g(&vj));
+    parts.push(Formula::rel(product, Rel::Le, Expr::zero()));
+    Formula::and(parts)
+}
+
+/// Eq. 5 for the corner at offset `v`: `f(ao - da) + db` inside the sub-interval, continued
+/// along the chord slope `m` beyond its ends (`m = None`: vertical chord, no continuation needed
+/// since the guard keeps `ao - da` inside).
+fn clipped_g(
+    piece: &LocalPiece,
+    sub: &SubInterval,
+    ao: &Expr,
+    v: &Point,
+    slope: Option<&Expr>,
+) -> Expr {
+    let arg = (ao.clone() - v.0.clone()).simplify();
+    let inner = (piece.f.subs(piece.var.name(), &arg) + v.1.clone()).simplify();
+    let Some(m) = slope else {
+        return inner;
+    };
+    let mut branches = Vec::new();
+    for (end, rel) in [(&sub.t0, Rel::Le), (&sub.t1, Rel::Ge)] {
+        if let Some(t) = end {
+            let value = piece.at(t) + v.1.clone() + (arg.clone() - t.clone()) * m.clone();
+            branches.push((value.simplify(), Formula::rel(arg.clone(), rel, t.clone())));
+        }
+    }
+    if branches.is_empty() {
+        return inner;
+    }
+    branches.push((inner, Formula::True));
+    Expr::Piecewise(branches)
+}

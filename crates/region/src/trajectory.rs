@@ -1,0 +1,120 @@
+//! Trajectory pieces in their local frame: `b = f(a)` with `a` the independent variable.
+//!
+//! A `y = f(x)` piece has `(a, b) = (x, y)`; an `x = f(y)` piece has `(a, b) = (y, x)`. Every
+//! construction of the generator runs in the local frame; points are mapped back with
+//! [`LocalPiece::global`].
+
+use crate::exact::approx;
+use crate::polygon::Point;
+use crate::RegionError;
+use corners_expr::Expr;
+use corners_lang::{Axis, Piece};
+
+/// A piece `b = f(a)` on the closed domain `[lo, hi]` (`None`: unbounded).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LocalPiece {
+    /// Index of the piece in the spec.
+    pub index: usize,
+    /// The independent variable.
+    pub var: Axis,
+    /// `f` in the symbol of `var`.
+    pub f: Expr,
+    /// `f'`.
+    pub df: Expr,
+    /// Lower end of the domain.
+    pub lo: Option<Expr>,
+    /// Upper end of the domain.
+    pub hi: Option<Expr>,
+}
+
+impl LocalPiece {
+    /// The local form of spec piece `index`; the domain is closed (the unsafe region is closed).
+    pub fn new(index: usize, piece: &Piece) -> Result<LocalPiece, RegionError> {
+        let var = piece.var;
+        let f = piece.f.simplify();
+        let df = f.diff(var.name()).simplify();
+        let lo = piece.lo.as_ref().map(|b| b.value.simplify());
+        let hi = piece.hi.as_ref().map(|b| b.value.simplify());
+        let local = LocalPiece {
+            index,
+            var,
+            f,
+            df,
+            lo,
+            hi,
+        };
+        local.check_defined()?;
+        Ok(local)
+    }
+
+    /// `f(t)`, simplified.
+    pub fn at(&self, t: &Expr) -> Expr {
+        self.f.subs(self.var.name(), t).simplify()
+    }
+
+    /// `f(t)` in `f64`.
+    pub fn value(&self, t: f64) -> f64 {
+        self.f.eval(&[(self.var.name(), t)]).unwrap_or(f64::NAN)
+    }
+
+    /// `f'(t)` in `f64`.
+    pub fn slope(&self, t: f64) -> f64 {
+        self.df.eval(&[(self.var.name(), t)]).unwrap_or(f64::NAN)
+    }
+
+    /// The global point `(x, y)` of the local point `(a, b)`.
+    pub fn global(&self, a: Expr, b: Expr) -> Point {
+        match self.var {
+            Axis::X => (a, b),
+            Axis::Y => (b, a),
+        }
+    }
+
+    /// The local point `(a, b)` of the global point `(x, y)`.
+    pub fn local(&self, p: &Point) -> Point {
+        match self.var {
+            Axis::X => p.clone(),
+            Axis::Y => (p.1.clone(), p.0.clone()),
+        }
+    }
+
+    /// The trajectory point at parameter `t`, in global coordinates.
+    pub fn point(&self, t: &Expr) -> Point {
+        self.global(t.clone(), self.at(t))
+    }
+
+    /// The `f64` domain, with infinite ends where unbounded.
+    pub fn approx_domain(&self) -> (f64, f64) {
+        (
+            self.lo.as_ref().map_or(f64::NEG_INFINITY, approx),
+            self.hi.as_ref().map_or(f64::INFINITY, approx),
+        )
+    }
+
+    /// Reject a piece that is undefined (not a finite real) somewhere on its domain.
+    ///
+    /// Sampled at 4097 points of the bounded part of the domain, endpoints included; a piece
+    /// undefined only between samples is caught by the interval checks of transition points.
+    fn check_defined(&self) -> Result<(), RegionError> {
+        let (lo, hi) = self.approx_domain();
+        let (a, b) = match (lo.is_finite(), hi.is_finite()) {
+            (true, true) => (lo, hi),
+            (true, false) => (lo, lo + 1e3_f64.max(lo.abs())),
+            (false, true) => (hi - 1e3_f64.max(hi.abs()), hi),
+            (false, false) => (-1e3, 1e3),
+        };
+        const N: usize = 4096;
+        for k in 0..=N {
+            let t = a + (b - a) * (k as f64) / (N as f64);
+            let t = if k == N { b } else { t };
+            let v = self.value(t);
+            if !v.is_finite() {
+                return Err(RegionError::Undefined {
+                    piece: self.index,
+                    at: t,
+                });
+            }
+        }
+        Ok(())
+    }
+}

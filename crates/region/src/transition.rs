@@ -1,0 +1,317 @@
+//! Transition points: where the tangent of a piece turns across a polygon side (Sec. III-B).
+//!
+//! For a side direction `s = (s_a, s_b)` (local frame) the tangent `(1, f'(t))` is parallel to the
+//! side where `phi(t) = s_a f'(t) - s_b = 0`. The active corners switch only where `phi` changes
+//! sign: a root where `phi` touches zero without a sign change leaves the closed angular sector,
+//! and hence the active corners, unchanged. Extra split points are harmless (the notch at any
+//! trajectory point lies inside the unsafe region), so every strategy below may over-report,
+//! and none may miss a sign change.
+//!
+//! Strategies, most exact first:
+//! 1. `phi` polynomial: closed form up to degree 2; exact isolation beyond.
+//! 2. `f = A(t) + k sqrt(q(t))`, `A` linear, `q` quadratic (circle arcs): isolate the radical,
+//!    square, solve the quadratic exactly, keep roots where `phi` vanishes.
+//! 3. Anything else: sign-change isolation on the domain, refined to adjacent floats.
+
+use crate::exact::{approx, compare};
+use crate::polygon::{Point, Polygon};
+use crate::trajectory::LocalPiece;
+use crate::RegionError;
+use corners_expr::interval::Interval;
+use corners_expr::{Expr, Rational};
+use num_traits::Zero;
+use std::cmp::Ordering;
+
+/// The parameters of the transition points strictly inside the piece's domain, ascending.
+pub fn transition_points(piece: &LocalPiece, polygon: &Polygon) -> Result<Vec<Expr>, RegionError> {
+    let mut found: Vec<Expr> = Vec::new();
+    for side in unique_directions(piece, &polygon.sides()) {
+        for t in side_roots(piece, &side)? {
+            if inside(piece, &t) {
+                found.push(t);
+            }
+        }
+    }
+    found.sort_by(|a, b| approx(a).partial_cmp(&approx(b)).unwrap_or(Ordering::Equal));
+    found.dedup_by(|a, b| compare(a, b) == Some(Ordering::Equal));
+    Ok(found)
+}
+
+/// Side directions in the local frame, one per direction modulo 180 degrees.
+fn unique_directions(piece: &LocalPiece, sides: &[Point]) -> Vec<Point> {
+    let mut out: Vec<Point> = Vec::new();
+    for s in sides {
+        let (sa, sb) = piece.local(s);
+        let parallel = out.iter().any(|(ua, ub)| {
+            let cross = (ua.clone() * sb.clone() - ub.clone() * sa.clone()).simplify();
+            compare(&cross, &Expr::zero()) == Some(Ordering::Equal)
+        });
+        if !parallel {
+            out.push((sa, sb));
+        }
+    }
+    out
+}
+
+/// Whether `t` lies strictly inside the domain.
+fn inside(piece: &LocalPiece, t: &Expr) -> bool {
+    let above = piece
+        .lo
+        .as_ref()
+        .is_none_or(|lo| compare(t, lo) == Some(Ordering::Greater));
+    let below = piece
+        .hi
+        .as_ref()
+        .is_none_or(|hi| compare(t, hi) == Some(Ordering::Less));
+    above && below
+}
+
+/// Candidate parameters where `phi = s_a f' - s_b` changes sign, for one side direction.
+fn side_roots(piece: &LocalPiece, side: &Point) -> Result<Vec<Expr>, RegionError> {
+    let var = piece.var.name();
+    let (sa, sb) = side;
+    let phi = (sa.clone() * piece.df.clone() - sb.clone())
+        .expand()
+        .simplify();
+    if let Some(coeffs) = constant_coefficients(&phi, var) {
+        return polynomial_roots(piece, coeffs);
+    }
+    if let Some(roots) = radical_roots(piece, side) {
+        return Ok(roots);
+    }
+    numeric_sign_changes(piece, &phi)
+}
+
+/// The coefficients of `e` as a polynomial in `var`, when they are all constants.
+fn constant_coefficients(e: &Expr, var: &str) -> Option<Vec<Expr>> {
+    let coeffs = e.as_polynomial(var)?;
+    coeffs
+        .iter()
+        .all(|c| c.free_symbols().is_empty())
+        .then_some(coeffs)
+}
+
+/// Real roots of the polynomial with these (constant) coefficients, lowest degree first.
+fn polynomial_roots(piece: &LocalPiece, mut c: Vec<Expr>) -> Result<Vec<Expr>, RegionError> {
+    while c
+        .last()
+        .is_some_and(|k| compare(k, &Expr::zero()) == Some(Ordering::Equal))
+    {
+        c.pop();
+    }
+    Ok(match c.len() {
+        0 | 1 => Vec::new(),
+        2 => vec![(-c[0].clone() / c[1].clone()).simplify()],
+        3 => quadratic_roots(&c[0], &c[1], &c[2]),
+        _ => {
+            // Exact isolation needs rational coefficients; radicals (a hexagon's sqrt(3)) fall
+            // back to sign-change isolation on a bounded window holding every real root.
+            let bound = cauchy_bound(&c);
+            let phi = Expr::add_all(
+                c.iter()
+                    .enumerate()
+                    .map(|(k, ck)| ck.clone() * Expr::sym(piece.var.name()).powi(k as i64)),
+            );
+            let (lo, hi) = piece.approx_domain();
+            sign_changes_on(piece, &phi, lo.max(-bound), hi.min(bound))?
+        }
+    })
+}
+
+/// `1 + max |c_k / c_n|`: every real root lies in `[-bound, bound]`.
+fn cauchy_bound(c: &[Expr]) -> f64 {
+    let lead = approx(&c[c.len() - 1]).abs();
+    1.0 + c[..c.len() - 1]
+        .iter()
+        .map(|k| approx(k).abs() / lead)
+        .fold(0.0, f64::max)
+        * (1.0 + 1e-9)
+}
+
+/// Roots of `c0 + c1 t + c2 t^2` (`c2 != 0`), exact; a double root is dropped (no sign change).
+fn quadratic_roots(c0: &Expr, c1: &Expr, c2: &Expr) -> Vec<Expr> {
+    let disc = (c1.clone().powi(2) - Expr::int(4) * c2.clone() * c0.clone())
+        .expand()
+        .simplify();
+    match compare(&disc, &Expr::zero()) {
+        Some(Ordering::Less) | Some(Ordering::Equal) => Vec::new(),
+        _ => {
+            let r = disc.sqrt().simplify();
+            let two_a = Expr::int(2) * c2.clone();
+            vec![
+                ((-c1.clone() - r.clone()) / two_a.clone()).simplify(),
+                ((-c1.clone() + r) / two_a).simplify(),
+            ]
+        }
+    }
+}
+
+/// Strategy 2: `f = A + k sqrt(q)` with `A` of degree <= 1 and `q` of degree <= 2 in `t`.
+fn radical_roots(piece: &LocalPiece, side: &Point) -> Option<Vec<Expr>> {
+    let var = piece.var.name();
+    let terms = match piece.f.clone().expand() {
+        Expr::Add(ts) => ts,
+        t => vec![t],
+    };
+    let (mut k, mut q, mut rest) = (None, None, Vec::new());
+    for t in terms {
+        let (coef, core) = t.clone().split_coefficient();
+        match core {
+            Expr::Pow(base, e)
+                if q.is_none() && e.as_rational() == Some(&Rational::new(1.into(), 2.into())) =>
+            {
+                k = Some(Expr::num(coef));
+                q = Some(*base);
+            }
+            _ => rest.push(t),
+        }
+    }
+    let (k, q) = (k?, q?);
+    let a = Expr::add_all(rest);
+    let a_c = constant_coefficients(&a, var)?;
+    let q_c = constant_coefficients(&q.clone().expand(), var)?;
+    if a_c.len() > 2 || q_c.len() > 3 {
+        return None;
+    }
+    let c1 = a_c.get(1).cloned().unwrap_or_else(Expr::zero);
+    let dq = q.diff(var).expand().simplify();
+    let (sa, sb) = side;
+    // phi = sa (c1 + k q' / (2 sqrt q)) - sb = 0  <=>  sa k q' = 2 (sb - sa c1) sqrt q;
+    // squared: (sa k q')^2 - 4 (sb - sa c1)^2 q = 0, a polynomial of degree <= 2.
+    let lhs = (sa.clone() * k * dq).powi(2);
+    let rhs = Expr::int(4) * (sb.clone() - sa.clone() * c1).powi(2) * q.clone();
+    let squared = (lhs - rhs).expand().simplify();
+    let coeffs = constant_coefficients(&squared, var)?;
+    let roots = polynomial_roots(piece, coeffs).ok()?;
+    // Keep the roots of phi itself: inside the radical's domain and phi = 0 up to rounding.
+    let phi = (sa.clone() * piece.df.clone() - sb.clone()).simplify();
+    Some(
+        roots
+            .into_iter()
+            .filter(|r| {
+                let qr = approx(&q.subs(var, r));
+                let v = phi.eval(&[(var, approx(r))]).unwrap_or(f64::NAN);
+                let scale = approx(&sa.clone()).abs() + approx(&sb.clone()).abs();
+                qr > 0.0 && v.abs() <= 1e-7 * scale.max(1.0)
+            })
+            .collect(),
+    )
+}
+
+/// Strategy 3 on the whole domain; an unbounded end is cut where a tail `[T, oo)` provably has
+/// no sign change (its enclosure of `phi` has one closed sign).
+fn numeric_sign_changes(piece: &LocalPiece, phi: &Expr) -> Result<Vec<Expr>, RegionError> {
+    let (mut lo, mut hi) = piece.approx_domain();
+    let var = piece.var.name();
+    let one_sign = |a: f64, b: f64| {
+        Interval::new(a, b)
+            .and_then(|range| phi.eval_interval(&|s: &str| (s == var).then_some(range)))
+            .is_some_and(|r| r.lo >= 0.0 || r.hi <= 0.0)
+    };
+    let cut = |from: f64, dir: f64| -> Option<f64> {
+        (0..64).map(|k| from + dir * 2f64.powi(k)).find(|&t| {
+            if dir > 0.0 {
+                one_sign(t, f64::INFINITY)
+            } else {
+                one_sign(f64::NEG_INFINITY, t)
+            }
+        })
+    };
+    let unbounded = || {
+        RegionError::Unsupported(format!(
+            "piece {}: cannot bound the transition points of this non-polynomial piece on its              unbounded domain; bound the domain",
+            piece.index + 1
+        ))
+    };
+    match (lo.is_finite(), hi.is_finite()) {
+        (true, true) => {}
+        (true, false) => hi = cut(lo, 1.0).ok_or_else(unbounded)?,
+        (false, true) => lo = cut(hi, -1.0).ok_or_else(unbounded)?,
+        (false, false) => {
+            let (l, h) = (cut(0.0, -1.0), cut(0.0, 1.0));
+            lo = l.ok_or_else(unbounded)?;
+            hi = h.ok_or_else(unbounded)?;
+        }
+    }
+    sign_changes_on(piece, phi, lo, hi)
+}
+
+/// Sign changes of `phi` on `[lo, hi]`, by interval bisection (verified isolation).
+///
+/// A sub-interval where the interval enclosure of `phi` has one closed sign has no sign change; one where
+/// the enclosure of `phi'` excludes zero has at most one, present iff the end values differ in
+/// sign, and bisected to adjacent floats. Otherwise it is halved, down to a width of `1e-12`
+/// relative, where the end values decide. Two sign changes closer together than that width
+/// would go unseen; the active corners are then wrong on a sliver of that width, far below
+/// the resolution of `f64` evaluation of the formula.
+fn sign_changes_on(
+    piece: &LocalPiece,
+    phi: &Expr,
+    lo: f64,
+    hi: f64,
+) -> Result<Vec<Expr>, RegionError> {
+    if lo.partial_cmp(&hi) != Some(Ordering::Less) {
+        return Ok(Vec::new());
+    }
+    let var = piece.var.name();
+    let dphi = phi.diff(var).simplify();
+    let point = |t: f64| phi.eval(&[(var, t)]).unwrap_or(f64::NAN);
+    let enclose = |e: &Expr, a: f64, b: f64| {
+        let range = Interval::new(a, b)?;
+        e.eval_interval(&|s: &str| (s == var).then_some(range))
+    };
+    let min_width = 1e-12 * lo.abs().max(hi.abs()).max(1.0);
+    let mut out = Vec::new();
+    let mut stack = vec![(lo, hi)];
+    let mut budget = 200_000usize;
+    while let Some((a, b)) = stack.pop() {
+        budget = budget.saturating_sub(1);
+        // One closed sign on [a, b]: no sign change there.
+        if enclose(phi, a, b).is_some_and(|r| r.lo >= 0.0 || r.hi <= 0.0) {
+            continue;
+        }
+        let (pa, pb) = (point(a), point(b));
+        let monotone = enclose(&dphi, a, b).is_some_and(|r| r.lo > 0.0 || r.hi < 0.0);
+        if monotone || b - a <= min_width || budget == 0 {
+            if pa == 0.0 {
+                out.push(a);
+            } else if pb == 0.0 {
+                out.push(b);
+            } else if pa.is_finite() && pb.is_finite() && (pa > 0.0) != (pb > 0.0) {
+                out.push(bisect(&point, a, b, pa));
+            }
+            continue;
+        }
+        let m = 0.5 * (a + b);
+        stack.push((m, b));
+        stack.push((a, m));
+    }
+    out.sort_by(|a, b| a.partial_cmp(b).unwrap_or(Ordering::Equal));
+    out.dedup();
+    Ok(out
+        .into_iter()
+        .map(|t| Expr::num(Rational::from_float(t).unwrap_or_else(Rational::zero)))
+        .collect())
+}
+
+/// Bisect a sign change of `g` on `[a, b]` (`g(a)` has sign `ga`) to adjacent floats.
+fn bisect(g: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64, ga: f64) -> f64 {
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            break;
+        }
+        let gm = g(m);
+        if gm == 0.0 {
+            a = m;
+            b = m;
+            break;
+        }
+        if (gm > 0.0) == (ga > 0.0) {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}

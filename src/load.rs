@@ -1,0 +1,102 @@
+//! Loading what the CLI works on: a `.corners` spec (instantiated with `--set`) or a JSON formula.
+
+use crate::expr::{Expr, Formula};
+use crate::lang::Spec;
+use crate::region::Region;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The serde form of a generated formula: `corners region --format json` writes it and every
+/// subcommand that takes a SPEC reads it back in place of a `.corners` file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FormulaFile {
+    /// Free parameters of the formula, in declaration order.
+    pub params: Vec<String>,
+    /// `unsafe(xo, yo)`.
+    pub formula: Formula,
+}
+
+/// What a SPEC argument holds once loaded.
+#[derive(Clone, Debug)]
+pub enum Loaded {
+    /// A spec, instantiated, with its generated region.
+    Spec {
+        /// The instantiated spec.
+        spec: Box<Spec>,
+        /// Its unsafe region.
+        region: Box<Region>,
+    },
+    /// A formula read back from JSON (instantiated).
+    Formula(FormulaFile),
+}
+
+impl Loaded {
+    /// The unsafe formula.
+    pub fn formula(&self) -> &Formula {
+        match self {
+            Loaded::Spec { region, .. } => &region.formula,
+            Loaded::Formula(f) => &f.formula,
+        }
+    }
+
+    /// The parameters still free.
+    pub fn params(&self) -> &[String] {
+        match self {
+            Loaded::Spec { region, .. } => &region.params,
+            Loaded::Formula(f) => &f.params,
+        }
+    }
+}
+
+/// Parse `NAME=VALUE` pairs of `--set` (VALUE is an expression such as `pi/3`).
+pub fn parse_sets(sets: &[String]) -> Result<Vec<(String, Expr)>, String> {
+    sets.iter()
+        .map(|s| {
+            let (name, value) = s
+                .split_once('=')
+                .ok_or_else(|| format!("--set {s:?}: expected NAME=VALUE"))?;
+            let value = crate::lang::parse_expr(value.trim())
+                .map_err(|e| format!("--set {}: {e}", name.trim()))?;
+            Ok((name.trim().to_string(), value))
+        })
+        .collect()
+}
+
+/// Read and parse a spec, then instantiate it.
+pub fn read_spec(path: &Path, sets: &[(String, Expr)]) -> Result<Spec, String> {
+    let src = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let spec = crate::lang::parse(&src, &path.display().to_string()).map_err(|e| e.to_string())?;
+    if sets.is_empty() {
+        Ok(spec)
+    } else {
+        spec.instantiate(sets).map_err(|e| e.to_string())
+    }
+}
+
+/// Load a SPEC argument: a `.json` formula or a `.corners` spec, instantiated with `sets`.
+pub fn load(path: &Path, sets: &[(String, Expr)]) -> Result<Loaded, String> {
+    if path.extension().is_some_and(|e| e == "json") {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let mut file: FormulaFile = serde_json::from_str(&text)
+            .map_err(|e| format!("{}: not a corners formula: {e}", path.display()))?;
+        for (name, value) in sets {
+            if !file.params.contains(name) {
+                return Err(format!(
+                    "--set {name}: the formula has no parameter `{name}` (it has: {})",
+                    file.params.join(", ")
+                ));
+            }
+            file.formula = file.formula.subs(name, value).simplify();
+        }
+        file.params.retain(|p| !sets.iter().any(|(n, _)| n == p));
+        return Ok(Loaded::Formula(file));
+    }
+    let spec = read_spec(path, sets)?;
+    let region = crate::region::generate(&spec).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(Loaded::Spec {
+        spec: Box::new(spec),
+        region: Box::new(region),
+    })
+}
