@@ -866,6 +866,9 @@ struct Tally {
     /// Formula unsafe where the oracle is certain the point is safe.
     false_alarms: Vec<(Pt, bool)>,
     eval_errors: Vec<(Pt, String)>,
+    /// Time spent in the oracle and in formula evaluation.
+    oracle_time: std::time::Duration,
+    formula_time: std::time::Duration,
 }
 
 impl Tally {
@@ -879,6 +882,8 @@ impl Tally {
         self.missed.extend(o.missed.iter().cloned());
         self.false_alarms.extend(o.false_alarms.iter().cloned());
         self.eval_errors.extend(o.eval_errors.iter().cloned());
+        self.oracle_time += o.oracle_time;
+        self.formula_time += o.formula_time;
     }
 }
 
@@ -891,8 +896,13 @@ fn compare(o: &Oracle, f: &Formula, pts: &[Pt]) -> Tally {
     let mut t = Tally::default();
     for &p in pts {
         t.points += 1;
+        let t0 = Instant::now();
         let v = o.classify(p);
-        let fv = match formula_unsafe(f, p) {
+        let t1 = Instant::now();
+        let fv = formula_unsafe(f, p);
+        t.oracle_time += t1 - t0;
+        t.formula_time += t1.elapsed();
+        let fv = match fv {
             Ok(b) => b,
             Err(e) => {
                 t.eval_errors.push((p, e));
@@ -948,7 +958,7 @@ fn test_points(o: &Oracle, rng: &mut Rng, random: usize, near: usize) -> Vec<Pt>
         }
         let Some(s) = s else { continue };
         let b = o.boundary_point(u, s, 1e-13);
-        for _ in 0..5 {
+        for _ in 0..10 {
             let d = rng.log_range(1e-10, 1e-4) * if rng.chance(0.5) { 1.0 } else { -1.0 };
             pts.push((b.0 + d * dir.0, b.1 + d * dir.1));
         }
@@ -956,27 +966,31 @@ fn test_points(o: &Oracle, rng: &mut Rng, random: usize, near: usize) -> Vec<Pt>
     pts
 }
 
-/// Print a failure report: the instance as `.corners` text, the points, the verdicts.
-fn report(name: &str, sp: &Spec, t: &Tally) -> String {
+/// Print a failure report: the instance as `.corners` text, the points, the verdicts, and the
+/// oracle's witness for missed detections.
+fn report(name: &str, sp: &Spec, o: &Oracle, t: &Tally) -> String {
     let mut s = format!(
-        "{name}: {} points, {} uncertain, {} MISSED DETECTIONS (formula safe, oracle unsafe), {} false alarms (formula unsafe, oracle safe), {} evaluation errors\n--- instance ---\n{}",
+        "{name}: {} points, {} uncertain, {} MISSED DETECTIONS (formula safe, oracle unsafe), {} false alarms (formula unsafe, oracle safe), {} evaluation errors\n--- instance ---\n{sp}--- end ---\n",
         t.points,
         t.uncertain,
         t.missed.len(),
         t.false_alarms.len(),
         t.eval_errors.len(),
-        sp
     );
     for (p, _) in t.missed.iter().take(5) {
         s += &format!(
-            "missed detection at ({:.17e}, {:.17e}): oracle unsafe, formula safe\n",
-            p.0, p.1
+            "missed detection at ({:.17e}, {:.17e}): formula safe; oracle {}\n",
+            p.0,
+            p.1,
+            o.explain(*p)
         );
     }
     for (p, _) in t.false_alarms.iter().take(5) {
         s += &format!(
-            "false alarm at ({:.17e}, {:.17e}): oracle safe, formula unsafe\n",
-            p.0, p.1
+            "false alarm at ({:.17e}, {:.17e}): formula unsafe; oracle {}\n",
+            p.0,
+            p.1,
+            o.explain(*p)
         );
     }
     for (p, e) in t.eval_errors.iter().take(5) {
@@ -998,7 +1012,7 @@ fn generated_regions_match_oracle_on_hand_instances() {
         let t = compare(&o, &region.formula, &pts);
         eprintln!("{}: {} points, {} uncertain", h.name, t.points, t.uncertain);
         if !t.ok() {
-            failures.push(report(h.name, &h.spec, &t));
+            failures.push(report(h.name, &h.spec, &o, &t));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
@@ -1053,8 +1067,20 @@ fn generated_regions_match_oracle_on_random_instances() {
     let mut total = Tally::default();
     let mut failures = Vec::new();
     let mut unsupported = Vec::new();
-    for inst in instances(0, n) {
-        let region = match corners::region::generate(&inst.spec) {
+    // CORNERS_ORACLE_SEED=k runs the one instance of seed k (to reproduce a failure).
+    let only: Option<u64> = std::env::var("CORNERS_ORACLE_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok());
+    let list = match only {
+        Some(k) => vec![instance(k)],
+        None => instances(0, n),
+    };
+    let (mut gen_time, mut points_time) = (std::time::Duration::ZERO, std::time::Duration::ZERO);
+    for inst in list {
+        let t0 = Instant::now();
+        let generated = corners::region::generate(&inst.spec);
+        gen_time += t0.elapsed();
+        let region = match generated {
             Ok(r) => r,
             Err(e) => {
                 unsupported.push(format!("seed {}: {e}", inst.seed));
@@ -1063,26 +1089,31 @@ fn generated_regions_match_oracle_on_random_instances() {
         };
         let o = Oracle::new(&inst.spec).expect("oracle");
         let mut rng = Rng::new(inst.seed ^ 0xABCD);
+        let t0 = Instant::now();
         let pts = test_points(&o, &mut rng, random, near);
+        points_time += t0.elapsed();
         let t = compare(&o, &region.formula, &pts);
         if !t.ok() {
             failures.push(report(
                 &format!("random instance seed {} ({:?})", inst.seed, inst.families),
                 &inst.spec,
+                &o,
                 &t,
             ));
         }
         total.add(&t);
     }
     eprintln!(
-        "random instances: {n} ({} unsupported), {} points, {} uncertain, {} missed detections, {} false alarms, {} eval errors, {:?}",
+        "random instances: {n} ({} unsupported), {} points, {} uncertain, {} missed detections, {} false alarms, {} eval errors, {:?} (generate {gen_time:?}, test points {points_time:?}, oracle {:?}, formula {:?})",
         unsupported.len(),
         total.points,
         total.uncertain,
         total.missed.len(),
         total.false_alarms.len(),
         total.eval_errors.len(),
-        start.elapsed()
+        start.elapsed(),
+        total.oracle_time,
+        total.formula_time,
     );
     for u in &unsupported {
         eprintln!("unsupported: {u}");
@@ -1123,17 +1154,19 @@ fn generated_regions_match_oracle_on_examples() {
             t.false_alarms.len()
         );
         if !t.ok() {
-            failures.push(report(name, sp, &t));
+            failures.push(report(name, sp, &o, &t));
         }
         total.add(&t);
     }
     eprintln!(
-        "examples: {} points, {} uncertain, {} missed detections, {} false alarms, {:?}",
+        "examples: {} points, {} uncertain, {} missed detections, {} false alarms, {:?} (oracle {:?}, formula {:?})",
         total.points,
         total.uncertain,
         total.missed.len(),
         total.false_alarms.len(),
-        start.elapsed()
+        start.elapsed(),
+        total.oracle_time,
+        total.formula_time,
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -616,6 +616,8 @@ pub struct QueryStats {
     pub exhausted: bool,
     /// Sub-intervals left undecided at the floating-point width limit.
     pub width_limited: usize,
+    /// For an unsafe verdict: the piece index and the parameter `t` of a witness `c`.
+    pub witness: Option<(usize, f64)>,
 }
 
 impl Oracle {
@@ -724,7 +726,7 @@ impl Oracle {
         let mut verdict = Verdict::Safe;
         // Every relevant c has |c - O| <= radius; pad a little for rounding.
         let reach = self.radius * (1.0 + 1e-9) + delta;
-        for piece in &self.pieces {
+        for (index, piece) in self.pieces.iter().enumerate() {
             let centre = match piece.axis {
                 Axis::X => o.0,
                 Axis::Y => o.1,
@@ -735,7 +737,10 @@ impl Oracle {
                 continue;
             }
             match self.classify_piece(piece, lo, hi, o, delta, &mut stats) {
-                Verdict::Unsafe => return (Verdict::Unsafe, stats),
+                Verdict::Unsafe => {
+                    stats.witness = stats.witness.map(|(_, t)| (index, t));
+                    return (Verdict::Unsafe, stats);
+                }
                 Verdict::Uncertain => verdict = Verdict::Uncertain,
                 Verdict::Safe => {}
             }
@@ -754,6 +759,7 @@ impl Oracle {
     ) -> Verdict {
         for t in [lo, hi] {
             if self.witness(piece, t, o, delta) {
+                stats.witness = Some((0, t));
                 return Verdict::Unsafe;
             }
         }
@@ -769,6 +775,7 @@ impl Oracle {
             }
             let m = 0.5 * a + 0.5 * b;
             if self.witness(piece, m, o, delta) {
+                stats.witness = Some((0, m));
                 return Verdict::Unsafe;
             }
             match self.examine(piece, a, b, o, delta) {
@@ -916,6 +923,40 @@ impl Oracle {
             f64::NEG_INFINITY
         } else {
             best
+        }
+    }
+
+    /// The trajectory point of piece `index` at parameter `t`.
+    pub fn trajectory_point(&self, index: usize, t: f64) -> Pt {
+        let p = &self.pieces[index];
+        let v = p.f.value(t);
+        match p.axis {
+            Axis::X => (t, v),
+            Axis::Y => (v, t),
+        }
+    }
+
+    /// A human-readable account of the verdict at `o` (for failure reports).
+    pub fn explain(&self, o: Pt) -> String {
+        let (v, st) = self.classify_stats(o);
+        match st.witness {
+            Some((i, t)) => {
+                let c = self.trajectory_point(i, t);
+                format!(
+                    "{v:?}: piece {} at {}={t:.17e} gives c = ({:.17e}, {:.17e}); o - c = ({:.6e}, {:.6e}) is inside P at depth {:.3e}",
+                    i + 1,
+                    self.pieces[i].axis.name(),
+                    c.0,
+                    c.1,
+                    o.0 - c.0,
+                    o.1 - c.1,
+                    -polygon_level(&self.polygon, (o.0 - c.0, o.1 - c.1))
+                )
+            }
+            None => format!(
+                "{v:?} ({} sub-intervals, budget exhausted: {})",
+                st.nodes, st.exhausted
+            ),
         }
     }
 
