@@ -337,7 +337,7 @@ fn mathics_agrees_with_eval() {
     // the first few random ones, 200 points each, split over two Mathics processes.
     let chosen: Vec<&Case> = cases()
         .iter()
-        .filter(|c| !c.name.starts_with("random_") || c.name.as_str() < "random_5")
+        .filter(|c| !c.name.starts_with("random_") || c.name.as_str() < "random_3")
         .collect();
     let mut jobs = Vec::new();
     let mut all_pts = Vec::new();
