@@ -13,9 +13,11 @@
 //! along the chord direction instead of horizontally, which makes the band exact with only the
 //! `a`-range guard (no between-lines guard is needed).
 
-use crate::exact::{approx, compare};
+use crate::decide::Decider;
+use crate::exact::approx;
 use crate::polygon::{Point, Polygon};
 use crate::trajectory::LocalPiece;
+use crate::RegionError;
 use corners_expr::{Expr, Formula, Rel};
 use std::cmp::Ordering;
 
@@ -32,8 +34,35 @@ pub struct SubInterval {
     pub lower: usize,
 }
 
-/// The active corners on `(t0, t1)`, read off the tangent where it is farthest from every side.
+/// The active corners `(upper, lower)` on `(t0, t1)`.
+///
+/// Numeric pieces: read off the tangent at the sample where it is farthest from every side
+/// direction. Symbolic pieces: off the tangent at one interior point, with exact comparisons
+/// (forking where the assumptions do not decide).
 pub fn active_corners(
+    piece: &LocalPiece,
+    polygon: &Polygon,
+    t0: Option<&Expr>,
+    t1: Option<&Expr>,
+    d: &mut Decider,
+) -> Result<(usize, usize), RegionError> {
+    if piece.is_numeric() && polygon.is_numeric() {
+        return Ok(active_corners_numeric(piece, polygon, t0, t1));
+    }
+    let t = match (t0, t1) {
+        (Some(a), Some(b)) => d.simplify((a.clone() + b.clone()) / Expr::int(2)),
+        (Some(a), None) => d.simplify(a.clone() + Expr::one()),
+        (None, Some(b)) => d.simplify(b.clone() - Expr::one()),
+        (None, None) => Expr::zero(),
+    };
+    let slope = d.simplify(piece.df.subs(piece.var.name(), &t));
+    // The local normal (-f', 1), in global coordinates.
+    let normal = piece.global((-slope).simplify(), Expr::one());
+    polygon.extremes_exact(&normal, d)
+}
+
+/// [`active_corners`] for a numeric piece and polygon.
+fn active_corners_numeric(
     piece: &LocalPiece,
     polygon: &Polygon,
     t0: Option<&Expr>,
@@ -86,15 +115,21 @@ fn normalise(v: (f64, f64)) -> (f64, f64) {
 
 /// The band of a sub-interval: the `a`-range guard and the corner-pair product test of Eq. 4,
 /// with the clipped corner curves of Eq. 5.
-pub fn band(piece: &LocalPiece, polygon: &Polygon, sub: &SubInterval, o: &Point) -> Formula {
+pub fn band(
+    piece: &LocalPiece,
+    polygon: &Polygon,
+    sub: &SubInterval,
+    o: &Point,
+    d: &mut Decider,
+) -> Result<Formula, RegionError> {
     let (ao, bo) = piece.local(o);
     let vi = piece.local(&polygon.vertices[sub.upper]);
     let vj = piece.local(&polygon.vertices[sub.lower]);
-    let ua = (vi.0.clone() - vj.0.clone()).simplify();
-    let ub = (vi.1.clone() - vj.1.clone()).simplify();
-    let chord_vertical = compare(&ua, &Expr::zero()) == Some(Ordering::Equal);
-    let (amin, amax) = match compare(&vi.0, &vj.0) {
-        Some(Ordering::Greater) => (vj.0.clone(), vi.0.clone()),
+    let ua = d.simplify(vi.0.clone() - vj.0.clone());
+    let ub = d.simplify(vi.1.clone() - vj.1.clone());
+    let chord_vertical = d.sign(&ua)? == Ordering::Equal;
+    let (amin, amax) = match d.cmp(&vi.0, &vj.0)? {
+        Ordering::Greater => (vj.0.clone(), vi.0.clone()),
         _ => (vi.0.clone(), vj.0.clone()),
     };
     let mut parts = Vec::new();
@@ -112,11 +147,11 @@ pub fn band(piece: &LocalPiece, polygon: &Polygon, sub: &SubInterval, o: &Point)
             (t1.clone() + amax).simplify(),
         ));
     }
-    let slope = (!chord_vertical).then(|| (ub / ua).simplify());
+    let slope = (!chord_vertical).then(|| d.simplify(ub / ua));
     let g = |v: &Point| clipped_g(piece, sub, &ao, v, slope.as_ref());
     let product = (bo.clone() - g(&vi)) * (bo - g(&vj));
     parts.push(Formula::rel(product, Rel::Le, Expr::zero()));
-    Formula::and(parts)
+    Ok(Formula::and(parts))
 }
 
 /// Eq. 5 for the corner at offset `v`: `f(ao - da) + db` inside the sub-interval, continued

@@ -4,6 +4,7 @@
 //! corner pairs between them, the notches, and the quantifier-free unsafe formula of Eq. 6.
 
 pub mod active_corners;
+pub mod decide;
 pub mod exact;
 pub mod polygon;
 pub mod region;

@@ -1,5 +1,6 @@
 //! The effective polygon: the vehicle, Minkowski-summed with the reflected obstacle (App. B).
 
+use crate::decide::Decider;
 use crate::exact::{approx, compare};
 use crate::RegionError;
 use corners_expr::{Expr, Formula, Rel};
@@ -79,23 +80,45 @@ impl Polygon {
         Ok(Polygon { vertices, approx })
     }
 
-    /// The effective polygon `vehicle + (-obstacle)`.
-    pub fn effective(vehicle: &Shape, obstacle: &Shape) -> Result<Polygon, RegionError> {
+    /// The effective polygon `vehicle + (-obstacle)` (Appendix B).
+    pub fn effective(
+        vehicle: &Shape,
+        obstacle: &Shape,
+        d: &mut Decider,
+    ) -> Result<Polygon, RegionError> {
         let p = corners_lang::shape::vertices(vehicle);
-        let q = match obstacle {
+        let q: Vec<Point> = match obstacle {
             Shape::Point => vec![(Expr::zero(), Expr::zero())],
-            s => corners_lang::shape::vertices(s),
+            s => corners_lang::shape::vertices(s)
+                .into_iter()
+                .map(|(x, y)| ((-x).simplify(), (-y).simplify()))
+                .collect(),
         };
-        let mut sums = Vec::with_capacity(p.len() * q.len());
-        for (px, py) in &p {
-            for (qx, qy) in &q {
-                sums.push((
-                    (px.clone() - qx.clone()).simplify(),
-                    (py.clone() - qy.clone()).simplify(),
-                ));
+        let numeric = p
+            .iter()
+            .chain(&q)
+            .all(|(x, y)| x.is_constant() && y.is_constant());
+        if numeric {
+            let mut sums = Vec::with_capacity(p.len() * q.len());
+            for (px, py) in &p {
+                for (qx, qy) in &q {
+                    sums.push((
+                        (px.clone() + qx.clone()).simplify(),
+                        (py.clone() + qy.clone()).simplify(),
+                    ));
+                }
             }
+            return Polygon::hull(sums);
         }
-        Polygon::hull(sums)
+        let p = convex_ccw(p, d)?;
+        let vertices = if q.len() == 1 {
+            p
+        } else {
+            let q = convex_ccw(q, d)?;
+            convex_ccw(minkowski(&p, &q, d)?, d)?
+        };
+        let approx = vec![(f64::NAN, f64::NAN); vertices.len()];
+        Ok(Polygon { vertices, approx })
     }
 
     /// The number of vertices.
@@ -125,6 +148,36 @@ impl Polygon {
                 )
             })
             .collect()
+    }
+
+    /// The vertices farthest along the exact direction `+n` and along `-n`.
+    pub fn extremes_exact(
+        &self,
+        n: &Point,
+        d: &mut Decider,
+    ) -> Result<(usize, usize), RegionError> {
+        let dots: Vec<Expr> = self
+            .vertices
+            .iter()
+            .map(|v| d.simplify(n.0.clone() * v.0.clone() + n.1.clone() * v.1.clone()))
+            .collect();
+        let (mut hi, mut lo) = (0, 0);
+        for i in 1..self.len() {
+            if d.cmp(&dots[i], &dots[hi])? == Ordering::Greater {
+                hi = i;
+            }
+            if d.cmp(&dots[i], &dots[lo])? == Ordering::Less {
+                lo = i;
+            }
+        }
+        Ok((hi, lo))
+    }
+
+    /// Whether every vertex has a finite `f64` value (a fully numeric polygon).
+    pub fn is_numeric(&self) -> bool {
+        self.approx
+            .iter()
+            .all(|(x, y)| x.is_finite() && y.is_finite())
     }
 
     /// The vertices farthest along `+n` and along `-n` (ties: the first found).
@@ -166,4 +219,103 @@ fn turn(a: &Point, b: &Point, c: &Point) -> Option<Ordering> {
     let cross = (b.0.clone() - a.0.clone()) * (c.1.clone() - a.1.clone())
         - (b.1.clone() - a.1.clone()) * (c.0.clone() - a.0.clone());
     compare(&cross.expand(), &Expr::zero())
+}
+
+/// The cross product `a x b` of two exact vectors.
+fn cross(a: &Point, b: &Point) -> Expr {
+    a.0.clone() * b.1.clone() - a.1.clone() * b.0.clone()
+}
+
+/// Orient `pts` counterclockwise and check convexity under the decider; collinear vertices
+/// are dropped.
+fn convex_ccw(mut pts: Vec<Point>, d: &mut Decider) -> Result<Vec<Point>, RegionError> {
+    let n = pts.len();
+    let area2 = Expr::add_all((0..n).map(|k| cross(&pts[k], &pts[(k + 1) % n])));
+    match d.sign(&area2)? {
+        Ordering::Less => pts.reverse(),
+        Ordering::Equal => return Err(RegionError::Polygon("the polygon has no area".into())),
+        Ordering::Greater => {}
+    }
+    let mut k = 0;
+    while k < pts.len() && pts.len() >= 3 {
+        let m = pts.len();
+        let (a, b, c) = (&pts[(k + m - 1) % m], &pts[k], &pts[(k + 1) % m]);
+        let e1 = (b.0.clone() - a.0.clone(), b.1.clone() - a.1.clone());
+        let e2 = (c.0.clone() - b.0.clone(), c.1.clone() - b.1.clone());
+        match d.sign(&cross(&e1, &e2))? {
+            Ordering::Greater => k += 1,
+            Ordering::Equal => {
+                pts.remove(k);
+            }
+            Ordering::Less => {
+                return Err(RegionError::Polygon(format!(
+                    "not convex at vertex ({}, {}) under the assumptions",
+                    pts[k].0, pts[k].1
+                )))
+            }
+        }
+    }
+    if pts.len() < 3 {
+        return Err(RegionError::Polygon(
+            "fewer than 3 distinct vertices".into(),
+        ));
+    }
+    Ok(pts)
+}
+
+/// The Minkowski sum of two counterclockwise convex polygons, by merging their edges in angular
+/// order from their lowest vertices.
+fn minkowski(p: &[Point], q: &[Point], d: &mut Decider) -> Result<Vec<Point>, RegionError> {
+    let lowest = |pts: &[Point], d: &mut Decider| -> Result<usize, RegionError> {
+        let mut best = 0;
+        for i in 1..pts.len() {
+            let by_y = d.cmp(&pts[i].1, &pts[best].1)?;
+            if by_y == Ordering::Less
+                || (by_y == Ordering::Equal && d.cmp(&pts[i].0, &pts[best].0)? == Ordering::Less)
+            {
+                best = i;
+            }
+        }
+        Ok(best)
+    };
+    let (i0, j0) = (lowest(p, d)?, lowest(q, d)?);
+    let edge = |pts: &[Point], k: usize| {
+        let (a, b) = (&pts[k % pts.len()], &pts[(k + 1) % pts.len()]);
+        (b.0.clone() - a.0.clone(), b.1.clone() - a.1.clone())
+    };
+    let (n, m) = (p.len(), q.len());
+    let mut cur = (
+        p[i0].0.clone() + q[j0].0.clone(),
+        p[i0].1.clone() + q[j0].1.clone(),
+    );
+    let mut out = Vec::with_capacity(n + m);
+    let (mut i, mut j) = (0, 0);
+    while i < n || j < m {
+        out.push((d.simplify(cur.0.clone()), d.simplify(cur.1.clone())));
+        let step = if i == n {
+            Ordering::Less
+        } else if j == m {
+            Ordering::Greater
+        } else {
+            d.sign(&cross(&edge(p, i0 + i), &edge(q, j0 + j)))?
+        };
+        let mut advance = |e: Point| cur = (cur.0.clone() + e.0, cur.1.clone() + e.1);
+        match step {
+            Ordering::Greater => {
+                advance(edge(p, i0 + i));
+                i += 1;
+            }
+            Ordering::Less => {
+                advance(edge(q, j0 + j));
+                j += 1;
+            }
+            Ordering::Equal => {
+                advance(edge(p, i0 + i));
+                advance(edge(q, j0 + j));
+                i += 1;
+                j += 1;
+            }
+        }
+    }
+    Ok(out)
 }

@@ -1,10 +1,11 @@
 //! The result of generation and its entry point (Eq. 6).
 
 use crate::active_corners::{active_corners, band, SubInterval};
+use crate::decide::Decider;
 use crate::polygon::Polygon;
 use crate::trajectory::LocalPiece;
 use crate::transition::transition_points;
-use corners_expr::{Expr, Formula};
+use corners_expr::{Assumptions, Expr, Formula};
 use corners_lang::Spec;
 use serde::{Deserialize, Serialize};
 
@@ -74,6 +75,12 @@ pub enum RegionError {
     /// The vehicle or obstacle polygon is degenerate.
     #[error("bad polygon: {0}")]
     Polygon(String),
+    /// Too many cases of parameter orderings.
+    #[error("too many cases: {0}")]
+    TooManyCases(String),
+    /// Internal: the guards of a case contradict the assumptions (the case is dropped).
+    #[error("the assumptions of this case contradict each other")]
+    Infeasible,
     /// A piece is not a finite real number somewhere on its domain.
     #[error("piece {} is undefined at {at} (its value is not a finite real number)", .piece + 1)]
     Undefined {
@@ -84,26 +91,123 @@ pub enum RegionError {
     },
 }
 
+/// How many runs of the generator (cases, feasible or not) a symbolic spec may take.
+const MAX_RUNS: usize = 4096;
+
 /// Generate the unsafe region of `spec` (Eq. 6).
+///
+/// A numeric spec gives one case. With symbolic parameters every comparison the assumptions
+/// do not decide splits the generation into cases (see [`crate::decide`]); the formula is then
+/// the disjunction of `guards and formula` over the feasible cases.
 pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
-    if !spec.params.is_empty() {
-        return Err(RegionError::Unsupported(format!(
-            "symbolic parameters ({}): instantiate them with --set",
-            spec.params
-                .iter()
-                .map(|p| p.name.as_str())
-                .collect::<Vec<_>>()
-                .join(", ")
-        )));
+    if spec.params.is_empty() {
+        let case = generate_case(spec, &mut Decider::numeric())?;
+        return Ok(case.into_region(spec, Vec::new()));
     }
-    let polygon = Polygon::effective(&spec.vehicle, &spec.obstacle)?;
+    let mut facts = Assumptions::new();
+    for p in &spec.params {
+        for a in &p.assumptions {
+            facts.assume(a.clone());
+        }
+    }
+    let mut stack: Vec<Vec<bool>> = vec![Vec::new()];
+    let mut cases: Vec<(Vec<Formula>, Case)> = Vec::new();
+    let mut runs = 0;
+    while let Some(script) = stack.pop() {
+        runs += 1;
+        if runs > MAX_RUNS {
+            return Err(RegionError::TooManyCases(format!(
+                "more than {MAX_RUNS} orderings of transition points and piece boundaries; add \
+                 assumptions or instantiate parameters"
+            )));
+        }
+        let mut d = Decider::symbolic(facts.clone(), script.clone());
+        let result = generate_case(spec, &mut d);
+        let taken = d.taken();
+        for k in script.len()..taken.len() {
+            let mut alt = taken[..k].to_vec();
+            alt.push(!taken[k]);
+            stack.push(alt);
+        }
+        match result {
+            Ok(case) => cases.push((d.guards().to_vec(), case)),
+            Err(RegionError::Infeasible) => {}
+            Err(e) => return Err(e),
+        }
+    }
+    let n = cases.len();
+    let mut merged: Option<Case> = None;
+    let mut disjuncts = Vec::with_capacity(n);
+    for (guards, case) in cases {
+        disjuncts.push(Formula::and(
+            guards.into_iter().chain([case.formula.clone()]),
+        ));
+        merged = Some(match merged {
+            None => case,
+            Some(mut m) => {
+                for t in case.transitions {
+                    if !m.transitions.contains(&t) {
+                        m.transitions.push(t);
+                    }
+                }
+                for nt in case.notches {
+                    if !m.notches.iter().any(|x| x.at == nt.at) {
+                        m.notches.push(nt);
+                    }
+                }
+                m
+            }
+        });
+    }
+    let mut case = merged.ok_or(RegionError::Infeasible)?;
+    case.formula = Formula::or(disjuncts);
+    let mut region = case.into_region(spec, Vec::new());
+    region.stats.cases = n;
+    Ok(region)
+}
+
+/// One case of generation: the region under one ordering of its split points.
+struct Case {
+    polygon: Vec<(Expr, Expr)>,
+    transitions: Vec<TransitionPoint>,
+    notches: Vec<Notch>,
+    formula: Formula,
+}
+
+impl Case {
+    fn into_region(self, spec: &Spec, _guards: Vec<Formula>) -> Region {
+        let stats = Stats {
+            pieces: spec.pieces.len(),
+            transition_points: self.transitions.len(),
+            clauses: match &self.formula {
+                Formula::Or(ps) => ps.len(),
+                Formula::False => 0,
+                _ => 1,
+            },
+            atoms: self.formula.atom_count(),
+            cases: 1,
+        };
+        Region {
+            params: spec.params.iter().map(|p| p.name.clone()).collect(),
+            polygon: self.polygon,
+            transition_points: self.transitions,
+            notches: self.notches,
+            formula: self.formula,
+            stats,
+        }
+    }
+}
+
+/// Eq. 6 for one case: bands between consecutive split points, and notches at split points.
+fn generate_case(spec: &Spec, d: &mut Decider) -> Result<Case, RegionError> {
+    let polygon = Polygon::effective(&spec.vehicle, &spec.obstacle, d)?;
     let o = (Expr::sym(XO), Expr::sym(YO));
     let mut transitions = Vec::new();
     let mut bands = Vec::new();
     let mut notches: Vec<Notch> = Vec::new();
     for (index, piece) in spec.pieces.iter().enumerate() {
         let piece = LocalPiece::new(index, piece)?;
-        let inner = transition_points(&piece, &polygon)?;
+        let inner = transition_points(&piece, &polygon, d)?;
         for t in &inner {
             transitions.push(TransitionPoint {
                 piece: index,
@@ -123,38 +227,24 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
             }
         }
         for w in ends.windows(2) {
-            let (upper, lower) = active_corners(&piece, &polygon, w[0].as_ref(), w[1].as_ref());
+            let (upper, lower) = active_corners(&piece, &polygon, w[0].as_ref(), w[1].as_ref(), d)?;
             let sub = SubInterval {
                 t0: w[0].clone(),
                 t1: w[1].clone(),
                 upper,
                 lower,
             };
-            bands.push(band(&piece, &polygon, &sub, &o));
+            bands.push(band(&piece, &polygon, &sub, &o, d)?);
         }
     }
     let clauses: Vec<Formula> = bands
         .into_iter()
         .chain(notches.iter().map(|n| n.formula.clone()))
         .collect();
-    let formula = Formula::or(clauses);
-    let stats = Stats {
-        pieces: spec.pieces.len(),
-        transition_points: transitions.len(),
-        clauses: match &formula {
-            Formula::Or(ps) => ps.len(),
-            Formula::False => 0,
-            _ => 1,
-        },
-        atoms: formula.atom_count(),
-        cases: 1,
-    };
-    Ok(Region {
-        params: spec.params.iter().map(|p| p.name.clone()).collect(),
+    Ok(Case {
         polygon: polygon.vertices.clone(),
-        transition_points: transitions,
+        transitions,
         notches,
-        formula,
-        stats,
+        formula: Formula::or(clauses),
     })
 }

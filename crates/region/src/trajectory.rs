@@ -43,8 +43,18 @@ impl LocalPiece {
             lo,
             hi,
         };
-        local.check_defined()?;
+        if local.is_numeric() {
+            local.check_defined()?;
+        }
         Ok(local)
+    }
+
+    /// Whether the piece has no parameters: `f` in its variable only, constant domain ends.
+    pub fn is_numeric(&self) -> bool {
+        let var = self.var.name();
+        self.f.free_symbols().iter().all(|s| s == var)
+            && self.lo.as_ref().is_none_or(Expr::is_constant)
+            && self.hi.as_ref().is_none_or(Expr::is_constant)
     }
 
     /// `f(t)`, simplified.

@@ -13,7 +13,8 @@
 //!    square, solve the quadratic exactly, keep roots where `phi` vanishes.
 //! 3. Anything else: sign-change isolation on the domain, refined to adjacent floats.
 
-use crate::exact::{approx, compare};
+use crate::decide::Decider;
+use crate::exact::approx;
 use crate::polygon::{Point, Polygon};
 use crate::trajectory::LocalPiece;
 use crate::RegionError;
@@ -23,86 +24,123 @@ use num_traits::Zero;
 use std::cmp::Ordering;
 
 /// The parameters of the transition points strictly inside the piece's domain, ascending.
-pub fn transition_points(piece: &LocalPiece, polygon: &Polygon) -> Result<Vec<Expr>, RegionError> {
+pub fn transition_points(
+    piece: &LocalPiece,
+    polygon: &Polygon,
+    d: &mut Decider,
+) -> Result<Vec<Expr>, RegionError> {
     let mut found: Vec<Expr> = Vec::new();
-    for side in unique_directions(piece, &polygon.sides()) {
-        for t in side_roots(piece, &side)? {
-            if inside(piece, &t) {
+    for side in unique_directions(piece, &polygon.sides(), d)? {
+        for t in side_roots(piece, &side, d)? {
+            if inside(piece, &t, d)? {
                 found.push(t);
             }
         }
     }
-    found.sort_by(|a, b| approx(a).partial_cmp(&approx(b)).unwrap_or(Ordering::Equal));
-    found.dedup_by(|a, b| compare(a, b) == Some(Ordering::Equal));
-    Ok(found)
+    d.sort_by_key(&mut found, |t| t)?;
+    let mut out: Vec<Expr> = Vec::with_capacity(found.len());
+    for t in found {
+        match out.last() {
+            Some(last) if d.equal(last, &t)? => {}
+            _ => out.push(t),
+        }
+    }
+    Ok(out)
 }
 
 /// Side directions in the local frame, one per direction modulo 180 degrees.
-fn unique_directions(piece: &LocalPiece, sides: &[Point]) -> Vec<Point> {
+fn unique_directions(
+    piece: &LocalPiece,
+    sides: &[Point],
+    d: &mut Decider,
+) -> Result<Vec<Point>, RegionError> {
     let mut out: Vec<Point> = Vec::new();
     for s in sides {
         let (sa, sb) = piece.local(s);
-        let parallel = out.iter().any(|(ua, ub)| {
-            let cross = (ua.clone() * sb.clone() - ub.clone() * sa.clone()).simplify();
-            compare(&cross, &Expr::zero()) == Some(Ordering::Equal)
-        });
+        let mut parallel = false;
+        for (ua, ub) in &out {
+            let cross = ua.clone() * sb.clone() - ub.clone() * sa.clone();
+            if d.sign(&cross)? == Ordering::Equal {
+                parallel = true;
+                break;
+            }
+        }
         if !parallel {
             out.push((sa, sb));
         }
     }
-    out
+    Ok(out)
 }
 
 /// Whether `t` lies strictly inside the domain.
-fn inside(piece: &LocalPiece, t: &Expr) -> bool {
-    let above = piece
-        .lo
-        .as_ref()
-        .is_none_or(|lo| compare(t, lo) == Some(Ordering::Greater));
-    let below = piece
-        .hi
-        .as_ref()
-        .is_none_or(|hi| compare(t, hi) == Some(Ordering::Less));
-    above && below
+fn inside(piece: &LocalPiece, t: &Expr, d: &mut Decider) -> Result<bool, RegionError> {
+    if let Some(lo) = &piece.lo {
+        if d.cmp(t, lo)? != Ordering::Greater {
+            return Ok(false);
+        }
+    }
+    if let Some(hi) = &piece.hi {
+        if d.cmp(t, hi)? != Ordering::Less {
+            return Ok(false);
+        }
+    }
+    Ok(true)
 }
 
 /// Candidate parameters where `phi = s_a f' - s_b` changes sign, for one side direction.
-fn side_roots(piece: &LocalPiece, side: &Point) -> Result<Vec<Expr>, RegionError> {
+fn side_roots(piece: &LocalPiece, side: &Point, d: &mut Decider) -> Result<Vec<Expr>, RegionError> {
     let var = piece.var.name();
     let (sa, sb) = side;
-    let phi = (sa.clone() * piece.df.clone() - sb.clone())
-        .expand()
-        .simplify();
-    if let Some(coeffs) = constant_coefficients(&phi, var) {
-        return polynomial_roots(piece, coeffs);
+    let phi = d.simplify((sa.clone() * piece.df.clone() - sb.clone()).expand());
+    if let Some(coeffs) = coefficients(&phi, var) {
+        return polynomial_roots(piece, coeffs, d);
     }
-    if let Some(roots) = radical_roots(piece, side) {
+    if let Some(roots) = radical_roots(piece, side, d)? {
         return Ok(roots);
+    }
+    if !piece.is_numeric() {
+        return Err(RegionError::Unsupported(format!(
+            "piece {}: the transition points of `{}` with symbolic parameters have no closed \
+             form here (polynomial and circle-arc pieces do); instantiate the parameters with --set",
+            piece.index + 1,
+            piece.f
+        )));
     }
     numeric_sign_changes(piece, &phi)
 }
 
-/// The coefficients of `e` as a polynomial in `var`, when they are all constants.
-fn constant_coefficients(e: &Expr, var: &str) -> Option<Vec<Expr>> {
+/// The coefficients of `e` as a polynomial in `var` (they may hold parameters).
+fn coefficients(e: &Expr, var: &str) -> Option<Vec<Expr>> {
     let coeffs = e.as_polynomial(var)?;
     coeffs
         .iter()
-        .all(|c| c.free_symbols().is_empty())
+        .all(|c| !c.contains_symbol(var))
         .then_some(coeffs)
 }
 
-/// Real roots of the polynomial with these (constant) coefficients, lowest degree first.
-fn polynomial_roots(piece: &LocalPiece, mut c: Vec<Expr>) -> Result<Vec<Expr>, RegionError> {
-    while c
-        .last()
-        .is_some_and(|k| compare(k, &Expr::zero()) == Some(Ordering::Equal))
-    {
+/// Real roots of the polynomial with these coefficients, lowest degree first.
+fn polynomial_roots(
+    piece: &LocalPiece,
+    mut c: Vec<Expr>,
+    d: &mut Decider,
+) -> Result<Vec<Expr>, RegionError> {
+    while let Some(k) = c.last() {
+        if d.sign(k)? != Ordering::Equal {
+            break;
+        }
         c.pop();
     }
     Ok(match c.len() {
         0 | 1 => Vec::new(),
-        2 => vec![(-c[0].clone() / c[1].clone()).simplify()],
-        3 => quadratic_roots(&c[0], &c[1], &c[2]),
+        2 => vec![d.simplify(-c[0].clone() / c[1].clone())],
+        3 => quadratic_roots(&c[0], &c[1], &c[2], d)?,
+        _ if !c.iter().all(Expr::is_constant) => {
+            return Err(RegionError::Unsupported(format!(
+                "piece {}: a transition equation of degree {} with symbolic coefficients",
+                piece.index + 1,
+                c.len() - 1
+            )))
+        }
         _ => {
             // Exact isolation needs rational coefficients; radicals (a hexagon's sqrt(3)) fall
             // back to sign-change isolation on a bounded window holding every real root.
@@ -117,7 +155,6 @@ fn polynomial_roots(piece: &LocalPiece, mut c: Vec<Expr>) -> Result<Vec<Expr>, R
         }
     })
 }
-
 /// `1 + max |c_k / c_n|`: every real root lies in `[-bound, bound]`.
 fn cauchy_bound(c: &[Expr]) -> f64 {
     let lead = approx(&c[c.len() - 1]).abs();
@@ -129,73 +166,103 @@ fn cauchy_bound(c: &[Expr]) -> f64 {
 }
 
 /// Roots of `c0 + c1 t + c2 t^2` (`c2 != 0`), exact; a double root is dropped (no sign change).
-fn quadratic_roots(c0: &Expr, c1: &Expr, c2: &Expr) -> Vec<Expr> {
-    let disc = (c1.clone().powi(2) - Expr::int(4) * c2.clone() * c0.clone())
-        .expand()
-        .simplify();
-    match compare(&disc, &Expr::zero()) {
-        Some(Ordering::Less) | Some(Ordering::Equal) => Vec::new(),
-        _ => {
-            let r = disc.sqrt().simplify();
+fn quadratic_roots(
+    c0: &Expr,
+    c1: &Expr,
+    c2: &Expr,
+    d: &mut Decider,
+) -> Result<Vec<Expr>, RegionError> {
+    let disc = d.simplify((c1.clone().powi(2) - Expr::int(4) * c2.clone() * c0.clone()).expand());
+    Ok(match d.sign(&disc)? {
+        Ordering::Less | Ordering::Equal => Vec::new(),
+        Ordering::Greater => {
+            let r = d.simplify(disc.sqrt());
             let two_a = Expr::int(2) * c2.clone();
             vec![
-                ((-c1.clone() - r.clone()) / two_a.clone()).simplify(),
-                ((-c1.clone() + r) / two_a).simplify(),
+                d.simplify((-c1.clone() - r.clone()) / two_a.clone()),
+                d.simplify((-c1.clone() + r) / two_a),
             ]
         }
-    }
+    })
 }
 
 /// Strategy 2: `f = A + k sqrt(q)` with `A` of degree <= 1 and `q` of degree <= 2 in `t`.
-fn radical_roots(piece: &LocalPiece, side: &Point) -> Option<Vec<Expr>> {
+///
+/// `phi = s_a (c1 + k q' / (2 sqrt q)) - s_b = 0` iff `s_a k q' = 2 (s_b - s_a c1) sqrt q`:
+/// squared, `(s_a k q')^2 - 4 (s_b - s_a c1)^2 q = 0`, of degree <= 2; a root of the square is
+/// kept when `q > 0` there and both sides of the unsquared equation have the same sign.
+fn radical_roots(
+    piece: &LocalPiece,
+    side: &Point,
+    d: &mut Decider,
+) -> Result<Option<Vec<Expr>>, RegionError> {
     let var = piece.var.name();
     let terms = match piece.f.clone().expand() {
         Expr::Add(ts) => ts,
         t => vec![t],
     };
-    let (mut k, mut q, mut rest) = (None, None, Vec::new());
+    let (mut k, mut q, mut rest) = (Vec::new(), None, Vec::new());
     for t in terms {
-        let (coef, core) = t.clone().split_coefficient();
-        match core {
-            Expr::Pow(base, e)
-                if q.is_none() && e.as_rational() == Some(&Rational::new(1.into(), 2.into())) =>
-            {
-                k = Some(Expr::num(coef));
-                q = Some(*base);
+        let factors = match t.clone() {
+            Expr::Mul(fs) => fs,
+            f => vec![f],
+        };
+        let half = Rational::new(1.into(), 2.into());
+        let root = factors
+            .iter()
+            .position(|f| matches!(f, Expr::Pow(_, e) if e.as_rational() == Some(&half)));
+        match root {
+            Some(pos) if q.is_none() || q.as_ref() == Some(&factors[pos]) => {
+                let Expr::Pow(base, _) = factors[pos].clone() else {
+                    unreachable!("matched a power above")
+                };
+                let coef = Expr::mul_all(
+                    factors
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| *i != pos)
+                        .map(|(_, f)| f.clone()),
+                );
+                if coef.contains_symbol(var) {
+                    return Ok(None);
+                }
+                q = Some(factors[pos].clone());
+                k.push((coef, *base));
             }
             _ => rest.push(t),
         }
     }
-    let (k, q) = (k?, q?);
+    let Some(_) = q else { return Ok(None) };
+    let base = k[0].1.clone();
+    let k = Expr::add_all(k.into_iter().map(|(c, _)| c));
     let a = Expr::add_all(rest);
-    let a_c = constant_coefficients(&a, var)?;
-    let q_c = constant_coefficients(&q.clone().expand(), var)?;
+    let (Some(a_c), Some(q_c)) = (coefficients(&a, var), coefficients(&base.expand(), var)) else {
+        return Ok(None);
+    };
     if a_c.len() > 2 || q_c.len() > 3 {
-        return None;
+        return Ok(None);
     }
     let c1 = a_c.get(1).cloned().unwrap_or_else(Expr::zero);
-    let dq = q.diff(var).expand().simplify();
+    let dq = d.simplify(base.diff(var).expand());
     let (sa, sb) = side;
-    // phi = sa (c1 + k q' / (2 sqrt q)) - sb = 0  <=>  sa k q' = 2 (sb - sa c1) sqrt q;
-    // squared: (sa k q')^2 - 4 (sb - sa c1)^2 q = 0, a polynomial of degree <= 2.
-    let lhs = (sa.clone() * k * dq).powi(2);
-    let rhs = Expr::int(4) * (sb.clone() - sa.clone() * c1).powi(2) * q.clone();
-    let squared = (lhs - rhs).expand().simplify();
-    let coeffs = constant_coefficients(&squared, var)?;
-    let roots = polynomial_roots(piece, coeffs).ok()?;
-    // Keep the roots of phi itself: inside the radical's domain and phi = 0 up to rounding.
-    let phi = (sa.clone() * piece.df.clone() - sb.clone()).simplify();
-    Some(
-        roots
-            .into_iter()
-            .filter(|r| {
-                let qr = approx(&q.subs(var, r));
-                let v = phi.eval(&[(var, approx(r))]).unwrap_or(f64::NAN);
-                let scale = approx(&sa.clone()).abs() + approx(&sb.clone()).abs();
-                qr > 0.0 && v.abs() <= 1e-7 * scale.max(1.0)
-            })
-            .collect(),
-    )
+    let lhs = (sa.clone() * k.clone() * dq.clone()).powi(2);
+    let rhs = Expr::int(4) * (sb.clone() - sa.clone() * c1.clone()).powi(2) * base.clone();
+    let squared = d.simplify((lhs - rhs).expand());
+    let Some(coeffs) = coefficients(&squared, var) else {
+        return Ok(None);
+    };
+    let mut kept = Vec::new();
+    for r in polynomial_roots(piece, coeffs, d)? {
+        if d.sign(&base.subs(var, &r))? != Ordering::Greater {
+            continue;
+        }
+        let left = sa.clone() * k.clone() * dq.subs(var, &r);
+        let right = sb.clone() - sa.clone() * c1.clone();
+        if d.sign(&left)? == d.sign(&right)? {
+            kept.push(r);
+        }
+    }
+    Ok(Some(kept))
 }
 
 /// Strategy 3 on the whole domain; an unbounded end is cut where a tail `[T, oo)` provably has
