@@ -16,6 +16,7 @@
 use crate::decide::Decider;
 use crate::exact::approx;
 use crate::polygon::{Point, Polygon};
+use crate::tidy;
 use crate::trajectory::LocalPiece;
 use crate::RegionError;
 use corners_expr::{Expr, Formula, Rel};
@@ -134,18 +135,10 @@ pub fn band(
     };
     let mut parts = Vec::new();
     if let Some(t0) = &sub.t0 {
-        parts.push(Formula::rel(
-            ao.clone(),
-            Rel::Ge,
-            (t0.clone() + amin).simplify(),
-        ));
+        parts.push(tidy::relation(ao.clone(), Rel::Ge, t0.clone() + amin));
     }
     if let Some(t1) = &sub.t1 {
-        parts.push(Formula::rel(
-            ao.clone(),
-            Rel::Le,
-            (t1.clone() + amax).simplify(),
-        ));
+        parts.push(tidy::relation(ao.clone(), Rel::Le, t1.clone() + amax));
     }
     let slope = (!chord_vertical).then(|| d.simplify(ub / ua));
     let g = |v: &Point| clipped_g(piece, sub, &ao, v, slope.as_ref());
@@ -173,7 +166,10 @@ fn clipped_g(
     for (end, rel) in [(&sub.t0, Rel::Le), (&sub.t1, Rel::Ge)] {
         if let Some(t) = end {
             let value = piece.at(t) + v.1.clone() + (arg.clone() - t.clone()) * m.clone();
-            branches.push((value.simplify(), Formula::rel(arg.clone(), rel, t.clone())));
+            branches.push((
+                value.simplify(),
+                tidy::relation(arg.clone(), rel, t.clone()),
+            ));
         }
     }
     if branches.is_empty() {

@@ -8,6 +8,7 @@ pub mod decide;
 pub mod exact;
 pub mod polygon;
 pub mod region;
+pub mod tidy;
 pub mod trajectory;
 pub mod transition;
 

@@ -204,7 +204,7 @@ impl Polygon {
             // cross(e, O - c - a) >= 0, written as ex*yo - ey*xo >= ex*(cy + ay) - ey*(cx + ax).
             let lhs = ex.clone() * o.1.clone() - ey.clone() * o.0.clone();
             let rhs = ex * (c.1.clone() + a.1.clone()) - ey * (c.0.clone() + a.0.clone());
-            Formula::rel(lhs.simplify(), Rel::Ge, rhs.simplify())
+            crate::tidy::relation(lhs, Rel::Ge, rhs)
         }))
     }
 }
