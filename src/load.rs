@@ -100,3 +100,33 @@ pub fn load(path: &Path, sets: &[(String, Expr)]) -> Result<Loaded, String> {
         region: Box::new(region),
     })
 }
+
+/// A plotting window `[xmin, xmax, ymin, ymax]` around the region: the notch points and
+/// transition points, widened by the polygon's extent (a formula read from JSON: `[-10, 10]^2`).
+pub fn window(loaded: &Loaded) -> [f64; 4] {
+    let Loaded::Spec { region, .. } = loaded else {
+        return [-10.0, 10.0, -10.0, 10.0];
+    };
+    let none: [(&str, f64); 0] = [];
+    let value = |e: &Expr| e.eval(&none).ok().filter(|v| v.is_finite());
+    let reach = region
+        .polygon
+        .iter()
+        .filter_map(|(x, y)| Some(value(x)?.abs().max(value(y)?.abs())))
+        .fold(1.0_f64, f64::max);
+    let points: Vec<(f64, f64)> = region
+        .notches
+        .iter()
+        .map(|n| &n.at)
+        .chain(region.transition_points.iter().map(|t| &t.point))
+        .filter_map(|(x, y)| Some((value(x)?, value(y)?)))
+        .collect();
+    if points.is_empty() {
+        return [-10.0 * reach, 10.0 * reach, -10.0 * reach, 10.0 * reach];
+    }
+    let (mut w, margin) = ([f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY], 2.0 * reach);
+    for (x, y) in points {
+        w = [w[0].min(x), w[1].max(x), w[2].min(y), w[3].max(y)];
+    }
+    [w[0] - margin, w[1] + margin, w[2] - margin, w[3] + margin]
+}

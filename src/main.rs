@@ -123,10 +123,17 @@ fn region(
             };
             serde_json::to_string_pretty(&file).map_err(|e| e.to_string())? + "\n"
         }
-        other => {
-            let _ = standalone;
-            return Err(format!("--format {other:?} is not available yet"));
+        Format::Latex if standalone => {
+            corners::expr::print::latex::standalone(formula, &path.display().to_string())
         }
+        Format::Latex => corners::expr::print::latex::formula(formula) + "\n",
+        Format::Mathematica => {
+            let window = corners::load::window(&loaded);
+            corners::expr::print::mathematica::module(formula, loaded.params(), window)
+        }
+        Format::Sympy => corners::expr::print::sympy::formula(formula) + "\n",
+        Format::Rust => corners::expr::print::rust::module(formula, loaded.params(), "is_unsafe"),
+        Format::Spec => unreachable!("handled above"),
     };
     if stats {
         if let Loaded::Spec { region, .. } = &loaded {
