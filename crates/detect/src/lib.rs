@@ -33,6 +33,7 @@ mod edge_detect;
 mod error;
 mod intervals;
 mod polygon;
+pub mod program;
 mod quad;
 mod time_interval;
 mod vect2;
