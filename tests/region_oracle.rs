@@ -1067,6 +1067,7 @@ fn generated_regions_match_oracle_on_random_instances() {
     let mut total = Tally::default();
     let mut failures = Vec::new();
     let mut unsupported = Vec::new();
+    let mut summary = Vec::new();
     // CORNERS_ORACLE_SEED=k runs the one instance of seed k (to reproduce a failure).
     let only: Option<u64> = std::env::var("CORNERS_ORACLE_SEED")
         .ok()
@@ -1094,6 +1095,19 @@ fn generated_regions_match_oracle_on_random_instances() {
         points_time += t0.elapsed();
         let t = compare(&o, &region.formula, &pts);
         if !t.ok() {
+            let deepest = t
+                .missed
+                .iter()
+                .filter_map(|(p, _)| o.witness_depth(*p))
+                .fold(0.0, f64::max);
+            summary.push(format!(
+                "seed {} ({}): {} missed (deepest witness {deepest:.1e}), {} false alarms, {} eval errors",
+                inst.seed,
+                inst.families.join(", "),
+                t.missed.len(),
+                t.false_alarms.len(),
+                t.eval_errors.len()
+            ));
             failures.push(report(
                 &format!("random instance seed {} ({:?})", inst.seed, inst.families),
                 &inst.spec,
@@ -1120,8 +1134,9 @@ fn generated_regions_match_oracle_on_random_instances() {
     }
     assert!(
         failures.is_empty(),
-        "{} failing instances:\n{}",
+        "{} failing instances (reproduce one with CORNERS_ORACLE_SEED=<seed>):\n{}\n\n{}",
         failures.len(),
+        summary.join("\n"),
         failures.join("\n")
     );
     assert!(

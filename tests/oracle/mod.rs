@@ -936,6 +936,14 @@ impl Oracle {
         }
     }
 
+    /// For an unsafe verdict, the depth of `o` in `c + P` at the witness `c` found.
+    pub fn witness_depth(&self, o: Pt) -> Option<f64> {
+        let (_, st) = self.classify_stats(o);
+        let (i, t) = st.witness?;
+        let c = self.trajectory_point(i, t);
+        Some(-polygon_level(&self.polygon, (o.0 - c.0, o.1 - c.1)))
+    }
+
     /// A human-readable account of the verdict at `o` (for failure reports).
     pub fn explain(&self, o: Pt) -> String {
         let (v, st) = self.classify_stats(o);
