@@ -26,6 +26,7 @@ pub mod assume;
 pub mod diff;
 pub mod eval;
 pub mod expr;
+mod facts;
 pub mod formula;
 pub mod func;
 pub mod interval;
