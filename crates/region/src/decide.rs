@@ -10,9 +10,11 @@
 //! on a case boundary both neighbouring cases apply, and each is exact there by continuity.
 
 use crate::exact::{approx, compare};
+use crate::witness::{holds, Pool};
 use crate::RegionError;
 use corners_expr::{Assumptions, Expr, Formula, Rel, Sign};
 use std::cmp::Ordering;
+use std::rc::Rc;
 
 /// How many undecided comparisons one case may take.
 const MAX_FORKS: usize = 40;
@@ -28,21 +30,29 @@ pub struct Decider {
     taken: Vec<bool>,
     /// The guards taken in this run, in order.
     guards: Vec<Formula>,
+    /// Admissible parameter points, and which of them satisfy this run's guards.
+    witnesses: Option<(Rc<Pool>, Vec<usize>)>,
 }
 
 impl Decider {
     /// A decider for a fully numeric instance (it never forks).
     pub fn numeric() -> Decider {
-        Decider::symbolic(Assumptions::new(), Vec::new())
+        Decider::symbolic(Assumptions::new(), Vec::new(), None)
     }
 
-    /// A decider under `facts` that replays `script` at its first forks.
-    pub fn symbolic(facts: Assumptions, script: Vec<bool>) -> Decider {
+    /// A decider under `facts` that replays `script` at its first forks; a fork none of the
+    /// `witnesses` satisfies is infeasible.
+    pub fn symbolic(facts: Assumptions, script: Vec<bool>, witnesses: Option<Rc<Pool>>) -> Decider {
+        let witnesses = witnesses.filter(|p| !p.points.is_empty()).map(|p| {
+            let all = (0..p.points.len()).collect();
+            (p, all)
+        });
         Decider {
             facts,
             script,
             taken: Vec::new(),
             guards: Vec::new(),
+            witnesses,
         }
     }
 
@@ -108,6 +118,12 @@ impl Decider {
         self.taken.push(choice);
         let rel = if choice { Rel::Le } else { Rel::Ge };
         let guard = Formula::rel(d, rel, Expr::zero());
+        if let Some((pool, alive)) = &mut self.witnesses {
+            alive.retain(|&k| holds(&guard, &pool.env(k), 1e-9));
+            if alive.is_empty() {
+                return Err(RegionError::Infeasible);
+            }
+        }
         self.facts.assume(guard.clone());
         if !self.facts.is_consistent() {
             return Err(RegionError::Infeasible);

@@ -11,5 +11,6 @@ pub mod region;
 pub mod tidy;
 pub mod trajectory;
 pub mod transition;
+pub mod witness;
 
 pub use region::{generate, Notch, Region, RegionError, Stats, TransitionPoint, XO, YO};

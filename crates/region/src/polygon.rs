@@ -151,26 +151,28 @@ impl Polygon {
     }
 
     /// The vertices farthest along the exact direction `+n` and along `-n`.
+    ///
+    /// Vertex `i` of a convex counterclockwise polygon is farthest along `n` iff
+    /// `n . e(i-1) >= 0 >= n . e(i)` for its incoming and outgoing sides: one sign per side,
+    /// each a small expression, instead of comparisons between arbitrary vertices.
     pub fn extremes_exact(
         &self,
         n: &Point,
         d: &mut Decider,
     ) -> Result<(usize, usize), RegionError> {
-        let dots: Vec<Expr> = self
-            .vertices
+        let signs = self
+            .sides()
             .iter()
-            .map(|v| d.simplify(n.0.clone() * v.0.clone() + n.1.clone() * v.1.clone()))
-            .collect();
-        let (mut hi, mut lo) = (0, 0);
-        for i in 1..self.len() {
-            if d.cmp(&dots[i], &dots[hi])? == Ordering::Greater {
-                hi = i;
-            }
-            if d.cmp(&dots[i], &dots[lo])? == Ordering::Less {
-                lo = i;
-            }
+            .map(|e| d.sign(&(n.0.clone() * e.0.clone() + n.1.clone() * e.1.clone())))
+            .collect::<Result<Vec<Ordering>, RegionError>>()?;
+        let m = self.len();
+        let find = |up: Ordering| {
+            (0..m).find(|&i| signs[(i + m - 1) % m] != up.reverse() && signs[i] != up)
+        };
+        match (find(Ordering::Greater), find(Ordering::Less)) {
+            (Some(hi), Some(lo)) => Ok((hi, lo)),
+            _ => Err(RegionError::Infeasible),
         }
-        Ok((hi, lo))
     }
 
     /// Whether every vertex has a finite `f64` value (a fully numeric polygon).

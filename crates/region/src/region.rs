@@ -5,9 +5,11 @@ use crate::decide::Decider;
 use crate::polygon::Polygon;
 use crate::trajectory::LocalPiece;
 use crate::transition::transition_points;
+use crate::witness::Pool;
 use corners_expr::{Assumptions, Expr, Formula};
 use corners_lang::Spec;
 use serde::{Deserialize, Serialize};
+use std::rc::Rc;
 
 /// The symbol of the obstacle's x coordinate in generated formulas.
 pub const XO: &str = "xo";
@@ -110,6 +112,7 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
             facts.assume(a.clone());
         }
     }
+    let pool = Rc::new(Pool::sample(&spec.params));
     let mut stack: Vec<Vec<bool>> = vec![Vec::new()];
     let mut cases: Vec<(Vec<Formula>, Case)> = Vec::new();
     let mut runs = 0;
@@ -121,7 +124,7 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
                  assumptions or instantiate parameters"
             )));
         }
-        let mut d = Decider::symbolic(facts.clone(), script.clone());
+        let mut d = Decider::symbolic(facts.clone(), script.clone(), Some(pool.clone()));
         let result = generate_case(spec, &mut d);
         let taken = d.taken();
         for k in script.len()..taken.len() {
@@ -137,8 +140,10 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
     }
     let n = cases.len();
     let mut merged: Option<Case> = None;
-    let mut disjuncts = Vec::with_capacity(n);
+    let mut disjuncts = Vec::with_capacity(n + 1);
+    let mut covered = Vec::with_capacity(n);
     for (guards, case) in cases {
+        covered.push(Formula::and(guards.iter().cloned()));
         disjuncts.push(Formula::and(
             guards.into_iter().chain([case.formula.clone()]),
         ));
@@ -160,6 +165,9 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
         });
     }
     let mut case = merged.ok_or(RegionError::Infeasible)?;
+    // Parameter values outside every kept case (a case no witness satisfied, or values outside
+    // the assumptions): unsafe everywhere, never a silent "safe".
+    disjuncts.push(Formula::or(covered).not());
     case.formula = Formula::or(disjuncts);
     let mut region = case.into_region(spec, Vec::new());
     region.stats.cases = n;

@@ -165,23 +165,27 @@ fn cauchy_bound(c: &[Expr]) -> f64 {
         * (1.0 + 1e-9)
 }
 
-/// Roots of `c0 + c1 t + c2 t^2` (`c2 != 0`), exact; a double root is dropped (no sign change).
+/// Roots of `c0 + c1 t + c2 t^2` (`c2 != 0`), exact. A double root is kept: it is no sign
+/// change of a polynomial `phi`, but squaring the radical equation of strategy 2 turns simple
+/// roots into double ones (and an extra split point is harmless).
 fn quadratic_roots(
     c0: &Expr,
     c1: &Expr,
     c2: &Expr,
     d: &mut Decider,
 ) -> Result<Vec<Expr>, RegionError> {
-    let disc = d.simplify((c1.clone().powi(2) - Expr::int(4) * c2.clone() * c0.clone()).expand());
+    // Monic first (t^2 + p t + q): parameters common to the coefficients cancel, so radicals
+    // such as sqrt(R^2 r^4) never appear.
+    let p = d.simplify((c1.clone() / c2.clone()).expand());
+    let q = d.simplify((c0.clone() / c2.clone()).expand());
+    let half = d.simplify(-p / Expr::int(2));
+    let disc = d.simplify((half.clone().powi(2) - q).expand());
     Ok(match d.sign(&disc)? {
-        Ordering::Less | Ordering::Equal => Vec::new(),
+        Ordering::Less => Vec::new(),
+        Ordering::Equal => vec![half],
         Ordering::Greater => {
             let r = d.simplify(disc.sqrt());
-            let two_a = Expr::int(2) * c2.clone();
-            vec![
-                d.simplify((-c1.clone() - r.clone()) / two_a.clone()),
-                d.simplify((-c1.clone() + r) / two_a),
-            ]
+            vec![d.simplify(half.clone() - r.clone()), d.simplify(half + r)]
         }
     })
 }
