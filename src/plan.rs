@@ -85,7 +85,11 @@
 //! let plan = r#"{"waypoints": [{"t": 0, "x": -10, "y": 1, "z": 50}, {"t": 20, "x": 10, "y": 1, "z": 50}],
 //!   "cells": [{"vertices": [[0, 0], [2, 0], [2, 2], [0, 2]], "floor": 0, "ceiling": 100}]}"#;
 //! let report = corners::plan::run_plan(plan).unwrap();
-//! assert_eq!(report.to_string(), "segment 1 (waypoints 1 -> 2), cell 1 \"cell 1\": [10.000, 12.000]\n");
+//! // In conflict from t = 10 to t = 12: the ends are widened for rounding, then printed
+//! // outward to the millisecond.
+//! assert_eq!(report.to_string(), "segment 1 (waypoints 1 -> 2), cell 1 \"cell 1\": [9.999, 12.001]\n");
+//! let [lo, hi] = report.conflicts[0].intervals[0];
+//! assert!((lo - 10.0).abs() < 1e-9 && (hi - 12.0).abs() < 1e-9);
 //! ```
 
 use corners_detect::{IntervalList, Polygon3d, Vect2};

@@ -187,6 +187,8 @@ struct Enc<'a> {
     aux: Vec<String>,
     /// Their defining constraints.
     defs: Vec<String>,
+    /// The roots already named: `(base term, degree, name)`, so `sqrt(3)` gets one auxiliary.
+    roots: Vec<(String, u32, String)>,
 }
 
 /// An exact real literal: `3.0`, `(/ 1.0 4.0)`, `(- (/ 3.0 4.0))`.
@@ -261,8 +263,15 @@ impl Enc<'_> {
                     .filter(|p| p.abs() <= 64)
                     .ok_or_else(too_big)?;
                 let d = small(q.denom()).filter(|&d| d <= 64).ok_or_else(too_big)? as u32;
+                let known = self
+                    .roots
+                    .iter()
+                    .find(|(b, k, _)| *b == base && *k == d)
+                    .map(|(_, _, n)| n.clone());
                 let root = if d == 1 {
                     base
+                } else if let Some(r) = known {
+                    r
                 } else {
                     let r = self.fresh(if d == 2 { "sqrt" } else { "root" });
                     let def = format!("(= {} {base})", power(&r, d));
@@ -271,6 +280,7 @@ impl Enc<'_> {
                     } else {
                         def
                     });
+                    self.roots.push((base, d, r.clone()));
                     r
                 };
                 let pw = power(&root, p.unsigned_abs() as u32);
@@ -372,6 +382,7 @@ fn piece_hits(
             prefix: &prefix,
             aux: Vec::new(),
             defs: Vec::new(),
+            roots: Vec::new(),
         };
         let f = local.expr(&piece.f)?;
         let mut conj = Vec::new();
@@ -446,6 +457,7 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
         prefix,
         aux: Vec::new(),
         defs: Vec::new(),
+        roots: Vec::new(),
     };
 
     // Soundness: everything existential.
@@ -803,6 +815,9 @@ impl BruteForce {
     }
 }
 
+/// Picks a coordinate of a vertex.
+type Coord = fn(&(f64, f64)) -> f64;
+
 /// Samples every piece where it can reach `(xo, yo)` (the range of the independent variable
 /// within the polygon's extent of the point) at `samples` points and keeps the deepest.
 pub fn brute_force(spec: &Spec, region: &Region, xo: f64, yo: f64, samples: usize) -> BruteForce {
@@ -834,7 +849,7 @@ pub fn brute_force(spec: &Spec, region: &Region, xo: f64, yo: f64, samples: usiz
     };
     for (k, piece) in spec.pieces.iter().enumerate() {
         let var = piece.var.name();
-        let (along, pick): (f64, fn(&(f64, f64)) -> f64) = match piece.var {
+        let (along, pick): (f64, Coord) = match piece.var {
             Axis::X => (xo, |p| p.0),
             Axis::Y => (yo, |p| p.1),
         };
@@ -851,7 +866,7 @@ pub fn brute_force(spec: &Spec, region: &Region, xo: f64, yo: f64, samples: usiz
         };
         let lo = b(&piece.lo, f64::NEG_INFINITY).max(along - hi_e);
         let hi = b(&piece.hi, f64::INFINITY).min(along - lo_e);
-        if !(lo <= hi) {
+        if lo.is_nan() || hi.is_nan() || lo > hi {
             continue;
         }
         for i in 0..=samples {
@@ -1013,10 +1028,10 @@ mod tests {
             SolverAnswer::Sat { xo: 1.5, yo: -2.25 }
         );
         assert_eq!(
-            parse_answer("sat\n((xo (/ 1.0 4.0)) (yo 1.41421356?))"),
+            parse_answer("sat\n((xo (/ 1.0 4.0)) (yo 1.73205?))"),
             SolverAnswer::Sat {
                 xo: 0.25,
-                yo: 1.41421356
+                yo: 1.73205
             }
         );
         assert_eq!(
