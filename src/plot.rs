@@ -533,33 +533,27 @@ impl Figure {
         for k in 0..=PIECE_SAMPLES {
             let t = lo + (hi - lo) * k as f64 / PIECE_SAMPLES as f64;
             let p = piece_point(piece, t).map(|p| self.to_pixel(p));
-            match (prev, p) {
-                (Some(a), Some(b)) => match clip_segment(a, b, bounds) {
-                    Some((ca, cb)) => {
-                        if cur.is_empty() {
-                            cur.push(ca);
-                        } else if cur.last() != Some(&ca) {
-                            // Re-entered the plot area.
-                            lines.push(std::mem::take(&mut cur));
-                            cur.push(ca);
-                        }
-                        cur.push(cb);
-                        if cb != b {
-                            lines.push(std::mem::take(&mut cur));
-                        }
+            let seg = match (prev, p) {
+                (Some(a), Some(b)) => clip_segment(a, b, bounds).map(|c| (c, b)),
+                _ => None,
+            };
+            match seg {
+                Some(((ca, cb), b)) => {
+                    if cur.last().is_some_and(|l| *l != ca) {
+                        // Re-entered the plot area.
+                        lines.push(std::mem::take(&mut cur));
                     }
-                    None => {
-                        if !cur.is_empty() {
-                            lines.push(std::mem::take(&mut cur));
-                        }
+                    if cur.is_empty() {
+                        cur.push(ca);
                     }
-                },
-                (_, None) => {
-                    if !cur.is_empty() {
+                    cur.push(cb);
+                    if cb != b {
                         lines.push(std::mem::take(&mut cur));
                     }
                 }
-                _ => {}
+                // Outside the plot area, or undefined here: the line breaks.
+                None if !cur.is_empty() => lines.push(std::mem::take(&mut cur)),
+                None => {}
             }
             prev = p;
         }
@@ -663,8 +657,8 @@ impl Figure {
             .y_labels(8)
             .x_desc("xo")
             .y_desc("yo")
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
+            .label_style(("sans-serif", 20))
+            .axis_desc_style(("sans-serif", 22))
             .x_label_formatter(&fmt)
             .y_label_formatter(&fmt)
             .draw()
@@ -672,7 +666,7 @@ impl Figure {
         root.draw(&Text::new(
             self.title.clone(),
             (pl + p.width as i32 / 2, pt / 2),
-            ("sans-serif", 20).into_font().into_text_style(root).pos(
+            ("sans-serif", 28).into_font().into_text_style(root).pos(
                 plotters::style::text_anchor::Pos::new(
                     plotters::style::text_anchor::HPos::Center,
                     plotters::style::text_anchor::VPos::Center,
@@ -691,7 +685,7 @@ impl Figure {
         lx: i32,
         ty: i32,
     ) -> Result<(), PlotError> {
-        let text = ("sans-serif", 14).into_font();
+        let text = ("sans-serif", 19).into_font();
         let row = 26;
         let (sw, sh) = (26, 14);
         let entries = [
