@@ -129,8 +129,9 @@ pub fn plot(
 }
 
 /// The window `[xmin, xmax, ymin, ymax]` a plot uses by default: the trajectory's bounded part
-/// (an unbounded piece is followed from its finite end for as long as the bounded part is
-/// wide, at least two polygon diameters; ten diameters when nothing is bounded), widened by
+/// (an unbounded piece is followed from its finite end, in its variable, for as long as the
+/// bounded part is wide, at least two polygon diameters, ten when nothing is bounded, and for
+/// at most 1.5 times that length along the curve), widened by
 /// the polygon's extent and a margin, then padded so that the aspect ratio stays between 1:2
 /// and 3:2 (the figure keeps equal scales on both axes).
 ///
@@ -164,7 +165,7 @@ pub fn default_window(spec: &Spec, region: &Region) -> [f64; 4] {
         bounded.width().max(bounded.height()).max(2.0 * diam)
     };
 
-    // Unbounded pieces, followed for `reach` in their variable (and at most 2 * reach of arc).
+    // Unbounded pieces, followed for `reach` in their variable (and at most 1.5 * reach of arc).
     let mut all = bounded;
     for piece in &spec.pieces {
         let (lo, hi) = (bound(piece, true), bound(piece, false));
@@ -185,7 +186,7 @@ pub fn default_window(spec: &Spec, region: &Region) -> [f64; 4] {
                 if let Some(q) = last {
                     arc += (p.0 - q.0).hypot(p.1 - q.1);
                 }
-                if arc > 2.0 * reach {
+                if arc > 1.5 * reach {
                     break;
                 }
                 all.add(p);
