@@ -139,6 +139,16 @@ fn example_names() -> Vec<String> {
     names
 }
 
+/// The neighbouring `f64` of a finite `x` (`next_up`/`next_down`, which need Rust 1.86).
+fn step(x: f64, up: bool) -> f64 {
+    if x == 0.0 {
+        let tiny = f64::from_bits(1);
+        return if up { tiny } else { -tiny };
+    }
+    let bits = x.to_bits();
+    f64::from_bits(if (x > 0.0) == up { bits + 1 } else { bits - 1 })
+}
+
 /// Uniform points, then bisection towards the boundary between unsafe and safe samples.
 fn check_region(ck: &mut Checker, rng: &mut Rng) {
     // A wide look, then the bounding box of what is unsafe, enlarged.
@@ -186,10 +196,10 @@ fn check_region(ck: &mut Checker, rng: &mut Rng) {
         }
         for (x, y) in [u, s] {
             for (x, y) in [
-                (x.next_up(), y),
-                (x.next_down(), y),
-                (x, y.next_up()),
-                (x, y.next_down()),
+                (step(x, true), y),
+                (step(x, false), y),
+                (x, step(y, true)),
+                (x, step(y, false)),
             ] {
                 ck.check(x, y).ok();
             }
