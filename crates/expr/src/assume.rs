@@ -23,7 +23,7 @@
 //! Derived questions nest at most [`DEPTH`] deep.
 
 use crate::expr::Expr;
-use crate::facts::{neg_bits, plus_bits, times_bits, Facts};
+use crate::facts::{difference, neg_bits, plus_bits, times_bits, Facts};
 use crate::formula::{Formula, Rel};
 use crate::interval::Interval;
 use serde::{Deserialize, Serialize};
@@ -257,7 +257,7 @@ impl Assumptions {
                 if shortcut && self.facts.contains(f) {
                     return Some(true);
                 }
-                let bits = facts.info(&(a.clone() - b.clone()), DEPTH).bits;
+                let bits = facts.info(&difference(a, b), DEPTH).bits;
                 let (yes, no) = rel_bits(*r);
                 if bits == 0 || bits == ALL {
                     None
@@ -311,7 +311,7 @@ impl Assumptions {
         }
         for f in &self.facts {
             if let Formula::Rel(a, r, b) = f {
-                let bits = facts.info(&(a.clone() - b.clone()), DEPTH).bits;
+                let bits = facts.info(&difference(a, b), DEPTH).bits;
                 if bits & rel_bits(*r).0 == 0 {
                     return false;
                 }

@@ -23,12 +23,16 @@ use crate::number::Rational;
 use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
 use std::collections::{BTreeSet, HashMap};
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 /// How deep derived sign questions (function arguments shifted by constants) nest.
 pub const DEPTH: u32 = 3;
 
 /// The most rounds of bound propagation between symbols.
 const ROUNDS: usize = 8;
+
+/// The most trigonometric signs remembered per set of facts.
+const MEMO: usize = 4096;
 
 /// The enclosure of a symbol without any bound.
 const EVERYTHING: Interval = Interval {
@@ -120,7 +124,7 @@ fn refine(iv: Option<Interval>, bits: u8) -> Option<Interval> {
 fn fact_difference(f: &Formula) -> Option<(Expr, Rel)> {
     match f {
         Formula::Rel(a, r, b) => {
-            let d = a.clone() - b.clone();
+            let d = difference(a, b);
             Some(match r {
                 Rel::Gt | Rel::Ge | Rel::Eq | Rel::Ne => (d, *r),
                 Rel::Lt => (-d, Rel::Gt),
@@ -128,6 +132,17 @@ fn fact_difference(f: &Formula) -> Option<(Expr, Rel)> {
             })
         }
         _ => None,
+    }
+}
+
+/// `a - b` (without rebuilding `a` when `b` is 0).
+pub(crate) fn difference(a: &Expr, b: &Expr) -> Expr {
+    if b.is_zero() {
+        a.clone()
+    } else if a.is_zero() {
+        -b.clone()
+    } else {
+        a.clone() - b.clone()
     }
 }
 
@@ -294,6 +309,8 @@ pub(crate) struct Facts {
     relations: Vec<Relation>,
     /// Whether propagation found the facts contradictory.
     pub contradictory: bool,
+    /// Signs of `sin`, `cos`, `tan` of arguments already decided, by nesting level.
+    memo: Mutex<HashMap<(Func, Expr, u32), u8>>,
 }
 
 impl Facts {
@@ -353,6 +370,7 @@ impl Facts {
             symbols,
             relations,
             contradictory: false,
+            memo: Default::default(),
         };
         out.propagate();
         out
@@ -419,6 +437,11 @@ impl Facts {
                     }
                 }
             }
+            // Signs remembered in this round were decided with weaker facts.
+            self.memo
+                .get_mut()
+                .unwrap_or_else(PoisonError::into_inner)
+                .clear();
             if !changed || self.contradictory {
                 break;
             }
@@ -568,7 +591,6 @@ impl Facts {
 
     /// The possible signs of `f(a)`, where `arg` is what is known of `a`.
     fn function_bits(&self, f: Func, a: &Expr, arg: &Info, level: u32) -> u8 {
-        let half_pi = || Expr::Pi / Expr::int(2);
         match f {
             Func::Abs => {
                 if arg.bits & ZERO == 0 {
@@ -598,17 +620,28 @@ impl Facts {
                     ZERO | POS
                 }
             }
-            Func::Sin => self.half_period_bits(a, arg.bits, &Expr::Pi, level),
-            Func::Cos => {
+            Func::Sin | Func::Cos | Func::Tan => {
                 if level == 0 {
                     return ALL;
                 }
-                let u = a.clone() + half_pi();
-                let ub = self.info(&u, level - 1).bits;
-                self.half_period_bits(&u, ub, &Expr::Pi, level)
+                let key = (f, a.clone(), level);
+                if let Some(&b) = self.lock_memo().get(&key) {
+                    return b;
+                }
+                let b = self.half_period_bits(f, a, arg, level);
+                let mut memo = self.lock_memo();
+                if memo.len() >= MEMO {
+                    memo.clear();
+                }
+                memo.insert(key, b);
+                b
             }
-            Func::Tan => self.half_period_bits(a, arg.bits, &half_pi(), level),
         }
+    }
+
+    /// The memo of trigonometric signs.
+    fn lock_memo(&self) -> MutexGuard<'_, HashMap<(Func, Expr, u32), u8>> {
+        self.memo.lock().unwrap_or_else(PoisonError::into_inner)
     }
 
     /// The possible signs of a derived expression, one level down.
@@ -620,12 +653,45 @@ impl Facts {
         }
     }
 
-    /// The sign of a function that is positive on `(0, hi)` and negative on `(-hi, 0)` (`sin`
-    /// with `hi = pi`, `tan` with `hi = pi/2`), at `u` of possible signs `ub`.
-    fn half_period_bits(&self, u: &Expr, ub: u8, hi: &Expr, level: u32) -> u8 {
-        if ub == POS && self.derived(&(hi.clone() - u.clone()), level) == POS {
+    /// The possible signs of `sign * a + k*pi`, from the enclosure of `a` where it decides,
+    /// else by a derived question.
+    fn shifted_bits(&self, a: &Expr, arg: &Info, sign: i64, k: Rational, level: u32) -> u8 {
+        let quick = arg.iv.and_then(|x| {
+            let x = if sign < 0 { x.neg() } else { x };
+            let kpi = Interval::pi().mul(&Interval::of_rational(&k)?)?;
+            x.add(&kpi)
+        });
+        if let Some(q) = quick {
+            let b = interval_bits(&q);
+            if is_exact(b) {
+                return b;
+            }
+        }
+        if k.is_zero() {
+            return if sign < 0 {
+                neg_bits(arg.bits)
+            } else {
+                arg.bits
+            };
+        }
+        let e = Expr::int(sign) * a.clone() + Expr::pi_times(k);
+        self.derived(&e, level)
+    }
+
+    /// The sign of `sin`, `cos` or `tan` at `a`: with `u = a` (`u = a + pi/2` for `cos`), the
+    /// function is positive for `0 < u < hi` and negative for `-hi < u < 0` (`hi = pi`, or
+    /// `pi/2` for `tan`).
+    fn half_period_bits(&self, f: Func, a: &Expr, arg: &Info, level: u32) -> u8 {
+        let half = Rational::new(1.into(), 2.into());
+        let (shift, hi) = match f {
+            Func::Cos => (half, Rational::one()),
+            Func::Tan => (Rational::zero(), half),
+            _ => (Rational::zero(), Rational::one()),
+        };
+        let u = self.shifted_bits(a, arg, 1, shift.clone(), level);
+        if u == POS && self.shifted_bits(a, arg, -1, &hi - &shift, level) == POS {
             POS
-        } else if ub == NEG && self.derived(&(u.clone() + hi.clone()), level) == POS {
+        } else if u == NEG && self.shifted_bits(a, arg, 1, &shift + &hi, level) == POS {
             NEG
         } else {
             ALL
