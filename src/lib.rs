@@ -8,4 +8,8 @@ pub use corners_region as region;
 
 pub mod call;
 pub mod codegen;
+pub mod compile;
 pub mod load;
+pub mod plan;
+pub mod plot;
+pub mod verify;

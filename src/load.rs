@@ -124,7 +124,15 @@ pub fn window(loaded: &Loaded) -> [f64; 4] {
     if points.is_empty() {
         return [-10.0 * reach, 10.0 * reach, -10.0 * reach, 10.0 * reach];
     }
-    let (mut w, margin) = ([f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY], 2.0 * reach);
+    let (mut w, margin) = (
+        [
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ],
+        2.0 * reach,
+    );
     for (x, y) in points {
         w = [w[0].min(x), w[1].max(x), w[2].min(y), w[3].max(y)];
     }

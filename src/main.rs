@@ -31,6 +31,8 @@ enum Format {
     Json,
     /// The parsed spec in normal form.
     Spec,
+    /// The compiled, allocation-free program of `corners_detect::program` (JSON).
+    Program,
 }
 
 #[derive(Subcommand)]
@@ -66,6 +68,45 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         points: Option<PathBuf>,
     },
+    /// Draw the unsafe region, the trajectory, transition points and notches (SVG or PNG).
+    Plot {
+        /// A `.corners` spec.
+        spec: PathBuf,
+        /// Instantiate a parameter: NAME=VALUE.
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        sets: Vec<String>,
+        /// The picture to write: OUT.svg or OUT.png.
+        #[arg(short, long, value_name = "OUT")]
+        output: PathBuf,
+        /// The window shown (default: from the trajectory and the polygon).
+        #[arg(long, num_args = 4, value_names = ["XMIN", "XMAX", "YMIN", "YMAX"], allow_negative_numbers = true)]
+        window: Option<Vec<f64>>,
+    },
+    /// Check with an SMT solver that the formula equals the implicit formulation.
+    Verify {
+        /// A `.corners` spec.
+        spec: PathBuf,
+        /// Instantiate a parameter: NAME=VALUE.
+        #[arg(long = "set", value_name = "NAME=VALUE")]
+        sets: Vec<String>,
+        /// Write the SMT-LIB queries to DIR (and run no solver).
+        #[arg(long, value_name = "DIR")]
+        emit: Option<PathBuf>,
+        /// The solver to run.
+        #[arg(long, default_value = "z3")]
+        solver: String,
+        /// Seconds per query.
+        #[arg(long, default_value_t = 60.0)]
+        timeout: f64,
+    },
+    /// Check a flight plan of straight segments against moving weather cells.
+    Plan {
+        /// The plan (see docs/plan.md).
+        plan: PathBuf,
+        /// Print the report as JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// Answer JSON calls to the runtime detectors, one object per line.
     Call,
 }
@@ -92,6 +133,57 @@ fn run(command: Command) -> Result<(), String> {
             output,
         } => region(&spec, &sets, format, stats, standalone, output.as_deref()),
         Command::Check { spec, sets, points } => check(&spec, &sets, points.as_deref()),
+        Command::Plot {
+            spec,
+            sets,
+            output,
+            window,
+        } => {
+            let (spec, region) = spec_and_region(&spec, &sets, "plot")?;
+            let window = window.map(|w| [w[0], w[1], w[2], w[3]]);
+            corners::plot::plot(&spec, &region, &output, window).map_err(|e| e.to_string())
+        }
+        Command::Verify {
+            spec,
+            sets,
+            emit: dir,
+            solver,
+            timeout,
+        } => {
+            let (spec, region) = spec_and_region(&spec, &sets, "verify")?;
+            if let Some(dir) = dir {
+                let queries =
+                    corners::verify::smt_queries(&spec, &region).map_err(|e| e.to_string())?;
+                for path in corners::verify::emit(&queries, &dir).map_err(|e| e.to_string())? {
+                    println!("{}", path.display());
+                }
+                return Ok(());
+            }
+            let solver: corners::verify::Solver = solver.parse().map_err(|e| format!("{e}"))?;
+            if !(timeout.is_finite() && timeout > 0.0) {
+                return Err("--timeout: expected a positive number of seconds".into());
+            }
+            let report = corners::verify::verify(
+                &spec,
+                &region,
+                solver,
+                std::time::Duration::from_secs_f64(timeout),
+            )
+            .map_err(|e| e.to_string())?;
+            emit(None, &format!("{report}\n"))
+        }
+        Command::Plan { plan, json } => {
+            let text = std::fs::read_to_string(&plan)
+                .map_err(|e| format!("cannot read {}: {e}", plan.display()))?;
+            let report =
+                corners::plan::run_plan(&text).map_err(|e| format!("{}: {e}", plan.display()))?;
+            let out = if json {
+                report.to_json()
+            } else {
+                report.to_string()
+            };
+            emit(None, &format!("{}\n", out.trim_end()))
+        }
         Command::Call => {
             let stdin = std::io::stdin();
             let stdout = std::io::stdout();
@@ -133,6 +225,12 @@ fn region(
         }
         Format::Sympy => corners::expr::print::sympy::formula(formula) + "\n",
         Format::Rust => corners::expr::print::rust::module(formula, loaded.params(), "is_unsafe"),
+        Format::Program => {
+            corners::compile::compile(formula, loaded.params())
+                .map_err(|e| e.to_string())?
+                .to_json()
+                + "\n"
+        }
         Format::Spec => unreachable!("handled above"),
     };
     if stats {
@@ -147,6 +245,21 @@ fn region(
         }
     }
     emit(output, &text)
+}
+
+/// A `.corners` spec with its region (subcommands that need the trajectory).
+fn spec_and_region(
+    path: &Path,
+    sets: &[String],
+    what: &str,
+) -> Result<(corners::lang::Spec, corners::region::Region), String> {
+    match load(path, &parse_sets(sets)?)? {
+        Loaded::Spec { spec, region } => Ok((*spec, *region)),
+        Loaded::Formula(_) => Err(format!(
+            "{}: {what} needs a .corners spec (a JSON formula has no trajectory)",
+            path.display()
+        )),
+    }
 }
 
 fn emit(output: Option<&Path>, text: &str) -> Result<(), String> {

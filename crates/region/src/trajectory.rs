@@ -113,10 +113,20 @@ impl LocalPiece {
             (false, true) => (hi - 1e3_f64.max(hi.abs()), hi),
             (false, false) => (-1e3, 1e3),
         };
+        // The ends exactly (sqrt(R^2 - x^2) at x = R is 0, though f64 may round it below),
+        // the inside in f64.
+        for end in [&self.lo, &self.hi].into_iter().flatten() {
+            let v = approx(&self.at(end));
+            if !v.is_finite() {
+                return Err(RegionError::Undefined {
+                    piece: self.index,
+                    at: approx(end),
+                });
+            }
+        }
         const N: usize = 4096;
-        for k in 0..=N {
+        for k in 1..N {
             let t = a + (b - a) * (k as f64) / (N as f64);
-            let t = if k == N { b } else { t };
             let v = self.value(t);
             if !v.is_finite() {
                 return Err(RegionError::Undefined {
