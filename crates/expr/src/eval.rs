@@ -2,7 +2,8 @@
 
 use crate::expr::{Expr, Func};
 use crate::formula::Formula;
-use num_traits::ToPrimitive;
+use num_bigint::BigInt;
+use num_traits::{One, ToPrimitive};
 use std::collections::HashMap;
 
 /// Values of the free symbols during evaluation.
@@ -44,7 +45,7 @@ impl Expr {
     /// The `f64` value under `env` (NaN where the expression is undefined, e.g. `sqrt(-1)`).
     pub fn eval<E: Env + ?Sized>(&self, env: &E) -> Result<f64, EvalError> {
         Ok(match self {
-            Expr::Num(q) => q.to_f64().unwrap_or(f64::NAN),
+            Expr::Num(q) => rational_to_f64(q),
             Expr::Pi => std::f64::consts::PI,
             Expr::Sym(s) => env.get(s).ok_or_else(|| EvalError::Unset(s.clone()))?,
             Expr::Add(ts) => {
@@ -66,13 +67,13 @@ impl Expr {
                 match e.as_rational() {
                     Some(q) if q.is_integer() => match q.to_integer().to_i32() {
                         Some(n) => base.powi(n),
-                        None => base.powf(q.to_f64().unwrap_or(f64::NAN)),
+                        None => base.powf(rational_to_f64(q)),
                     },
-                    Some(q) if *q == crate::Rational::new(1.into(), 2.into()) => base.sqrt(),
-                    Some(q) if !q.denom().bit(0) => base.powf(q.to_f64().unwrap_or(f64::NAN)),
+                    Some(q) if q.numer().is_one() && q.denom() == &BigInt::from(2) => base.sqrt(),
+                    Some(q) if !q.denom().bit(0) => base.powf(rational_to_f64(q)),
                     // Odd denominators: real odd roots of negative bases.
                     Some(q) => {
-                        let v = base.abs().powf(q.to_f64().unwrap_or(f64::NAN));
+                        let v = base.abs().powf(rational_to_f64(q));
                         if base < 0.0 && q.numer().bit(0) {
                             -v
                         } else {
@@ -134,4 +135,16 @@ impl Formula {
             Formula::Not(f) => !f.eval(env)?,
         })
     }
+}
+
+/// The `f64` nearest to `q`: one correctly rounded division when numerator and denominator are
+/// exact in `f64` (below 2^53), else `num-rational`'s correctly rounded conversion.
+pub fn rational_to_f64(q: &crate::Rational) -> f64 {
+    const EXACT: i64 = 1 << 53;
+    if let (Some(n), Some(d)) = (q.numer().to_i64(), q.denom().to_i64()) {
+        if n.abs() < EXACT && d < EXACT {
+            return n as f64 / d as f64;
+        }
+    }
+    q.to_f64().unwrap_or(f64::NAN)
 }

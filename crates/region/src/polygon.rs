@@ -3,8 +3,9 @@
 use crate::decide::Decider;
 use crate::exact::{approx, compare};
 use crate::RegionError;
-use corners_expr::{Expr, Formula, Rel};
+use corners_expr::{Expr, Formula, Rational, Rel};
 use corners_lang::Shape;
+use num_traits::Zero;
 use std::cmp::Ordering;
 
 /// A point with exact coordinates.
@@ -202,11 +203,37 @@ impl Polygon {
         let n = self.len();
         Formula::and((0..n).map(|k| {
             let (a, b) = (&self.vertices[k], &self.vertices[(k + 1) % n]);
-            let (ex, ey) = (b.0.clone() - a.0.clone(), b.1.clone() - a.1.clone());
-            // cross(e, O - c - a) >= 0, written as ex*yo - ey*xo >= ex*(cy + ay) - ey*(cx + ax).
-            let lhs = ex.clone() * o.1.clone() - ey.clone() * o.0.clone();
-            let rhs = ex * (c.1.clone() + a.1.clone()) - ey * (c.0.clone() + a.0.clone());
-            crate::tidy::relation(lhs, Rel::Ge, rhs)
+            let (ex, ey) = (
+                (b.0.clone() - a.0.clone()).simplify(),
+                (b.1.clone() - a.1.clone()).simplify(),
+            );
+            // cross(e, O - c - a) >= 0:  ex*yo - ey*xo >= ex*(cy + ay) - ey*(cx + ax).
+            let rhs = (ex.clone() * (c.1.clone() + a.1.clone())
+                - ey.clone() * (c.0.clone() + a.0.clone()))
+            .simplify();
+            // Solved for yo (or xo) when the coefficient is a number: readable and cheap.
+            let sign = |e: &Expr| e.as_rational().map(|q| q.cmp(&Rational::zero()));
+            match (sign(&ex), sign(&ey)) {
+                (Some(s), _) if s != Ordering::Equal => {
+                    let value = ((ey.clone() * o.0.clone() + rhs) / ex).simplify();
+                    let rel = if s == Ordering::Greater {
+                        Rel::Ge
+                    } else {
+                        Rel::Le
+                    };
+                    Formula::rel(o.1.clone(), rel, value)
+                }
+                (_, Some(s)) if s != Ordering::Equal => {
+                    let value = (-rhs / ey).simplify();
+                    let rel = if s == Ordering::Greater {
+                        Rel::Le
+                    } else {
+                        Rel::Ge
+                    };
+                    Formula::rel(o.0.clone(), rel, value)
+                }
+                _ => crate::tidy::relation(ex * o.1.clone() - ey * o.0.clone(), Rel::Ge, rhs),
+            }
         }))
     }
 }

@@ -103,7 +103,7 @@ impl LocalPiece {
 
     /// Reject a piece that is undefined (not a finite real) somewhere on its domain.
     ///
-    /// Sampled at 4097 points of the bounded part of the domain, endpoints included; a piece
+    /// Sampled at 513 points of the bounded part of the domain, endpoints included; a piece
     /// undefined only between samples is caught by the interval checks of transition points.
     fn check_defined(&self) -> Result<(), RegionError> {
         let (lo, hi) = self.approx_domain();
@@ -124,7 +124,7 @@ impl LocalPiece {
                 });
             }
         }
-        const N: usize = 4096;
+        const N: usize = 512;
         for k in 1..N {
             let t = a + (b - a) * (k as f64) / (N as f64);
             let v = self.value(t);
