@@ -1000,7 +1000,6 @@ fn report(name: &str, sp: &Spec, o: &Oracle, t: &Tally) -> String {
 }
 
 #[test]
-#[ignore = "generator not landed"]
 fn generated_regions_match_oracle_on_hand_instances() {
     let mut failures = Vec::new();
     for (i, h) in hand_instances().iter().enumerate() {
@@ -1020,7 +1019,6 @@ fn generated_regions_match_oracle_on_hand_instances() {
 
 /// The generated formula for Figure 1 is equivalent to Appendix A, Eq. 15, on 100,000 points.
 #[test]
-#[ignore = "generator not landed"]
 fn figure1_generated_formula_equals_eq15_on_100k_points() {
     let specs: Vec<(String, Spec)> = vec![(
         "Figure 1 (hand-built spec)".into(),
@@ -1056,7 +1054,6 @@ fn figure1_generated_formula_equals_eq15_on_100k_points() {
 
 /// The generated formulas of the random instances against the oracle.
 #[test]
-#[ignore = "generator not landed"]
 fn generated_regions_match_oracle_on_random_instances() {
     let start = Instant::now();
     let (n, random, near) = if heavy() {
@@ -1149,7 +1146,6 @@ fn generated_regions_match_oracle_on_random_instances() {
 /// Every example (parameters instantiated) against the oracle: 10,000 random obstacles around
 /// the trajectory and 1,000 within 1e-4 of the boundary each.
 #[test]
-#[ignore = "generator not landed"]
 fn generated_regions_match_oracle_on_examples() {
     let start = Instant::now();
     let mut failures = Vec::new();
