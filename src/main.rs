@@ -159,7 +159,7 @@ fn run(command: Command) -> Result<(), String> {
                 }
                 return Ok(());
             }
-            let solver: corners::verify::Solver = solver.parse().map_err(|e| format!("{e}"))?;
+            let solver: corners::verify::Solver = solver.parse()?;
             if !(timeout.is_finite() && timeout > 0.0) {
                 return Err("--timeout: expected a positive number of seconds".into());
             }
