@@ -48,8 +48,15 @@ fn check(name: &str, sampler: Sampler, params: usize, points: usize) {
     for _ in 0..params {
         let values = rounded(&sampler(&mut rng));
         let numeric_spec = instantiate(&spec, &values);
-        let numeric = corners::region::generate(&numeric_spec)
-            .unwrap_or_else(|e| panic!("{name} at {values:?}: {e}"));
+        let numeric = match corners::region::generate(&numeric_spec) {
+            Ok(region) => region,
+            // The assumptions do not make every Dubins piece real (a square root of a
+            // negative): such parameter points describe no trajectory.
+            Err(corners::region::RegionError::Undefined { .. }) if name.starts_with("dubins") => {
+                continue;
+            }
+            Err(e) => panic!("{name} at {values:?}: {e}"),
+        };
         let oracle = Oracle::with_params(&spec, &values).expect("oracle");
         let (x0, x1, y0, y1) = oracle.window(10.0, 2.0);
         for k in 0..points {
@@ -138,6 +145,28 @@ fn obstacle_area_agrees_with_numeric_and_oracle() {
         },
         50,
         400,
+    );
+}
+
+#[test]
+fn dubins_symbolic_rectangle_agrees_with_numeric_and_oracle() {
+    check(
+        "dubins_symbolic",
+        |r| {
+            let big_r = r.range(2.0, 20.0);
+            let theta = r.range(1.05, 1.5);
+            let p = r.range(0.1, 0.95) * big_r * theta.cos();
+            vec![
+                ("R", big_r),
+                ("theta", theta),
+                ("p", p),
+                ("b", r.range(0.05, 0.95) * p),
+                ("w", r.range(0.1, 2.0)),
+                ("h", r.range(0.1, 2.0)),
+            ]
+        },
+        50,
+        200,
     );
 }
 
