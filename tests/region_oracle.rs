@@ -1052,27 +1052,61 @@ fn figure1_generated_formula_equals_eq15_on_100k_points() {
     }
 }
 
-/// The generated formulas of the random instances against the oracle.
-#[test]
-fn generated_regions_match_oracle_on_random_instances() {
+/// Whether the generator's effective polygon (evaluated) is the oracle's: counterclockwise,
+/// convex, and with the same corners (near-collinear vertices of either side ignored).
+fn polygon_problem(generated: &[(Expr, Expr)], mine: &[Pt]) -> Option<String> {
+    let g: Vec<Pt> = generated
+        .iter()
+        .map(|(x, y)| {
+            (
+                x.eval(&[("_", 0.0)]).unwrap_or(f64::NAN),
+                y.eval(&[("_", 0.0)]).unwrap_or(f64::NAN),
+            )
+        })
+        .collect();
+    let n = g.len();
+    let turn = |a: Pt, b: Pt, c: Pt| (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
+    // Convex and counterclockwise: every vertex on the left of (or on) every edge.
+    for i in 0..n {
+        let (a, b) = (g[i], g[(i + 1) % n]);
+        if let Some(w) = g.iter().find(|w| turn(a, b, **w) < -1e-9) {
+            return Some(format!(
+                "the generator's polygon is not convex counterclockwise: {w:?} is right of the edge {a:?} -> {b:?}; polygon {g:?}"
+            ));
+        }
+    }
+    let m = mine.len();
+    for i in 0..m {
+        let v = mine[i];
+        if turn(mine[(i + m - 1) % m], v, mine[(i + 1) % m]).abs() < 1e-9 {
+            continue;
+        }
+        if !g.iter().any(|w| (w.0 - v.0).hypot(w.1 - v.1) < 1e-9) {
+            return Some(format!("the corner {v:?} of P = vehicle + (-obstacle) is missing from the generator's polygon {g:?}"));
+        }
+    }
+    for w in &g {
+        if polygon_level(mine, *w) > 1e-9 {
+            return Some(format!(
+                "the generator's polygon has the vertex {w:?} outside P = {mine:?}"
+            ));
+        }
+    }
+    None
+}
+
+/// Generate and compare the random instances `list`; panics with a report on any failure.
+fn check_random_instances(
+    list: Vec<oracle::random_instances::Instance>,
+    random: usize,
+    near: usize,
+) {
     let start = Instant::now();
-    let (n, random, near) = if heavy() {
-        (1_000, 2_000, 300)
-    } else {
-        (220, 300, 50)
-    };
+    let n = list.len();
     let mut total = Tally::default();
     let mut failures = Vec::new();
     let mut unsupported = Vec::new();
     let mut summary = Vec::new();
-    // CORNERS_ORACLE_SEED=k runs the one instance of seed k (to reproduce a failure).
-    let only: Option<u64> = std::env::var("CORNERS_ORACLE_SEED")
-        .ok()
-        .and_then(|v| v.parse().ok());
-    let list = match only {
-        Some(k) => vec![instance(k)],
-        None => instances(0, n),
-    };
     let (mut gen_time, mut points_time) = (std::time::Duration::ZERO, std::time::Duration::ZERO);
     for inst in list {
         let t0 = Instant::now();
@@ -1086,6 +1120,9 @@ fn generated_regions_match_oracle_on_random_instances() {
             }
         };
         let o = Oracle::new(&inst.spec).expect("oracle");
+        if let Some(problem) = polygon_problem(&region.polygon, &o.polygon) {
+            summary.push(format!("seed {}: {problem}", inst.seed));
+        }
         let mut rng = Rng::new(inst.seed ^ 0xABCD);
         let t0 = Instant::now();
         let pts = test_points(&o, &mut rng, random, near);
@@ -1130,7 +1167,7 @@ fn generated_regions_match_oracle_on_random_instances() {
         eprintln!("unsupported: {u}");
     }
     assert!(
-        failures.is_empty(),
+        failures.is_empty() && summary.is_empty(),
         "{} failing instances (reproduce one with CORNERS_ORACLE_SEED=<seed>):\n{}\n\n{}",
         failures.len(),
         summary.join("\n"),
@@ -1140,6 +1177,83 @@ fn generated_regions_match_oracle_on_random_instances() {
         unsupported.len() * 2 <= n,
         "most random instances are unsupported: {}",
         unsupported.join("\n")
+    );
+}
+
+/// The generated formulas of 200+ random instances against the oracle (1,000 with
+/// `CORNERS_ORACLE_HEAVY=1`; `CORNERS_ORACLE_SEED=k` runs the one instance of seed k).
+#[test]
+fn generated_regions_match_oracle_on_random_instances() {
+    let (n, random, near) = if heavy() {
+        (1_000, 2_000, 300)
+    } else {
+        (220, 300, 50)
+    };
+    let only: Option<u64> = std::env::var("CORNERS_ORACLE_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok());
+    let list = match only {
+        Some(k) => vec![instance(k)],
+        None => instances(0, n),
+    };
+    check_random_instances(list, random, near);
+}
+
+/// Seeds the heavy run found failing (kept so that they run by default once fixed).
+const REGRESSION_SEEDS: &[u64] = &[262, 330, 652];
+
+/// Random instances that failed before: regular heptagons with a rectangular obstacle, where
+/// the generator's Minkowski sum came out non-convex (21 vertices instead of 11; exact ties
+/// such as cos(6 pi/7) = -cos(pi/7) undetected) and missed detections went 1.7 deep.
+#[test]
+#[ignore = "generator bug: Minkowski sum of regular(7, r) and a rectangle obstacle is non-convex; un-ignore when fixed"]
+fn generated_regions_match_oracle_on_regression_seeds() {
+    check_random_instances(
+        REGRESSION_SEEDS.iter().map(|&k| instance(k)).collect(),
+        2_000,
+        300,
+    );
+}
+
+/// The generator's effective polygon against the oracle's for regular vehicles of 3 to 12
+/// sides with every kind of obstacle (on a short segment, so generation is quick).
+#[test]
+#[ignore = "generator bug: Minkowski sums of some regular polygons and obstacles are non-convex; un-ignore when fixed"]
+fn generated_polygons_are_the_minkowski_sums() {
+    let obstacles = [
+        Shape::Point,
+        rect(q(5, 4), q(9, 8)),
+        Shape::Regular { n: 4, r: q(1, 2) },
+        Shape::Regular { n: 5, r: q(1, 3) },
+        poly(8, &[(0, 0), (5, 1), (1, 4)]),
+    ];
+    let mut problems = Vec::new();
+    for n in 3..=12u32 {
+        for (k, ob) in obstacles.iter().enumerate() {
+            let sp = spec(
+                Shape::Regular { n, r: q(5, 4) },
+                ob.clone(),
+                vec![yx(q(1, 2) * x(), q(0, 1), q(1, 1))],
+            );
+            let o = Oracle::new(&sp).expect("oracle");
+            match corners::region::generate(&sp) {
+                Ok(region) => {
+                    if let Some(p) = polygon_problem(&region.polygon, &o.polygon) {
+                        problems.push(format!("regular({n}, 5/4) with obstacle #{k} {ob:?}: {p}"));
+                    }
+                }
+                Err(e) => problems.push(format!(
+                    "regular({n}, 5/4) with obstacle #{k}: generate failed: {e}"
+                )),
+            }
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{} of {} polygons wrong:\n{}",
+        problems.len(),
+        10 * obstacles.len(),
+        problems.join("\n")
     );
 }
 
