@@ -1206,7 +1206,6 @@ const REGRESSION_SEEDS: &[u64] = &[262, 330, 652];
 /// the generator's Minkowski sum came out non-convex (21 vertices instead of 11; exact ties
 /// such as cos(6 pi/7) = -cos(pi/7) undetected) and missed detections went 1.7 deep.
 #[test]
-#[ignore = "generator bug: Minkowski sum of regular(7, r) and a rectangle obstacle is non-convex; un-ignore when fixed"]
 fn generated_regions_match_oracle_on_regression_seeds() {
     check_random_instances(
         REGRESSION_SEEDS.iter().map(|&k| instance(k)).collect(),
@@ -1218,7 +1217,6 @@ fn generated_regions_match_oracle_on_regression_seeds() {
 /// The generator's effective polygon against the oracle's for regular vehicles of 3 to 12
 /// sides with every kind of obstacle (on a short segment, so generation is quick).
 #[test]
-#[ignore = "generator bug: Minkowski sums of some regular polygons and obstacles are non-convex; un-ignore when fixed"]
 fn generated_polygons_are_the_minkowski_sums() {
     let obstacles = [
         Shape::Point,

@@ -62,11 +62,11 @@ impl Polygon {
             for p in iter {
                 while hull.len() >= start + 2 {
                     let n = hull.len();
-                    // Undecided (a tie below 1e-12 that algebra cannot settle): keep the vertex,
-                    // never shrink the polygon.
-                    match turn(&hull[n - 2].0, &hull[n - 1].0, &p.0) {
-                        Some(Ordering::Less) | Some(Ordering::Equal) => {}
-                        _ => break,
+                    // Undecided (collinear within 1e-12, which algebra cannot settle, as with
+                    // cos(pi/7) ties): the middle vertex goes, moving the boundary by less than
+                    // 1e-12 relative; keeping it would leave the hull's orientation ambiguous.
+                    if turn(&hull[n - 2].0, &hull[n - 1].0, &p.0) == Some(Ordering::Greater) {
+                        break;
                     }
                     hull.pop();
                 }
@@ -238,9 +238,12 @@ impl Polygon {
     }
 }
 
-/// Whether two exact points are equal.
+/// Whether two exact points are equal, or closer than `1e-12` relative where algebra cannot
+/// tell (`5 cos(6 pi/7)/4` and `-5 cos(pi/7)/4`): merging them moves a vertex by less than that.
 fn same_point(a: &Point, b: &Point) -> bool {
-    compare(&a.0, &b.0) == Some(Ordering::Equal) && compare(&a.1, &b.1) == Some(Ordering::Equal)
+    let tie =
+        |x: &Expr, y: &Expr| !matches!(compare(x, y), Some(Ordering::Less | Ordering::Greater));
+    tie(&a.0, &b.0) && tie(&a.1, &b.1)
 }
 
 /// The orientation of `a, b, c`: `Greater` for a left turn, `Equal` when collinear.
