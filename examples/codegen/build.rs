@@ -1,4 +1,5 @@
-//! Generates `$OUT_DIR/acasx.rs`, the unsafe region of `examples/acasx.corners` as Rust.
+//! Generates `$OUT_DIR/acasx.rs` and `$OUT_DIR/figure1.rs`, the unsafe regions of
+//! `examples/acasx.corners` and `examples/figure1.corners` as Rust.
 
 // The library's own entry point (`corners::codegen`), included by path so that this build
 // script depends on the generator crates only, not on the `corners` CLI package.
@@ -12,12 +13,15 @@ fn main() {
     let manifest = PathBuf::from(
         std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"),
     );
-    let spec = manifest.join("../acasx.corners");
-    let out = Path::new(&std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("acasx.rs");
-    println!("cargo:rerun-if-changed={}", spec.display());
     println!("cargo:rerun-if-changed=../../src/codegen.rs");
-    if let Err(e) = codegen::generate_rust(&spec, &out) {
-        eprintln!("{e}");
-        std::process::exit(1);
+    for name in ["acasx", "figure1"] {
+        let spec = manifest.join(format!("../{name}.corners"));
+        let out = Path::new(&std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"))
+            .join(format!("{name}.rs"));
+        println!("cargo:rerun-if-changed={}", spec.display());
+        if let Err(e) = codegen::generate_rust(&spec, &out) {
+            eprintln!("{e}");
+            std::process::exit(1);
+        }
     }
 }

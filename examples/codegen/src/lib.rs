@@ -9,3 +9,21 @@
 //! ```
 
 include!(concat!(env!("OUT_DIR"), "/acasx.rs"));
+
+/// Figure 1 of the active-corners paper (`examples/figure1.corners`), generated the same way.
+pub mod figure1 {
+    include!(concat!(env!("OUT_DIR"), "/figure1.rs"));
+}
+
+/// The paper's own Appendix A, Eq. 15, for Figure 1 (w = 2, h = 1), written by hand: the
+/// baseline of the `eq15` benchmark.
+pub fn eq15(xo: f64, yo: f64) -> bool {
+    let (w, h) = (2.0, 1.0);
+    (xo >= -w
+        && yo <= h
+        && yo >= -2.0 * xo - 2.0 * w - h
+        && xo <= 5.0 + w
+        && yo <= -2.0 * xo + 2.0 * w + h
+        && yo >= -10.0 - h)
+        || (xo >= 5.0 - w && yo >= -10.0 - h && yo <= xo + w + h - 15.0 && yo >= xo - w - h - 15.0)
+}

@@ -87,3 +87,20 @@ fn generated_checker_agrees_with_eval() {
     }
     assert!(checked > 30_000, "only {checked} points were defined");
 }
+
+#[test]
+fn figure1_export_equals_eq15() {
+    // A 401 x 361 lattice over Figure 1's window, boundary lines included (steps of 1/20).
+    let mut disagreements = Vec::new();
+    for i in 0..=400 {
+        for j in 0..=360 {
+            let (x, y) = (-4.0 + i as f64 / 20.0, -14.0 + j as f64 / 20.0);
+            if corners_codegen_example::eq15(x, y)
+                != corners_codegen_example::figure1::is_unsafe(x, y)
+            {
+                disagreements.push((x, y));
+            }
+        }
+    }
+    assert!(disagreements.is_empty(), "{disagreements:?}");
+}
