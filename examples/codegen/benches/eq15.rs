@@ -1,6 +1,9 @@
 //! The generated Rust export of Figure 1 against the paper's Eq. 15 written by hand (issue #5:
 //! at most 1.5 times the hand-written cost), on the same points in one run.
 
+// criterion_group! defines an undocumented public function.
+#![allow(missing_docs)]
+
 use corners_codegen_example::{eq15, figure1};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 

@@ -8,9 +8,16 @@
 //! assert!(!corners_codegen_example::is_unsafe(-100.0, 100.0));
 //! ```
 
-include!(concat!(env!("OUT_DIR"), "/acasx.rs"));
+// Generated code: correct and warning-free under rustc, but written for exactness (one
+// comparison per bound, in the formula's order), not for clippy's style lints.
+#[allow(clippy::all)]
+mod acasx {
+    include!(concat!(env!("OUT_DIR"), "/acasx.rs"));
+}
+pub use acasx::is_unsafe;
 
 /// Figure 1 of the active-corners paper (`examples/figure1.corners`), generated the same way.
+#[allow(clippy::all)]
 pub mod figure1 {
     include!(concat!(env!("OUT_DIR"), "/figure1.rs"));
 }
