@@ -94,7 +94,7 @@ pub fn load(path: &Path, sets: &[(String, Expr)]) -> Result<Loaded, String> {
         return Ok(Loaded::Formula(file));
     }
     let spec = read_spec(path, sets)?;
-    let region = crate::region::generate(&spec).map_err(|e| format!("{}: {e}", path.display()))?;
+    let region = crate::region::generate(&spec).map_err(|e| region_error(&spec, path, &e))?;
     Ok(Loaded::Spec {
         spec: Box::new(spec),
         region: Box::new(region),
@@ -137,4 +137,34 @@ pub fn window(loaded: &Loaded) -> [f64; 4] {
         w = [w[0].min(x), w[1].max(x), w[2].min(y), w[3].max(y)];
     }
     [w[0] - margin, w[1] + margin, w[2] - margin, w[3] + margin]
+}
+
+/// A generation error, located at the piece it is about (`file:line:col`, the line, a caret).
+fn region_error(spec: &Spec, path: &Path, e: &crate::region::RegionError) -> String {
+    let piece = match e {
+        crate::region::RegionError::Undefined { piece, .. } => Some(*piece),
+        _ => None,
+    };
+    let Some(span) = piece.and_then(|i| spec.pieces.get(i)).map(|p| p.span) else {
+        return format!("error: {e}\n --> {}", path.display());
+    };
+    let line = spec
+        .origin
+        .source
+        .lines()
+        .nth(span.line.saturating_sub(1) as usize)
+        .unwrap_or("");
+    let width = line
+        .get(span.col.saturating_sub(1) as usize..)
+        .map_or(1, |rest| rest.trim_end().chars().count().max(1));
+    let pad = " ".repeat(span.col.saturating_sub(1) as usize);
+    let gutter = " ".repeat(span.line.to_string().len());
+    format!(
+        "error: {e}\n{gutter}--> {}:{}:{}\n{gutter} |\n{} | {line}\n{gutter} | {pad}{}",
+        path.display(),
+        span.line,
+        span.col,
+        span.line,
+        "^".repeat(width)
+    )
 }
