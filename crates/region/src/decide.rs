@@ -32,6 +32,8 @@ pub struct Decider {
     guards: Vec<Formula>,
     /// Admissible parameter points, and which of them satisfy this run's guards.
     witnesses: Option<(Rc<Pool>, Vec<usize>)>,
+    /// The differences forked on in this run and the side taken.
+    forked: Vec<(Expr, Ordering)>,
 }
 
 impl Decider {
@@ -53,6 +55,7 @@ impl Decider {
             taken: Vec::new(),
             guards: Vec::new(),
             witnesses,
+            forked: Vec::new(),
         }
     }
 
@@ -92,7 +95,22 @@ impl Decider {
             Sign::Positive => Ok(Ordering::Greater),
             Sign::Negative => Ok(Ordering::Less),
             Sign::Zero => Ok(Ordering::Equal),
-            _ => self.fork(d),
+            _ => {
+                // The same difference (or its negation) forked before in this run: answer as
+                // then, without a second guard.
+                let neg = (-d.clone()).simplify();
+                for (g, ord) in &self.forked {
+                    if *g == d {
+                        return Ok(*ord);
+                    }
+                    if *g == neg {
+                        return Ok(ord.reverse());
+                    }
+                }
+                let ord = self.fork(d.clone())?;
+                self.forked.push((d, ord));
+                Ok(ord)
+            }
         }
     }
 
