@@ -14,6 +14,7 @@
 //! disjunct, and each conjunct of those, on a line of its own, so that long regions do not run
 //! off the page.
 
+use super::{half, split_sign};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -194,10 +195,6 @@ enum FPrec {
     Not,
 }
 
-fn half() -> Rational {
-    Rational::new(1.into(), 2.into())
-}
-
 fn prec(e: &Expr) -> Prec {
     match e {
         Expr::Num(q) if q.is_negative() => Prec::Sum,
@@ -214,29 +211,6 @@ fn prec(e: &Expr) -> Prec {
             Some(q) if !q.is_integer() && q.numer().is_one() => Prec::Atom,
             _ => Prec::Power,
         },
-    }
-}
-
-fn split_sign(e: &Expr) -> (bool, Expr) {
-    match e {
-        Expr::Num(q) if q.is_negative() => (true, Expr::Num(-q)),
-        Expr::Mul(fs) => match fs.first() {
-            Some(Expr::Num(q)) if q.is_negative() => {
-                let m = -q;
-                let mut rest: Vec<Expr> = fs[1..].to_vec();
-                if !m.is_one() {
-                    rest.insert(0, Expr::Num(m));
-                }
-                let mag = if rest.len() == 1 {
-                    rest.pop().unwrap_or_else(Expr::one)
-                } else {
-                    Expr::Mul(rest)
-                };
-                (true, mag)
-            }
-            _ => (false, e.clone()),
-        },
-        _ => (false, e.clone()),
     }
 }
 

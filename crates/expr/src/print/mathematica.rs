@@ -15,6 +15,7 @@
 //! With symbolic parameters the `RegionPlot` call leaves them as symbols: give them values
 //! first (`w = 2; h = 1;`), as the comment above the call says.
 
+use super::{half, positive_constant, split_sign};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -124,14 +125,6 @@ enum FPrec {
     Not,
 }
 
-fn half() -> Rational {
-    Rational::new(1.into(), 2.into())
-}
-
-fn positive_constant(b: &Expr) -> bool {
-    matches!(b, Expr::Num(n) if n.is_positive()) || *b == Expr::Pi
-}
-
 fn prec(e: &Expr) -> Prec {
     match e {
         Expr::Num(q) if q.is_negative() => Prec::Neg,
@@ -171,29 +164,6 @@ fn func_name(f: Func) -> &'static str {
         Func::Atan => "ArcTan",
         Func::Exp => "Exp",
         Func::Log => "Log",
-    }
-}
-
-fn split_sign(e: &Expr) -> (bool, Expr) {
-    match e {
-        Expr::Num(q) if q.is_negative() => (true, Expr::Num(-q)),
-        Expr::Mul(fs) => match fs.first() {
-            Some(Expr::Num(q)) if q.is_negative() => {
-                let m = -q;
-                let mut rest: Vec<Expr> = fs[1..].to_vec();
-                if !m.is_one() {
-                    rest.insert(0, Expr::Num(m));
-                }
-                let mag = if rest.len() == 1 {
-                    rest.pop().unwrap_or_else(Expr::one)
-                } else {
-                    Expr::Mul(rest)
-                };
-                (true, mag)
-            }
-            _ => (false, e.clone()),
-        },
-        _ => (false, e.clone()),
     }
 }
 

@@ -24,6 +24,7 @@
 //! A symbol that is neither a parameter nor `xo`/`yo` makes the module fail to compile with a
 //! `compile_error!` naming it.
 
+use super::half;
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -920,10 +921,6 @@ enum P {
     /// A method receiver: `x.sqrt()` (literals need a type suffix here).
     Method,
     Atom,
-}
-
-fn half() -> Rational {
-    Rational::new(1.into(), 2.into())
 }
 
 fn pad(indent: usize) -> String {

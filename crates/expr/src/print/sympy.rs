@@ -10,6 +10,7 @@
 //! (odd `p`) or `Abs(x)**Rational(p, q)` (even `p`), because SymPy's `x**Rational(1, 3)` is the
 //! complex principal root.
 
+use super::{half, positive_constant, split_sign};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -237,10 +238,6 @@ enum Prec {
     Atom,
 }
 
-fn half() -> Rational {
-    Rational::new(1.into(), 2.into())
-}
-
 fn rational(q: &Rational) -> String {
     if q.is_integer() {
         q.numer().to_string()
@@ -347,30 +344,6 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
     }
 }
 
-/// `(negative?, magnitude)` of a term.
-fn split_sign(e: &Expr) -> (bool, Expr) {
-    match e {
-        Expr::Num(q) if q.is_negative() => (true, Expr::Num(-q)),
-        Expr::Mul(fs) => match fs.first() {
-            Some(Expr::Num(q)) if q.is_negative() => {
-                let m = -q;
-                let mut rest: Vec<Expr> = fs[1..].to_vec();
-                if !m.is_one() {
-                    rest.insert(0, Expr::Num(m));
-                }
-                let mag = if rest.len() == 1 {
-                    rest.pop().unwrap_or_else(Expr::one)
-                } else {
-                    Expr::Mul(rest)
-                };
-                (true, mag)
-            }
-            _ => (false, e.clone()),
-        },
-        _ => (false, e.clone()),
-    }
-}
-
 /// A product with nonnegative coefficient, `a*b/(c*d)`.
 fn write_product(out: &mut String, e: &Expr) {
     let fs = match e {
@@ -462,11 +435,6 @@ fn write_power(out: &mut String, b: &Expr, x: &Expr) {
             }
         }
     }
-}
-
-/// Whether `b` is a positive number or pi (whose real and principal roots agree).
-fn positive_constant(b: &Expr) -> bool {
-    matches!(b, Expr::Num(n) if n.is_positive()) || *b == Expr::Pi
 }
 
 fn rel_name(r: Rel) -> &'static str {

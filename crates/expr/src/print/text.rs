@@ -7,6 +7,7 @@
 //! `or` < `and` < `not` < relation, and `+ -` < `* /` < unary `-` < `^` (so `-x^2` is
 //! `-(x^2)`); an exponent is always an atom or parenthesised (`2^(-1)`, `x^(1/3)`).
 
+use super::half;
 use crate::expr::Expr;
 use crate::formula::Formula;
 use crate::number::Rational;
@@ -45,11 +46,6 @@ fn prec(e: &Expr) -> Prec {
             _ => Prec::Power,
         },
     }
-}
-
-/// The rational 1/2.
-fn half() -> Rational {
-    Rational::new(1.into(), 2.into())
 }
 
 /// Write `e`, parenthesised when it binds looser than `min`.
