@@ -924,45 +924,7 @@ fn compare(o: &Oracle, f: &Formula, pts: &[Pt]) -> Tally {
 fn test_points(o: &Oracle, rng: &mut Rng, random: usize, near: usize) -> Vec<Pt> {
     let w = o.window(6.0, 1.0);
     let mut pts: Vec<Pt> = (0..random).map(|_| random_point(rng, w)).collect();
-    let samples = o.trajectory_samples(64, 6.0);
-    let diag = (w.1 - w.0).hypot(w.3 - w.2);
-    let mut guard = 0;
-    let target = pts.len() + near;
-    while pts.len() < target && guard < 50 * near.max(1) {
-        guard += 1;
-        // An unsafe point: a trajectory point plus a random interior point of P.
-        let c = samples[rng.int(0, samples.len() as i64 - 1) as usize];
-        let (mut ix, mut iy, mut tw) = (0.0, 0.0, 0.0);
-        for v in &o.polygon {
-            let wgt = rng.unit() + 0.05;
-            ix += wgt * v.0;
-            iy += wgt * v.1;
-            tw += wgt;
-        }
-        let u = (c.0 + ix / tw, c.1 + iy / tw);
-        if o.classify(u) != Verdict::Unsafe {
-            continue;
-        }
-        // A safe point along a random ray.
-        let th = rng.range(0.0, std::f64::consts::TAU);
-        let dir = (th.cos(), th.sin());
-        let mut r = 0.25 * o.radius.max(0.1);
-        let mut s = None;
-        while r < 2.0 * diag + 4.0 * o.radius {
-            let p = (u.0 + r * dir.0, u.1 + r * dir.1);
-            if o.classify(p) == Verdict::Safe {
-                s = Some(p);
-                break;
-            }
-            r *= 2.0;
-        }
-        let Some(s) = s else { continue };
-        let b = o.boundary_point(u, s, 1e-13);
-        for _ in 0..10 {
-            let d = rng.log_range(1e-10, 1e-4) * if rng.chance(0.5) { 1.0 } else { -1.0 };
-            pts.push((b.0 + d * dir.0, b.1 + d * dir.1));
-        }
-    }
+    pts.extend(o.near_boundary_points(rng, near));
     pts
 }
 

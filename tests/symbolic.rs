@@ -17,8 +17,9 @@ fn load(name: &str) -> Spec {
     corners::lang::parse(&src, &path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// `spec` with every parameter set to the exact decimal of its value.
-fn instantiate(spec: &Spec, values: &[(&str, f64)]) -> Spec {
+/// `spec` with every parameter set to the exact decimal of its value; `None` where a piece has
+/// no real value there (admissible Dubins parameters need not make every square root real).
+fn instantiate(spec: &Spec, values: &[(&str, f64)]) -> Option<Spec> {
     let sets: Vec<(String, Expr)> = values
         .iter()
         .map(|(n, v)| {
@@ -29,7 +30,11 @@ fn instantiate(spec: &Spec, values: &[(&str, f64)]) -> Spec {
             )
         })
         .collect();
-    spec.instantiate(&sets).unwrap_or_else(|e| panic!("{e}"))
+    match spec.instantiate(&sets) {
+        Ok(spec) => Some(spec),
+        Err(corners::lang::SpecError::Undefined { .. }) => None,
+        Err(e) => panic!("{e}"),
+    }
 }
 
 /// The values actually used by [`instantiate`] (rounded to 12 decimals).
@@ -40,14 +45,29 @@ fn rounded(values: &[(&'static str, f64)]) -> Vec<(&'static str, f64)> {
         .collect()
 }
 
-fn check(name: &str, sampler: Sampler, params: usize, points: usize) {
+/// `params` admissible parameter points; at each, `points` random obstacles and about `near`
+/// obstacles within 1e-4 of the boundary.
+fn check(name: &str, sampler: Sampler, params: usize, points: usize, near: usize) {
     let spec = load(name);
     let symbolic = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
     let mut rng = Rng::new(7);
-    let (mut compared, mut certain) = (0, 0);
-    for _ in 0..params {
+    let (mut compared, mut certain, mut near_certain, mut uncertain) = (0, 0, 0, 0);
+    // `params` parameter points that describe a trajectory (a Dubins sample may not).
+    let (mut used, mut attempts) = (0, 0);
+    while used < params {
+        attempts += 1;
+        assert!(
+            attempts <= 10 * params,
+            "{name}: too few parameter points describe a trajectory"
+        );
         let values = rounded(&sampler(&mut rng));
-        let numeric_spec = instantiate(&spec, &values);
+        let Some(numeric_spec) = instantiate(&spec, &values) else {
+            assert!(
+                name.starts_with("dubins"),
+                "{name} at {values:?}: a piece is undefined"
+            );
+            continue;
+        };
         let numeric = match corners::region::generate(&numeric_spec) {
             Ok(region) => region,
             // The assumptions do not make every Dubins piece real (a square root of a
@@ -57,10 +77,14 @@ fn check(name: &str, sampler: Sampler, params: usize, points: usize) {
             }
             Err(e) => panic!("{name} at {values:?}: {e}"),
         };
+        used += 1;
         let oracle = Oracle::with_params(&spec, &values).expect("oracle");
         let (x0, x1, y0, y1) = oracle.window(10.0, 2.0);
-        for k in 0..points {
-            let o = (rng.range(x0, x1), rng.range(y0, y1));
+        let mut obstacles: Vec<(f64, f64)> = (0..points)
+            .map(|_| (rng.range(x0, x1), rng.range(y0, y1)))
+            .collect();
+        obstacles.extend(oracle.near_boundary_points(&mut rng, near));
+        for (k, &o) in obstacles.iter().enumerate() {
             let mut env: Vec<(&str, f64)> = values.clone();
             env.push(("xo", o.0));
             env.push(("yo", o.1));
@@ -73,13 +97,18 @@ fn check(name: &str, sampler: Sampler, params: usize, points: usize) {
                 .eval(&[("xo", o.0), ("yo", o.1)])
                 .expect("numeric evaluates");
             compared += 1;
-            // The oracle is slow: every fourth point, and every point where the two disagree.
-            if k % 4 == 0 || s != n {
+            // The oracle is slow: every fourth random point, every near-boundary point, and
+            // every point where the two formulas disagree.
+            if k % 4 == 0 || k >= points || s != n {
                 let truth = oracle.classify(o);
                 if truth == Verdict::Uncertain {
+                    uncertain += 1;
                     continue;
                 }
                 certain += 1;
+                if k >= points {
+                    near_certain += 1;
+                }
                 let unsafe_truth = truth == Verdict::Unsafe;
                 assert_eq!(
                     s, unsafe_truth,
@@ -93,8 +122,12 @@ fn check(name: &str, sampler: Sampler, params: usize, points: usize) {
             }
         }
     }
-    eprintln!("{name}: {compared} points compared, {certain} certified by the oracle");
+    eprintln!("{name}: {used} parameter points ({attempts} drawn), {compared} points compared, {certain} certified by the oracle ({near_certain} near the boundary, {uncertain} uncertain)");
     assert!(certain > params * points / 8, "too few certified points");
+    assert!(
+        near_certain >= params * near / 2,
+        "too few certified near-boundary points"
+    );
 }
 
 #[test]
@@ -111,6 +144,7 @@ fn acasx_symbolic_agrees_with_numeric_and_oracle() {
         },
         50,
         400,
+        40,
     );
 }
 
@@ -128,6 +162,7 @@ fn uav_symbolic_agrees_with_numeric_and_oracle() {
         },
         50,
         400,
+        40,
     );
 }
 
@@ -145,7 +180,21 @@ fn obstacle_area_agrees_with_numeric_and_oracle() {
         },
         50,
         400,
+        40,
     );
+}
+
+/// An admissible Dubins path: `R > 0`, `0 < theta < pi/2`, `0 < p < R cos(theta)`, `0 < b < p`.
+fn dubins_path(r: &mut Rng) -> Vec<(&'static str, f64)> {
+    let big_r = r.range(2.0, 20.0);
+    let theta = r.range(0.05, 1.5);
+    let p = r.range(0.1, 0.95) * big_r * theta.cos();
+    vec![
+        ("R", big_r),
+        ("theta", theta),
+        ("p", p),
+        ("b", r.range(0.05, 0.95) * p),
+    ]
 }
 
 #[test]
@@ -153,20 +202,29 @@ fn dubins_symbolic_rectangle_agrees_with_numeric_and_oracle() {
     check(
         "dubins_symbolic",
         |r| {
-            let big_r = r.range(2.0, 20.0);
-            let theta = r.range(1.05, 1.5);
-            let p = r.range(0.1, 0.95) * big_r * theta.cos();
-            vec![
-                ("R", big_r),
-                ("theta", theta),
-                ("p", p),
-                ("b", r.range(0.05, 0.95) * p),
-                ("w", r.range(0.1, 2.0)),
-                ("h", r.range(0.1, 2.0)),
-            ]
+            let mut v = dubins_path(r);
+            v.push(("w", r.range(0.1, 2.0)));
+            v.push(("h", r.range(0.1, 2.0)));
+            v
         },
         50,
         200,
+        20,
+    );
+}
+
+#[test]
+fn dubins_symbolic_hexagon_agrees_with_numeric_and_oracle() {
+    check(
+        "dubins_symbolic_hexagon",
+        |r| {
+            let mut v = dubins_path(r);
+            v.push(("r", r.range(0.1, 2.0)));
+            v
+        },
+        50,
+        200,
+        20,
     );
 }
 

@@ -986,6 +986,51 @@ impl Oracle {
         (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1))
     }
 
+    /// About `n` obstacles within 1e-10 to 1e-4 of the unsafe region's boundary, on both
+    /// sides: bisect between an unsafe point (a trajectory point plus an interior point of the
+    /// polygon) and a safe point on a random ray from it, then step off the boundary.
+    pub fn near_boundary_points(&self, rng: &mut Rng, n: usize) -> Vec<Pt> {
+        let w = self.window(6.0, 1.0);
+        let samples = self.trajectory_samples(64, 6.0);
+        let diag = (w.1 - w.0).hypot(w.3 - w.2);
+        let mut pts = Vec::with_capacity(n + 10);
+        let mut guard = 0;
+        while pts.len() < n && guard < 50 * n.max(1) {
+            guard += 1;
+            let c = samples[rng.int(0, samples.len() as i64 - 1) as usize];
+            let (mut ix, mut iy, mut tw) = (0.0, 0.0, 0.0);
+            for v in &self.polygon {
+                let wgt = rng.unit() + 0.05;
+                ix += wgt * v.0;
+                iy += wgt * v.1;
+                tw += wgt;
+            }
+            let u = (c.0 + ix / tw, c.1 + iy / tw);
+            if self.classify(u) != Verdict::Unsafe {
+                continue;
+            }
+            let th = rng.range(0.0, std::f64::consts::TAU);
+            let dir = (th.cos(), th.sin());
+            let mut r = 0.25 * self.radius.max(0.1);
+            let mut safe = None;
+            while r < 2.0 * diag + 4.0 * self.radius {
+                let p = (u.0 + r * dir.0, u.1 + r * dir.1);
+                if self.classify(p) == Verdict::Safe {
+                    safe = Some(p);
+                    break;
+                }
+                r *= 2.0;
+            }
+            let Some(safe) = safe else { continue };
+            let b = self.boundary_point(u, safe, 1e-13);
+            for _ in 0..10 {
+                let d = rng.log_range(1e-10, 1e-4) * if rng.chance(0.5) { 1.0 } else { -1.0 };
+                pts.push((b.0 + d * dir.0, b.1 + d * dir.1));
+            }
+        }
+        pts
+    }
+
     /// Points on the trajectory (for windows and plots): `per_piece` samples of each piece,
     /// unbounded ends truncated to `tail` beyond the finite end (or around 0).
     pub fn trajectory_samples(&self, per_piece: usize, tail: f64) -> Vec<Pt> {
