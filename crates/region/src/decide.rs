@@ -13,7 +13,9 @@ use crate::exact::{approx, compare};
 use crate::witness::{holds, Pool};
 use crate::RegionError;
 use corners_expr::{Assumptions, Expr, Formula, Rel, Sign};
+use std::cell::RefCell;
 use std::cmp::Ordering;
+use std::collections::HashMap;
 use std::rc::Rc;
 
 /// How many undecided comparisons one case may take.
@@ -34,17 +36,56 @@ pub struct Decider {
     witnesses: Option<(Rc<Pool>, Vec<usize>)>,
     /// The differences forked on in this run and the side taken.
     forked: Vec<(Expr, Ordering)>,
+    /// Simplifications shared by the runs of one generation.
+    memo: Rc<RefCell<Memo>>,
+    /// The memo's id of `taken` (the facts in force are a function of it).
+    context: u32,
+}
+
+/// Results shared across the runs of one symbolic generation.
+///
+/// Every run replays the choices of a script from the start, so runs that share a prefix of
+/// choices repeat the same simplifications under the same facts. The facts in force are
+/// determined by the choices taken so far, so `(choices, e)` keys the result of simplifying `e`.
+#[derive(Debug, Default)]
+pub struct Memo {
+    /// An id per sequence of choices taken.
+    contexts: HashMap<Vec<bool>, u32>,
+    /// `simplify_under(facts of context, e)`.
+    simplified: HashMap<(u32, Expr), Expr>,
+}
+
+impl Memo {
+    /// A memo to share among the deciders of one generation.
+    pub fn shared() -> Rc<RefCell<Memo>> {
+        Rc::new(RefCell::new(Memo::default()))
+    }
+
+    /// The id of the context after `taken` (0 for no choice taken yet).
+    fn context(&mut self, taken: &[bool]) -> u32 {
+        if taken.is_empty() {
+            return 0;
+        }
+        let next = self.contexts.len() as u32 + 1;
+        *self.contexts.entry(taken.to_vec()).or_insert(next)
+    }
 }
 
 impl Decider {
     /// A decider for a fully numeric instance (it never forks).
     pub fn numeric() -> Decider {
-        Decider::symbolic(Assumptions::new(), Vec::new(), None)
+        Decider::symbolic(Assumptions::new(), Vec::new(), None, Memo::shared())
     }
 
     /// A decider under `facts` that replays `script` at its first forks; a fork none of the
-    /// `witnesses` satisfies is infeasible.
-    pub fn symbolic(facts: Assumptions, script: Vec<bool>, witnesses: Option<Rc<Pool>>) -> Decider {
+    /// `witnesses` satisfies is infeasible. `memo` is shared by the runs of one generation
+    /// under the same declared `facts`.
+    pub fn symbolic(
+        facts: Assumptions,
+        script: Vec<bool>,
+        witnesses: Option<Rc<Pool>>,
+        memo: Rc<RefCell<Memo>>,
+    ) -> Decider {
         let witnesses = witnesses.filter(|p| !p.points.is_empty()).map(|p| {
             let all = (0..p.points.len()).collect();
             (p, all)
@@ -56,6 +97,8 @@ impl Decider {
             guards: Vec::new(),
             witnesses,
             forked: Vec::new(),
+            context: 0,
+            memo,
         }
     }
 
@@ -76,7 +119,13 @@ impl Decider {
 
     /// Simplify under the facts in force.
     pub fn simplify(&self, e: Expr) -> Expr {
-        e.simplify_under(&self.facts)
+        let key = (self.context, e);
+        if let Some(done) = self.memo.borrow().simplified.get(&key) {
+            return done.clone();
+        }
+        let done = key.1.clone().simplify_under(&self.facts);
+        self.memo.borrow_mut().simplified.insert(key, done.clone());
+        done
     }
 
     /// Compare `a` with `b`.
@@ -147,6 +196,7 @@ impl Decider {
             return Err(RegionError::Infeasible);
         }
         self.guards.push(guard);
+        self.context = self.memo.borrow_mut().context(&self.taken);
         Ok(if choice {
             Ordering::Less
         } else {

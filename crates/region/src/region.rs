@@ -1,7 +1,7 @@
 //! The result of generation and its entry point (Eq. 6).
 
 use crate::active_corners::{active_corners, band, SubInterval};
-use crate::decide::Decider;
+use crate::decide::{Decider, Memo};
 use crate::polygon::Polygon;
 use crate::trajectory::LocalPiece;
 use crate::transition::transition_points;
@@ -113,6 +113,7 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
         }
     }
     let pool = Rc::new(Pool::sample(&spec.params));
+    let memo = Memo::shared();
     let mut stack: Vec<Vec<bool>> = vec![Vec::new()];
     let mut cases: Vec<(Vec<Formula>, Case)> = Vec::new();
     let mut runs = 0;
@@ -124,7 +125,12 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
                  assumptions or instantiate parameters"
             )));
         }
-        let mut d = Decider::symbolic(facts.clone(), script.clone(), Some(pool.clone()));
+        let mut d = Decider::symbolic(
+            facts.clone(),
+            script.clone(),
+            Some(pool.clone()),
+            memo.clone(),
+        );
         let result = generate_case(spec, &mut d);
         let taken = d.taken();
         for k in script.len()..taken.len() {
