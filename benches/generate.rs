@@ -12,9 +12,8 @@
 //! `CORNERS_BENCH_PROBE=<row>`), which prints its time, stats and peak memory (VmHWM). A row
 //! whose generation fails is not benchmarked: its error is printed (`FAILED ...`). A row with
 //! no result within `CORNERS_BENCH_LIMIT` seconds (default 120) is killed and printed as
-//! `DNF`. A row that takes over 10 s (the Dubins symbolic hexagon) is timed once only unless
-//! `CORNERS_BENCH_HEXAGON=1` asks for a criterion measurement (10 samples). Symbolic rows use
-//! 10 flat samples.
+//! `DNF`. A row that takes over 10 s is timed once only unless `CORNERS_BENCH_LONG=1` asks
+//! for a criterion measurement (10 samples). Symbolic rows use 10 flat samples.
 //!
 //!     cargo bench --bench generate
 
@@ -30,8 +29,6 @@ enum Speed {
     Fast,
     /// Up to a few seconds.
     Slow,
-    /// About a minute: timed once unless `CORNERS_BENCH_HEXAGON=1`.
-    VerySlow,
 }
 
 /// Parameters instantiated: (name, value).
@@ -69,7 +66,7 @@ const TABLE1: &[Table1Row] = &[
         "dubins/fully_symbolic_hexagon",
         "dubins_symbolic_hexagon",
         &[],
-        Speed::VerySlow,
+        Speed::Slow,
     ),
     ("acasx/fully_numeric", "acasx", &[], Speed::Fast),
     (
@@ -201,9 +198,9 @@ fn bench(c: &mut Criterion, filter: Option<&str>) {
         let Some(once) = probe_in_child(index, limit) else {
             continue;
         };
-        let hexagon = std::env::var_os("CORNERS_BENCH_HEXAGON").is_some();
-        if (speed == Speed::VerySlow || once > Duration::from_secs(10)) && !hexagon {
-            eprintln!("{id}: timed once only (CORNERS_BENCH_HEXAGON=1 for criterion)");
+        let long = std::env::var_os("CORNERS_BENCH_LONG").is_some();
+        if once > Duration::from_secs(10) && !long {
+            eprintln!("{id}: timed once only (CORNERS_BENCH_LONG=1 for criterion)");
             continue;
         }
         let spec = load(file, sets);

@@ -113,3 +113,8 @@ fn uav_symbolic() {
 fn dubins_symbolic() {
     snapshot("dubins_symbolic");
 }
+
+#[test]
+fn dubins_symbolic_hexagon() {
+    snapshot("dubins_symbolic_hexagon");
+}

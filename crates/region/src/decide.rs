@@ -140,27 +140,105 @@ impl Decider {
                 approx(&d).partial_cmp(&0.0).unwrap_or(Ordering::Equal)
             }));
         }
+        let (d, flip) = self.without_signed_factors(d);
+        let ord = self.sign_reduced(d)?;
+        Ok(if flip { ord.reverse() } else { ord })
+    }
+
+    /// `d` divided by the symbolic factors common to all its terms whose sign the facts
+    /// decide, and whether their product is negative: `R*sqrt(3)/2 - R` is `sqrt(3)/2 - 1`
+    /// when `R > 0`, so its sign is decided and a guard on it is smaller.
+    fn without_signed_factors(&self, d: Expr) -> (Expr, bool) {
+        let factors = |t: &Expr| match t {
+            Expr::Mul(fs) => fs.clone(),
+            t => vec![t.clone()],
+        };
+        let mut common = match &d {
+            Expr::Add(ts) => {
+                let mut common = factors(&ts[0]);
+                for t in &ts[1..] {
+                    let fs = factors(t);
+                    common.retain(|f| fs.contains(f));
+                }
+                common
+            }
+            t => factors(t),
+        };
+        common.retain(|f| !f.is_constant());
+        let (mut divisor, mut negative) = (Vec::new(), false);
+        for f in common {
+            match self.facts.sign(&f) {
+                Sign::Positive => divisor.push(f),
+                Sign::Negative => {
+                    negative = !negative;
+                    divisor.push(f);
+                }
+                _ => {}
+            }
+        }
+        if divisor.is_empty() {
+            return (d, false);
+        }
+        let reduced = self.simplify((d / Expr::mul_all(divisor)).expand());
+        (reduced, negative)
+    }
+
+    /// The sign of a simplified, reduced difference `d`, forking when the facts do not decide.
+    fn sign_reduced(&mut self, d: Expr) -> Result<Ordering, RegionError> {
+        if d.is_zero() {
+            return Ok(Ordering::Equal);
+        }
+        if d.is_constant() {
+            return Ok(compare(&d, &Expr::zero())
+                .unwrap_or_else(|| approx(&d).partial_cmp(&0.0).unwrap_or(Ordering::Equal)));
+        }
         match self.facts.sign(&d) {
             Sign::Positive => Ok(Ordering::Greater),
             Sign::Negative => Ok(Ordering::Less),
             Sign::Zero => Ok(Ordering::Equal),
+            // Products of sums hide cancellations (`(a/sqrt(q) + b/sqrt(q)) sqrt(q)` is
+            // `a + b`): multiplied out, the difference may be decided, or at least smaller.
             _ => {
-                // The same difference (or its negation) forked before in this run: answer as
-                // then, without a second guard.
-                let neg = (-d.clone()).simplify();
-                for (g, ord) in &self.forked {
-                    if *g == d {
-                        return Ok(*ord);
-                    }
-                    if *g == neg {
-                        return Ok(ord.reverse());
-                    }
+                let expanded = self.simplify(d.clone().expand());
+                if expanded == d || size(&expanded) > size(&d) {
+                    return self.fork_once(d);
                 }
-                let ord = self.fork(d.clone())?;
-                self.forked.push((d, ord));
-                Ok(ord)
+                if expanded.is_zero() {
+                    return Ok(Ordering::Equal);
+                }
+                if expanded.is_constant() {
+                    return Ok(compare(&expanded, &Expr::zero()).unwrap_or_else(|| {
+                        approx(&expanded)
+                            .partial_cmp(&0.0)
+                            .unwrap_or(Ordering::Equal)
+                    }));
+                }
+                match self.facts.sign(&expanded) {
+                    Sign::Positive => Ok(Ordering::Greater),
+                    Sign::Negative => Ok(Ordering::Less),
+                    Sign::Zero => Ok(Ordering::Equal),
+                    _ => self.fork_once(expanded),
+                }
             }
         }
+    }
+
+    /// Fork on the sign of `d`, unless this run forked on `d` (or `-d`) before.
+    fn fork_once(&mut self, d: Expr) -> Result<Ordering, RegionError> {
+        // The same difference (or its negation) forked before in this run: answer as then,
+        // without a second guard.
+        let neg = (-d.clone()).simplify();
+        for (g, ord) in &self.forked {
+            if *g == d {
+                return Ok(*ord);
+            }
+            if *g == neg {
+                return Ok(ord.reverse());
+            }
+        }
+        let ord = self.fork(d.clone())?;
+        self.forked.push((d, ord));
+        Ok(ord)
     }
 
     /// The sign of `e` as an ordering against zero.
@@ -218,5 +296,16 @@ impl Decider {
             }
         }
         Ok(())
+    }
+}
+
+/// The number of nodes of `e`.
+pub(crate) fn size(e: &Expr) -> usize {
+    1 + match e {
+        Expr::Add(ts) | Expr::Mul(ts) => ts.iter().map(size).sum(),
+        Expr::Pow(b, x) => size(b) + size(x),
+        Expr::Func(_, a) => size(a),
+        Expr::Piecewise(bs) => bs.iter().map(|(v, _)| size(v)).sum(),
+        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => 0,
     }
 }

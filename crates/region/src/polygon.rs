@@ -3,7 +3,7 @@
 use crate::decide::Decider;
 use crate::exact::{approx, compare};
 use crate::RegionError;
-use corners_expr::{Expr, Formula, Rational, Rel};
+use corners_expr::{Expr, Formula, Rational, Rel, Sign};
 use corners_lang::Shape;
 use num_traits::Zero;
 use std::cmp::Ordering;
@@ -18,6 +18,8 @@ pub struct Polygon {
     pub vertices: Vec<Point>,
     /// Their `f64` values, for geometric decisions that are far from ties.
     approx: Vec<(f64, f64)>,
+    /// The side directions `v[k+1] - v[k]`, without their positive symbolic factors.
+    sides: Vec<Point>,
 }
 
 impl Polygon {
@@ -78,7 +80,7 @@ impl Polygon {
             return Err(RegionError::Polygon("the vertices are collinear".into()));
         }
         let (vertices, approx) = hull.into_iter().unzip();
-        Ok(Polygon { vertices, approx })
+        Ok(Polygon::new(vertices, approx, None))
     }
 
     /// The effective polygon `vehicle + (-obstacle)` (Appendix B).
@@ -119,7 +121,31 @@ impl Polygon {
             convex_ccw(minkowski(&p, &q, d)?, d)?
         };
         let approx = vec![(f64::NAN, f64::NAN); vertices.len()];
-        Ok(Polygon { vertices, approx })
+        Ok(Polygon::new(vertices, approx, Some(d)))
+    }
+
+    /// The polygon with these counterclockwise vertices; its sides are reduced under the
+    /// facts of `d`.
+    fn new(vertices: Vec<Point>, approx: Vec<(f64, f64)>, d: Option<&Decider>) -> Polygon {
+        let n = vertices.len();
+        let sides = (0..n)
+            .map(|k| {
+                let (a, b) = (&vertices[k], &vertices[(k + 1) % n]);
+                let e = (
+                    (b.0.clone() - a.0.clone()).simplify(),
+                    (b.1.clone() - a.1.clone()).simplify(),
+                );
+                match d {
+                    Some(d) => without_positive_factors(e, d),
+                    None => e,
+                }
+            })
+            .collect();
+        Polygon {
+            vertices,
+            approx,
+            sides,
+        }
     }
 
     /// The number of vertices.
@@ -137,18 +163,11 @@ impl Polygon {
         self.approx[i]
     }
 
-    /// The exact side vectors `v[k+1] - v[k]`.
-    pub fn sides(&self) -> Vec<Point> {
-        let n = self.len();
-        (0..n)
-            .map(|k| {
-                let (a, b) = (&self.vertices[k], &self.vertices[(k + 1) % n]);
-                (
-                    (b.0.clone() - a.0.clone()).simplify(),
-                    (b.1.clone() - a.1.clone()).simplify(),
-                )
-            })
-            .collect()
+    /// The exact side directions: `v[k+1] - v[k]` divided by a positive factor (a
+    /// `regular(6, r)` side `r (-1/2, sqrt(3)/2)` is `(-1/2, sqrt(3)/2)` when `r > 0`). Every
+    /// use (parallelism, signs of dot products, half-planes) is invariant under such scaling.
+    pub fn sides(&self) -> &[Point] {
+        &self.sides
     }
 
     /// The vertices farthest along the exact direction `+n` and along `-n`.
@@ -162,7 +181,7 @@ impl Polygon {
         d: &mut Decider,
     ) -> Result<(usize, usize), RegionError> {
         let signs = self
-            .sides()
+            .sides
             .iter()
             .map(|e| d.sign(&(n.0.clone() * e.0.clone() + n.1.clone() * e.1.clone())))
             .collect::<Result<Vec<Ordering>, RegionError>>()?;
@@ -202,11 +221,8 @@ impl Polygon {
     pub fn contains(&self, c: &Point, o: &Point) -> Formula {
         let n = self.len();
         Formula::and((0..n).map(|k| {
-            let (a, b) = (&self.vertices[k], &self.vertices[(k + 1) % n]);
-            let (ex, ey) = (
-                (b.0.clone() - a.0.clone()).simplify(),
-                (b.1.clone() - a.1.clone()).simplify(),
-            );
+            let a = &self.vertices[k];
+            let (ex, ey) = self.sides[k].clone();
             // cross(e, O - c - a) >= 0:  ex*yo - ey*xo >= ex*(cy + ay) - ey*(cx + ax).
             let rhs = (ex.clone() * (c.1.clone() + a.1.clone())
                 - ey.clone() * (c.0.clone() + a.0.clone()))
@@ -236,6 +252,34 @@ impl Polygon {
             }
         }))
     }
+}
+
+/// `e` divided by the symbolic factors common to both coordinates that the facts make positive.
+fn without_positive_factors(e: Point, d: &Decider) -> Point {
+    let factors = |x: &Expr| match x {
+        Expr::Mul(fs) => fs.clone(),
+        x => vec![x.clone()],
+    };
+    let (fx, fy) = (factors(&e.0), factors(&e.1));
+    let common: Vec<Expr> = if e.0.is_zero() {
+        fy
+    } else if e.1.is_zero() {
+        fx
+    } else {
+        fx.into_iter().filter(|f| fy.contains(f)).collect()
+    };
+    let positive = Expr::mul_all(
+        common
+            .into_iter()
+            .filter(|f| !f.is_constant() && d.facts().sign(f) == Sign::Positive),
+    );
+    if positive.is_constant() {
+        return e;
+    }
+    (
+        (e.0 / positive.clone()).simplify(),
+        (e.1 / positive).simplify(),
+    )
 }
 
 /// Whether two exact points are equal, or closer than `1e-12` relative where algebra cannot

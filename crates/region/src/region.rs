@@ -139,7 +139,11 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
             stack.push(alt);
         }
         match result {
-            Ok(case) => cases.push((d.guards().to_vec(), case)),
+            Ok(mut case) => {
+                // Exact under this case's guards, which the disjunct conjoins with it.
+                case.formula = case.formula.simplify_under(d.facts());
+                cases.push((d.guards().to_vec(), case));
+            }
             Err(RegionError::Infeasible) => {}
             Err(e) => return Err(e),
         }
@@ -171,6 +175,21 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
         });
     }
     let mut case = merged.ok_or(RegionError::Infeasible)?;
+    // Transition points: simplified under the declared assumptions, multiplied out where
+    // that is smaller (`(a/sqrt(q) + b/sqrt(q)) sqrt(q)` is `a + b`).
+    let tidy = |e: &Expr| {
+        let e = e.simplify_under(&facts);
+        let expanded = e.expand().simplify_under(&facts);
+        if crate::decide::size(&expanded) < crate::decide::size(&e) {
+            expanded
+        } else {
+            e
+        }
+    };
+    for t in &mut case.transitions {
+        t.t = tidy(&t.t);
+        t.point = (tidy(&t.point.0), tidy(&t.point.1));
+    }
     // Parameter values outside every kept case (a case no witness satisfied, or values outside
     // the assumptions): unsafe everywhere, never a silent "safe".
     disjuncts.push(Formula::or(covered).not());

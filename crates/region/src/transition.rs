@@ -30,7 +30,7 @@ pub fn transition_points(
     d: &mut Decider,
 ) -> Result<Vec<Expr>, RegionError> {
     let mut found: Vec<Expr> = Vec::new();
-    for side in unique_directions(piece, &polygon.sides(), d)? {
+    for side in unique_directions(piece, polygon.sides(), d)? {
         for t in side_roots(piece, &side, d)? {
             if inside(piece, &t, d)? {
                 found.push(t);
