@@ -692,6 +692,11 @@ fn random_instances_are_valid_and_reproducible() {
         .pieces
         .iter()
         .any(|p| p.hi.is_none() || p.lo.is_none())));
+    assert!(all.iter().any(|i| i
+        .spec
+        .pieces
+        .iter()
+        .any(|p| p.hi.is_none() && p.lo.is_none())));
     assert!(all.iter().any(|i| i.spec.obstacle != Shape::Point));
 }
 

@@ -2,7 +2,8 @@
 //! reference point inside or outside, either orientation), optional obstacles with area, and
 //! trajectories of 1 to 4 non-overlapping pieces (polynomials up to degree 4, `a sin(b u) + c`,
 //! exponentials, radicals, circle arcs with vertical-tangent ends, lines of any slope including
-//! slopes parallel to a vehicle side, constants; `x = f(y)` pieces; gaps; unbounded line tails).
+//! slopes parallel to a vehicle side, constants; `x = f(y)` pieces; gaps; unbounded line tails,
+//! and whole lines).
 //!
 //! Every number is an exact dyadic rational, so the spec is exact and its vertices are exactly
 //! representable in `f64`.
@@ -196,8 +197,8 @@ pub fn instance(seed: u64) -> Instance {
                 if i == 0 && rng.chance(0.3) {
                     lo_b = None;
                 }
-                // (A piece needs at least one bound: the language has no `for all x`.)
-                if i == k - 1 && lo_b.is_some() && rng.chance(0.3) {
+                // A single line may be unbounded both ways (`for true`).
+                if i == k - 1 && (lo_b.is_some() || k == 1) && rng.chance(0.3) {
                     hi_b = None;
                 }
                 rdy(&mut rng, -3.0, 3.0, 8).0 + m * shifted(axis, &centre.0)

@@ -509,7 +509,8 @@ pub(crate) fn bounds(cond: &Formula, var: Axis) -> Result<(Option<Bound>, Option
     let v = Expr::sym(var.name());
     let parts: Vec<&Formula> = match cond {
         Formula::And(ps) => ps.iter().collect(),
-        Formula::True => return Err("`true` does not bound it".into()),
+        // The whole line: a piece unbounded both ways (the normal form prints it so).
+        Formula::True => return Ok((None, None)),
         Formula::False => return Err("`false` is empty".into()),
         p => vec![p],
     };

@@ -192,3 +192,18 @@ fn fuzz_regressions_finish_quickly() {
     }
     assert!(n >= 1);
 }
+
+#[test]
+fn a_piece_over_the_whole_line_prints_and_parses_back() {
+    let src = "vehicle rectangle(2, 1)\ntrajectory\n    y = x^2/4 for true\n";
+    let spec = parse(src, "line.corners").expect("`for true` is the whole line");
+    let piece = &spec.pieces[0];
+    assert!(piece.lo.is_none() && piece.hi.is_none());
+    let printed = spec.to_string();
+    assert!(printed.contains("for true"), "{printed}");
+    let again = parse(&printed, "printed.corners").expect("the normal form parses back");
+    assert_eq!(again.without_provenance(), spec.without_provenance());
+    // Still an error: a piece may not overlap one that covers everything.
+    let two = "vehicle rectangle(2, 1)\ntrajectory\n    y = x for true\n    y = 1 for x >= 0\n";
+    assert!(parse(two, "two.corners").is_err());
+}
