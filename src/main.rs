@@ -284,7 +284,13 @@ fn check(path: &Path, sets: &[String], points: Option<&Path>) -> Result<(), Stri
             loaded.params().join(", ")
         ));
     }
-    let formula = loaded.formula();
+    // The compiled program: the tree walk's verdicts, 7-31x faster (see BENCHMARKS.md).
+    let compiled = corners::compile::compile(loaded.formula(), &[])
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    let program = compiled
+        .program()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut scratch = vec![0.0; program.n_regs()];
     let reader: Box<dyn BufRead> = match points {
         Some(p) => Box::new(std::io::BufReader::new(
             std::fs::File::open(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?,
@@ -305,8 +311,8 @@ fn check(path: &Path, sets: &[String], points: Option<&Path>) -> Result<(), Stri
                 n + 1
             )
         })?;
-        let verdict = formula
-            .eval(&[("xo", x), ("yo", y)])
+        let verdict = program
+            .eval(&[], x, y, &mut scratch)
             .map_err(|e| format!("{source}:{}: {e}", n + 1))?;
         writeln!(out, "{}", if verdict { "unsafe" } else { "safe" }).map_err(|e| e.to_string())?;
     }
