@@ -36,7 +36,7 @@
 //! assert!(fig.svg().unwrap().contains("<svg"));
 //! ```
 
-use crate::expr::{EvalError, Expr, Formula, Func, Rational, Rel};
+use crate::expr::Expr;
 use crate::lang::{Axis, Piece, Spec};
 use crate::region::Region;
 use plotters::coord::Shift;
@@ -481,16 +481,25 @@ impl Figure {
             .map_or(1, |n| n.get())
             .clamp(1, 8);
         let rows_per = h.div_ceil(threads);
-        let formula = &Cond::compile(&region.formula);
+        // The compiled program gives `Formula::eval`'s verdicts (crate::compile), which are
+        // `corners check`'s.
+        let compiled = crate::compile::compile(&region.formula, &[])
+            .map_err(|e| PlotError::Eval(e.to_string()))?;
+        let program = &compiled
+            .program()
+            .map_err(|e| PlotError::Eval(e.to_string()))?;
         let chunks: Vec<Result<Vec<bool>, String>> = std::thread::scope(|s| {
             let handles: Vec<_> = (0..threads)
                 .map(|k| {
                     s.spawn(move || {
                         let mut cells = Vec::new();
+                        let mut scratch = vec![0.0; program.n_regs()];
                         for row in (k * rows_per)..((k + 1) * rows_per).min(h) {
                             for col in 0..w {
                                 let (x, y) = self.cell_centre(col, row);
-                                let v = formula.eval(x, y).map_err(|e| e.to_string())?;
+                                let v = program
+                                    .eval(&[], x, y, &mut scratch)
+                                    .map_err(|e| e.to_string())?;
                                 cells.push(v);
                             }
                         }
@@ -760,181 +769,6 @@ impl Figure {
             .map_err(draw_err)?;
         }
         Ok(())
-    }
-}
-
-/// `region.formula` prepared for evaluation at many points: subexpressions free of `xo`, `yo`
-/// are evaluated once, exact exponents are classified once, and the rest follows
-/// [`Expr::eval`]/[`Formula::eval`] step by step (the same `f64` operations in the same order),
-/// so that every verdict is the one `corners check` prints.
-enum Num<'a> {
-    Const(f64),
-    Xo,
-    Yo,
-    Add(Vec<Num<'a>>),
-    Mul(Vec<Num<'a>>),
-    PowI(Box<Num<'a>>, i32),
-    Sqrt(Box<Num<'a>>),
-    PowF(Box<Num<'a>>, f64),
-    /// `base^q` with an odd denominator: `(exponent, numerator odd)`.
-    OddRoot(Box<Num<'a>>, f64, bool),
-    PowE(Box<Num<'a>>, Box<Num<'a>>),
-    Func(Func, Box<Num<'a>>),
-    Piecewise(Vec<(Num<'a>, Cond<'a>)>),
-    /// Anything else (a symbol other than `xo`, `yo`): [`Expr::eval`] says what it is.
-    Slow(&'a Expr),
-}
-
-enum Cond<'a> {
-    Const(bool),
-    Rel(Num<'a>, Rel, Num<'a>),
-    And(Vec<Cond<'a>>),
-    Or(Vec<Cond<'a>>),
-    Not(Box<Cond<'a>>),
-}
-
-impl<'a> Num<'a> {
-    fn compile(e: &'a Expr) -> Num<'a> {
-        if e.free_symbols().is_empty() {
-            if let Ok(v) = e.eval(NO_ENV) {
-                return Num::Const(v);
-            }
-        }
-        match e {
-            Expr::Sym(s) if s == "xo" => Num::Xo,
-            Expr::Sym(s) if s == "yo" => Num::Yo,
-            Expr::Add(ts) => Num::Add(ts.iter().map(Num::compile).collect()),
-            Expr::Mul(fs) => Num::Mul(fs.iter().map(Num::compile).collect()),
-            Expr::Pow(b, x) => {
-                let base = Box::new(Num::compile(b));
-                match x.as_rational() {
-                    Some(q) => {
-                        let qf = Expr::Num(q.clone()).eval(NO_ENV).unwrap_or(f64::NAN);
-                        if q.is_integer() {
-                            match i32::try_from(&q.to_integer()) {
-                                Ok(n) => Num::PowI(base, n),
-                                Err(_) => Num::PowF(base, qf),
-                            }
-                        } else if *q == Rational::new(1.into(), 2.into()) {
-                            Num::Sqrt(base)
-                        } else if !q.denom().bit(0) {
-                            Num::PowF(base, qf)
-                        } else {
-                            Num::OddRoot(base, qf, q.numer().bit(0))
-                        }
-                    }
-                    None => Num::PowE(base, Box::new(Num::compile(x))),
-                }
-            }
-            Expr::Func(f, a) => Num::Func(*f, Box::new(Num::compile(a))),
-            Expr::Piecewise(bs) => Num::Piecewise(
-                bs.iter()
-                    .map(|(v, c)| (Num::compile(v), Cond::compile(c)))
-                    .collect(),
-            ),
-            _ => Num::Slow(e),
-        }
-    }
-
-    fn eval(&self, x: f64, y: f64) -> Result<f64, EvalError> {
-        Ok(match self {
-            Num::Const(v) => *v,
-            Num::Xo => x,
-            Num::Yo => y,
-            Num::Add(ts) => {
-                let mut acc = 0.0;
-                for t in ts {
-                    acc += t.eval(x, y)?;
-                }
-                acc
-            }
-            Num::Mul(fs) => {
-                let mut acc = 1.0;
-                for f in fs {
-                    acc *= f.eval(x, y)?;
-                }
-                acc
-            }
-            Num::PowI(b, n) => b.eval(x, y)?.powi(*n),
-            Num::Sqrt(b) => b.eval(x, y)?.sqrt(),
-            Num::PowF(b, q) => b.eval(x, y)?.powf(*q),
-            Num::OddRoot(b, q, odd) => {
-                let base = b.eval(x, y)?;
-                let v = base.abs().powf(*q);
-                if base < 0.0 && *odd {
-                    -v
-                } else {
-                    v
-                }
-            }
-            Num::PowE(b, e) => {
-                let base = b.eval(x, y)?;
-                base.powf(e.eval(x, y)?)
-            }
-            Num::Func(f, a) => {
-                let v = a.eval(x, y)?;
-                match f {
-                    Func::Abs => v.abs(),
-                    Func::Sin => v.sin(),
-                    Func::Cos => v.cos(),
-                    Func::Tan => v.tan(),
-                    Func::Asin => v.asin(),
-                    Func::Acos => v.acos(),
-                    Func::Atan => v.atan(),
-                    Func::Exp => v.exp(),
-                    Func::Log => v.ln(),
-                }
-            }
-            Num::Piecewise(bs) => {
-                for (v, c) in bs {
-                    if c.eval(x, y)? {
-                        return v.eval(x, y);
-                    }
-                }
-                return Err(EvalError::NoBranch);
-            }
-            Num::Slow(e) => e.eval(&[("xo", x), ("yo", y)])?,
-        })
-    }
-}
-
-impl<'a> Cond<'a> {
-    fn compile(f: &'a Formula) -> Cond<'a> {
-        match f {
-            Formula::True => Cond::Const(true),
-            Formula::False => Cond::Const(false),
-            Formula::Rel(a, r, b) => match (Num::compile(a), Num::compile(b)) {
-                (Num::Const(u), Num::Const(v)) => Cond::Const(r.holds(u, v)),
-                (a, b) => Cond::Rel(a, *r, b),
-            },
-            Formula::And(ps) => Cond::And(ps.iter().map(Cond::compile).collect()),
-            Formula::Or(ps) => Cond::Or(ps.iter().map(Cond::compile).collect()),
-            Formula::Not(p) => Cond::Not(Box::new(Cond::compile(p))),
-        }
-    }
-
-    fn eval(&self, x: f64, y: f64) -> Result<bool, EvalError> {
-        Ok(match self {
-            Cond::Const(b) => *b,
-            Cond::Rel(a, r, b) => r.holds(a.eval(x, y)?, b.eval(x, y)?),
-            Cond::And(ps) => {
-                for p in ps {
-                    if !p.eval(x, y)? {
-                        return Ok(false);
-                    }
-                }
-                true
-            }
-            Cond::Or(ps) => {
-                for p in ps {
-                    if p.eval(x, y)? {
-                        return Ok(true);
-                    }
-                }
-                false
-            }
-            Cond::Not(p) => !p.eval(x, y)?,
-        })
     }
 }
 
