@@ -8,7 +8,8 @@
 //!
 //! [`Expr::simplify_under`] also uses the sign of subexpressions under [`Assumptions`]:
 //! `abs(u) = u` when `u >= 0` (so `sqrt(x^2) = abs(x) = x` when `x >= 0`), `abs(u) = -u` when
-//! `u <= 0`, and piecewise conditions and relations decided by the assumptions are folded.
+//! `u <= 0`, `(a b)^q = a^q b^q` when `a, b >= 0`, and piecewise conditions and relations
+//! decided by the assumptions are folded.
 
 use crate::assume::Assumptions;
 use crate::expr::{Expr, Func};
@@ -27,7 +28,18 @@ impl Expr {
             Expr::Add(ts) => Expr::add_all(ts.iter().map(|t| t.simplify_under(facts))),
             Expr::Mul(ts) => Expr::mul_all(ts.iter().map(|t| t.simplify_under(facts))),
             Expr::Pow(b, e) => {
-                let p = Expr::pow(b.simplify_under(facts), e.simplify_under(facts));
+                let (b, e) = (b.simplify_under(facts), e.simplify_under(facts));
+                // (a b)^q = a^q b^q for a, b >= 0: sqrt(p^2/cos(t)^2) = p/cos(t) when both are
+                // positive.
+                if let (Expr::Mul(fs), Some(_)) = (&b, e.as_rational()) {
+                    if fs.iter().all(|f| facts.sign(f).is_nonnegative()) {
+                        return Expr::mul_all(
+                            fs.iter()
+                                .map(|f| Expr::pow(f.clone(), e.clone()).simplify_under(facts)),
+                        );
+                    }
+                }
+                let p = Expr::pow(b, e);
                 // The power may have become `abs(..)^r` (sqrt(x^2) = abs(x)).
                 match p {
                     Expr::Func(Func::Abs, u) => abs_under(*u, facts),
