@@ -39,6 +39,16 @@ impl Expr {
                         );
                     }
                 }
+                // (c u + c v)^q = c^q (u + v)^q for a common factor c >= 0:
+                // sqrt(R^2 u + R^2 v) = R sqrt(u + v) when R >= 0.
+                if let (Expr::Add(ts), Some(_)) = (&b, e.as_rational()) {
+                    if let Some((c, rest)) = common_nonnegative_factor(ts, facts) {
+                        return Expr::mul_all([
+                            Expr::pow(c, e.clone()).simplify_under(facts),
+                            Expr::pow(rest, e),
+                        ]);
+                    }
+                }
                 let p = Expr::pow(b, e);
                 // The power may have become `abs(..)^r` (sqrt(x^2) = abs(x)).
                 match p {
@@ -58,6 +68,27 @@ impl Expr {
             ),
         }
     }
+}
+
+/// The product `c` of the symbolic factors common to every term of `ts` that are nonnegative
+/// under `facts`, and the sum divided by it.
+fn common_nonnegative_factor(ts: &[Expr], facts: &Assumptions) -> Option<(Expr, Expr)> {
+    let factors = |t: &Expr| match t {
+        Expr::Mul(fs) => fs.clone(),
+        t => vec![t.clone()],
+    };
+    let mut common = factors(&ts[0]);
+    for t in &ts[1..] {
+        let fs = factors(t);
+        common.retain(|f| fs.contains(f));
+    }
+    common.retain(|f| !f.is_constant() && facts.sign(f).is_nonnegative());
+    if common.is_empty() {
+        return None;
+    }
+    let c = Expr::mul_all(common);
+    let rest = Expr::add_all(ts.iter().map(|t| t.clone() / c.clone()));
+    Some((c, rest))
 }
 
 /// `abs(u)` with the sign of `u` decided under `facts` where possible.
