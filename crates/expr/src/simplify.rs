@@ -73,22 +73,34 @@ impl Expr {
 /// The product `c` of the symbolic factors common to every term of `ts` that are nonnegative
 /// under `facts`, and the sum divided by it.
 fn common_nonnegative_factor(ts: &[Expr], facts: &Assumptions) -> Option<(Expr, Expr)> {
-    let factors = |t: &Expr| match t {
-        Expr::Mul(fs) => fs.clone(),
-        t => vec![t.clone()],
-    };
-    let mut common = factors(&ts[0]);
-    for t in &ts[1..] {
-        let fs = factors(t);
-        common.retain(|f| fs.contains(f));
-    }
-    common.retain(|f| !f.is_constant() && facts.sign(f).is_nonnegative());
+    let mut common = Expr::common_factors(ts);
+    common.retain(|f| facts.sign(f).is_nonnegative());
     if common.is_empty() {
         return None;
     }
     let c = Expr::mul_all(common);
     let rest = Expr::add_all(ts.iter().map(|t| t.clone() / c.clone()));
     Some((c, rest))
+}
+
+impl Expr {
+    /// The non-constant factors common to every one of `terms` (`[R]` for `2 R t` and `R`).
+    pub fn common_factors(terms: &[Expr]) -> Vec<Expr> {
+        let factors = |t: &Expr| match t {
+            Expr::Mul(fs) => fs.clone(),
+            t => vec![t.clone()],
+        };
+        let Some((first, rest)) = terms.split_first() else {
+            return Vec::new();
+        };
+        let mut common = factors(first);
+        for t in rest {
+            let fs = factors(t);
+            common.retain(|f| fs.contains(f));
+        }
+        common.retain(|f| !f.is_constant());
+        common
+    }
 }
 
 /// `abs(u)` with the sign of `u` decided under `facts` where possible.

@@ -149,22 +149,10 @@ impl Decider {
     /// decide, and whether their product is negative: `R*sqrt(3)/2 - R` is `sqrt(3)/2 - 1`
     /// when `R > 0`, so its sign is decided and a guard on it is smaller.
     fn without_signed_factors(&self, d: Expr) -> (Expr, bool) {
-        let factors = |t: &Expr| match t {
-            Expr::Mul(fs) => fs.clone(),
-            t => vec![t.clone()],
+        let common = match &d {
+            Expr::Add(ts) => Expr::common_factors(ts),
+            t => Expr::common_factors(std::slice::from_ref(t)),
         };
-        let mut common = match &d {
-            Expr::Add(ts) => {
-                let mut common = factors(&ts[0]);
-                for t in &ts[1..] {
-                    let fs = factors(t);
-                    common.retain(|f| fs.contains(f));
-                }
-                common
-            }
-            t => factors(t),
-        };
-        common.retain(|f| !f.is_constant());
         let (mut divisor, mut negative) = (Vec::new(), false);
         for f in common {
             match self.facts.sign(&f) {

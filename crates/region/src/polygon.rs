@@ -256,22 +256,16 @@ impl Polygon {
 
 /// `e` divided by the symbolic factors common to both coordinates that the facts make positive.
 fn without_positive_factors(e: Point, d: &Decider) -> Point {
-    let factors = |x: &Expr| match x {
-        Expr::Mul(fs) => fs.clone(),
-        x => vec![x.clone()],
-    };
-    let (fx, fy) = (factors(&e.0), factors(&e.1));
-    let common: Vec<Expr> = if e.0.is_zero() {
-        fy
-    } else if e.1.is_zero() {
-        fx
-    } else {
-        fx.into_iter().filter(|f| fy.contains(f)).collect()
-    };
+    let nonzero: Vec<Expr> = [&e.0, &e.1]
+        .into_iter()
+        .filter(|x| !x.is_zero())
+        .cloned()
+        .collect();
+    let common = Expr::common_factors(&nonzero);
     let positive = Expr::mul_all(
         common
             .into_iter()
-            .filter(|f| !f.is_constant() && d.facts().sign(f) == Sign::Positive),
+            .filter(|f| d.facts().sign(f) == Sign::Positive),
     );
     if positive.is_constant() {
         return e;
