@@ -37,7 +37,7 @@ pub struct Decider {
     /// The differences forked on in this run and the side taken.
     forked: Vec<(Expr, Ordering)>,
     /// Simplifications shared by the runs of one generation.
-    memo: Rc<RefCell<Memo>>,
+    memo: Option<Rc<RefCell<Memo>>>,
     /// The memo's id of `taken` (the facts in force are a function of it).
     context: u32,
 }
@@ -74,17 +74,17 @@ impl Memo {
 impl Decider {
     /// A decider for a fully numeric instance (it never forks).
     pub fn numeric() -> Decider {
-        Decider::symbolic(Assumptions::new(), Vec::new(), None, Memo::shared())
+        Decider::symbolic(Assumptions::new(), Vec::new(), None, None)
     }
 
     /// A decider under `facts` that replays `script` at its first forks; a fork none of the
-    /// `witnesses` satisfies is infeasible. `memo` is shared by the runs of one generation
+    /// `witnesses` satisfies is infeasible. `memo`, if any, is shared by the runs of one generation
     /// under the same declared `facts`.
     pub fn symbolic(
         facts: Assumptions,
         script: Vec<bool>,
         witnesses: Option<Rc<Pool>>,
-        memo: Rc<RefCell<Memo>>,
+        memo: Option<Rc<RefCell<Memo>>>,
     ) -> Decider {
         let witnesses = witnesses.filter(|p| !p.points.is_empty()).map(|p| {
             let all = (0..p.points.len()).collect();
@@ -119,12 +119,15 @@ impl Decider {
 
     /// Simplify under the facts in force.
     pub fn simplify(&self, e: Expr) -> Expr {
+        let Some(memo) = &self.memo else {
+            return e.simplify_under(&self.facts);
+        };
         let key = (self.context, e);
-        if let Some(done) = self.memo.borrow().simplified.get(&key) {
+        if let Some(done) = memo.borrow().simplified.get(&key) {
             return done.clone();
         }
         let done = key.1.clone().simplify_under(&self.facts);
-        self.memo.borrow_mut().simplified.insert(key, done.clone());
+        memo.borrow_mut().simplified.insert(key, done.clone());
         done
     }
 
@@ -262,7 +265,9 @@ impl Decider {
             return Err(RegionError::Infeasible);
         }
         self.guards.push(guard);
-        self.context = self.memo.borrow_mut().context(&self.taken);
+        if let Some(memo) = &self.memo {
+            self.context = memo.borrow_mut().context(&self.taken);
+        }
         Ok(if choice {
             Ordering::Less
         } else {

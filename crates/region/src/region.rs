@@ -129,7 +129,7 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
             facts.clone(),
             script.clone(),
             Some(pool.clone()),
-            memo.clone(),
+            Some(memo.clone()),
         );
         let result = generate_case(spec, &mut d);
         let taken = d.taken();
