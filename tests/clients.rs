@@ -15,6 +15,10 @@
 
 #[path = "clients/corpus.rs"]
 mod corpus;
+#[path = "clients/examples.rs"]
+mod examples;
+#[path = "clients/exports.rs"]
+mod exports;
 #[path = "clients/points.rs"]
 mod points;
 
@@ -194,6 +198,21 @@ fn corpus_is_rich_enough() {
             .count()
             >= 8
     );
+    // Every example that generates is there, a symbolic one at several parameter points.
+    for ex in examples::all() {
+        let n = cases
+            .iter()
+            .filter(|c| c.example.as_deref() == Some(ex.name.as_str()))
+            .count();
+        match (&ex.loaded, ex.spec.params.is_empty()) {
+            (Ok(_), true) => assert_eq!(n, 1, "{}", ex.name),
+            (Ok(_), false) => assert_eq!(n, corpus::PARAMETER_POINTS, "{}", ex.name),
+            (Err(_), _) => eprintln!(
+                "clients: example {} (not generated): {n} instances",
+                ex.name
+            ),
+        }
+    }
     eprintln!(
         "clients: {} cases: {}",
         cases.len(),
@@ -222,7 +241,13 @@ fn katex_renders_every_latex_export() {
     };
     let started = Instant::now();
     let mut bodies = Vec::new();
+    // The LaTeX does not depend on parameter values: one rendering per distinct formula.
+    let mut seen: Vec<&Formula> = Vec::new();
     for case in cases() {
+        if seen.contains(&&case.formula) {
+            continue;
+        }
+        seen.push(&case.formula);
         bodies.push((case.name.clone(), print::latex::formula(&case.formula)));
         let doc = print::latex::standalone(&case.formula, &case.name);
         let (Some(a), Some(b)) = (doc.find("\\begin{align*}"), doc.find("\\end{align*}")) else {
@@ -333,26 +358,50 @@ fn mathics_agrees_with_eval() {
         return;
     };
     let started = Instant::now();
-    // Mathics3 evaluates some 20 to 50 points a second: every hand-built and example case, and
-    // the first few random ones, 200 points each, split over two Mathics processes.
+    // Mathics3 evaluates some 20 to 50 points of a small formula a second, and a symbolic
+    // region of some 10 kB in a third of a second or more: every hand-built case, every example
+    // and the first few random cases, 200 points each (a symbolic example's 200 shared by its
+    // parameter points), split over two Mathics processes. A module past HUGE_MODULE (the
+    // symbolic hexagon's is 260 kB: 15 s to read in, several seconds a point, and past
+    // Mathics3's $IterationLimit when points are batched) gets HUGE_POINTS points in all, one
+    // evaluation each.
+    const HUGE_MODULE: usize = 100_000;
+    const HUGE_POINTS: usize = 12;
     let chosen: Vec<&Case> = cases()
         .iter()
         .filter(|c| !c.name.starts_with("random_") || c.name.as_str() < "random_3")
         .collect();
+    let per_example = |case: &Case| {
+        cases()
+            .iter()
+            .filter(|c| c.example.is_some() && c.example == case.example)
+            .count()
+            .max(1)
+    };
     let mut jobs = Vec::new();
     let mut all_pts = Vec::new();
+    let mut per_example_points: std::collections::BTreeMap<String, (usize, bool)> =
+        Default::default();
     for (k, case) in chosen.iter().enumerate() {
-        let mut pts = defined_points(case, 200, 80, 200 + k as u64);
+        let module = print::mathematica::module(&case.formula, &case.names(), case.window);
+        let huge = module.len() > HUGE_MODULE;
+        let total = if huge { HUGE_POINTS } else { 200 };
+        let budget = total.div_ceil(per_example(case));
+        let mut pts = defined_points(case, budget, 2 * budget / 5, 200 + k as u64);
         // Keep the near-boundary points (at the end) and enough of the others.
-        let excess = pts.len().saturating_sub(200);
+        let excess = pts.len().saturating_sub(budget);
         pts.drain(..excess);
         assert!(
-            pts.len() >= 200,
+            pts.len() >= budget,
             "{}: only {} defined points for Mathics",
             case.name,
             pts.len()
         );
-        let module = print::mathematica::module(&case.formula, &case.names(), case.window);
+        let entry = per_example_points
+            .entry(case.example.clone().unwrap_or_else(|| case.name.clone()))
+            .or_default();
+        entry.0 += pts.len();
+        entry.1 |= huge;
         let args: Vec<Vec<String>> = pts
             .iter()
             .map(|((x, y), _)| {
@@ -363,27 +412,41 @@ fn mathics_agrees_with_eval() {
                 a
             })
             .collect();
-        jobs.push(serde_json::json!({ "module": module, "points": args }));
+        jobs.push(serde_json::json!({ "module": module, "points": args, "batch": !huge }));
         all_pts.push(pts);
     }
     let script = root()
         .join("tests/clients/mathics_check.py")
         .to_string_lossy()
         .into_owned();
-    let halves: Vec<Vec<serde_json::Value>> = (0..2)
-        .map(|h| jobs.iter().skip(h).step_by(2).cloned().collect())
-        .collect();
-    let workers: Vec<_> = halves
-        .into_iter()
-        .map(|half| {
+    // Two workers; the jobs of one module stay together (the script reads a module in once for
+    // consecutive jobs), heaviest first to the less loaded worker.
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for k in 0..jobs.len() {
+        match groups.last_mut() {
+            Some(g) if jobs[g[0]]["module"] == jobs[k]["module"] => g.push(k),
+            _ => groups.push(vec![k]),
+        }
+    }
+    let cost = |g: &Vec<usize>| -> usize {
+        let len = jobs[g[0]]["module"].as_str().map_or(0, str::len);
+        len * (1 + g.iter().map(|&k| all_pts[k].len()).sum::<usize>())
+    };
+    groups.sort_by_key(|g| std::cmp::Reverse(cost(g)));
+    let mut assigned: [Vec<usize>; 2] = [Vec::new(), Vec::new()];
+    let mut load = [0usize; 2];
+    for g in groups {
+        let w = usize::from(load[1] < load[0]);
+        load[w] += cost(&g);
+        assigned[w].extend(g);
+    }
+    let workers: Vec<_> = assigned
+        .iter()
+        .map(|ks| {
             let script = script.clone();
-            std::thread::spawn(move || {
-                pipe(
-                    &python(),
-                    &[&script],
-                    &serde_json::to_string(&half).expect("json"),
-                )
-            })
+            let input: Vec<&serde_json::Value> = ks.iter().map(|&k| &jobs[k]).collect();
+            let input = serde_json::to_string(&input).expect("json");
+            std::thread::spawn(move || pipe(&python(), &[&script], &input))
         })
         .collect();
     let outs: Vec<Vec<serde_json::Value>> = workers
@@ -393,7 +456,15 @@ fn mathics_agrees_with_eval() {
                 .expect("the Mathics script prints JSON")
         })
         .collect();
-    let results: Vec<&serde_json::Value> = (0..jobs.len()).map(|k| &outs[k % 2][k / 2]).collect();
+    let mut slots: Vec<Option<&serde_json::Value>> = vec![None; jobs.len()];
+    for (w, ks) in assigned.iter().enumerate() {
+        assert_eq!(outs[w].len(), ks.len(), "one Mathics result per job");
+        for (i, &k) in ks.iter().enumerate() {
+            slots[k] = Some(&outs[w][i]);
+        }
+    }
+    let results: Vec<&serde_json::Value> =
+        slots.into_iter().map(|r| r.expect("a result")).collect();
     let mut tally = Tally::default();
     for ((case, pts), r) in chosen.iter().zip(&all_pts).zip(results) {
         if let Some(e) = r.get("error") {
@@ -416,6 +487,13 @@ fn mathics_agrees_with_eval() {
         );
         tally.check("Mathics3", case, pts, &got);
     }
+    for (name, (n, huge)) in &per_example_points {
+        let want = if *huge { HUGE_POINTS } else { 200 };
+        assert!(*n >= want, "Mathics3 compared only {n} points of {name}");
+        if *huge {
+            eprintln!("clients: Mathics3: {name} is huge: {n} points only, one at a time");
+        }
+    }
     tally.finish("Mathics3", started);
 }
 
@@ -428,9 +506,22 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
     let dir = scratch("clients_rustc");
     let cases = cases();
     // Each module compiles alone as a library with warnings denied ...
+    // (one module per distinct formula: a symbolic example's parameter points share one)
     let mut libs = Vec::new();
     let mut main = String::from("use std::io::{BufRead, Write};\n");
-    for (k, case) in cases.iter().enumerate() {
+    let mut module_of: Vec<usize> = Vec::new();
+    let mut distinct: Vec<usize> = Vec::new();
+    for (c, case) in cases.iter().enumerate() {
+        if let Some(m) = distinct
+            .iter()
+            .position(|&d| cases[d].formula == case.formula && cases[d].names() == case.names())
+        {
+            module_of.push(m);
+            continue;
+        }
+        let k = distinct.len();
+        module_of.push(k);
+        distinct.push(c);
         let module = print::rust::module(&case.formula, &case.names(), "is_unsafe");
         let file = dir.join(format!("f{k}.rs"));
         std::fs::write(&file, &module).expect("write the module");
@@ -467,7 +558,8 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
             .collect();
         let sep = if args.is_empty() { "" } else { ", " };
         main.push_str(&format!(
-            "            {k} => f{k}::is_unsafe({}{sep}x, y),\n",
+            "            {k} => f{}::is_unsafe({}{sep}x, y),\n",
+            module_of[k],
             args.join(", ")
         ));
     }
@@ -490,7 +582,7 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
         assert!(
             out.status.success(),
             "the Rust export of {} does not compile as an rlib with -D warnings:\n{}\n{}",
-            cases[k].name,
+            cases[distinct[k]].name,
             String::from_utf8_lossy(&out.stderr),
             std::fs::read_to_string(dir.join(format!("f{k}.rs"))).unwrap_or_default()
         );
@@ -543,7 +635,8 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
         bad[..bad.len().min(20)].join("\n")
     );
     eprintln!(
-        "clients: rustc: {} modules compiled, {} points compared bit for bit, {:.1}s",
+        "clients: rustc: {} modules compiled for {} cases, {} points compared bit for bit, {:.1}s",
+        distinct.len(),
         cases.len(),
         expected.len(),
         started.elapsed().as_secs_f64()
@@ -577,5 +670,408 @@ fn export_snapshots() {
             serde_json::to_string(&case.formula).expect("json"),
         );
         insta::assert_snapshot!(case.name.clone(), text);
+    }
+}
+
+// ---- every example in every export format -------------------------------------------------
+
+/// The Wolfram Language name of a symbol (mathematica.rs: `_` is `$`, a capital gets `v$`).
+fn wolfram_symbol(name: &str) -> String {
+    let s = name.replace('_', "$");
+    if s.starts_with(|c: char| c.is_uppercase()) {
+        format!("v${s}")
+    } else {
+        s
+    }
+}
+
+/// `s` has balanced `open`/`close` pairs, ignoring those escaped with a backslash.
+fn balanced(s: &str, open: char, close: char) -> bool {
+    let mut depth = 0i64;
+    let mut escaped = false;
+    for c in s.chars() {
+        if escaped {
+            escaped = false;
+            continue;
+        }
+        if c == '\\' {
+            escaped = true;
+        } else if c == open {
+            depth += 1;
+        } else if c == close {
+            depth -= 1;
+            if depth < 0 {
+                return false;
+            }
+        }
+    }
+    depth == 0
+}
+
+/// The invariants of one export, checked before its snapshot (so that the snapshot is never
+/// the only check): what each format promises in DESIGN.md and in its printer's docs.
+fn check_export(ex: &examples::Example, loaded: &corners::load::Loaded, format: &str, out: &str) {
+    let name = &ex.name;
+    let formula = loaded.formula();
+    let params = loaded.params();
+    let declared: Vec<String> = ex.spec.params.iter().map(|p| p.name.clone()).collect();
+    assert_eq!(
+        params,
+        declared.as_slice(),
+        "{name}: parameters in declaration order"
+    );
+    assert!(
+        out.ends_with('\n') && out.trim().len() > 1,
+        "{name} {format}: {out:?}"
+    );
+    match format {
+        "spec" => {
+            let back = corners::lang::parse(out, "spec")
+                .unwrap_or_else(|e| panic!("{name}: the spec format does not parse back: {e}"));
+            assert_eq!(
+                back.without_provenance(),
+                ex.spec.without_provenance(),
+                "{name}: the spec format reads back as the spec"
+            );
+        }
+        "text" => {
+            let back = corners::lang::parse_formula(out.trim_end())
+                .unwrap_or_else(|e| panic!("{name}: the text format does not parse back: {e}"));
+            // Equal, or (where the parser's constructors canonicalise, e.g. distribute a
+            // negation over a sum) equal in value at random points and parameter points.
+            if &back != formula {
+                let mut compared = 0;
+                for values in examples::parameter_points(&ex.spec, 3, &mut |_| true) {
+                    let mut rng = points::Rng::new(compared as u64 + 5);
+                    for _ in 0..300 {
+                        let mut env: Vec<(&str, f64)> =
+                            values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+                        env.push(("xo", 40.0 * rng.unit() - 20.0));
+                        env.push(("yo", 40.0 * rng.unit() - 20.0));
+                        let (a, b) = (back.eval(env.as_slice()), formula.eval(env.as_slice()));
+                        assert_eq!(
+                            a.ok(),
+                            b.ok(),
+                            "{name}: the text format reads back as the formula at {env:?}"
+                        );
+                        compared += 1;
+                    }
+                }
+                eprintln!("clients: {name}: the text format reads back as an equivalent formula (canonicalised; {compared} points agree)");
+            }
+        }
+        "latex" | "latex_standalone" => {
+            for (open, close) in [('{', '}'), ('(', ')')] {
+                assert!(
+                    balanced(out, open, close),
+                    "{name} {format}: unbalanced {open}{close}"
+                );
+            }
+            for (a, b) in [("\\begin{cases}", "\\end{cases}"), ("\\left", "\\right")] {
+                assert_eq!(
+                    out.matches(a).count(),
+                    out.matches(b).count(),
+                    "{name} {format}: {a} vs {b}"
+                );
+            }
+            let and_or = |f: &Formula| matches!(f, Formula::And(_) | Formula::Or(_));
+            if and_or(formula) {
+                assert!(
+                    out.contains("\\land") || out.contains("\\lor"),
+                    "{name} {format}: connectives"
+                );
+            }
+            assert!(
+                !out.contains("&&") && !out.contains("||"),
+                "{name} {format}: not LaTeX"
+            );
+            if format == "latex_standalone" {
+                let title = ex.path.display().to_string().replace('_', "\\_");
+                assert!(
+                    out.starts_with("\\documentclass{article}\n"),
+                    "{name}: a document"
+                );
+                assert!(
+                    out.contains(&format!("\\section*{{{title}}}\n")),
+                    "{name}: its title"
+                );
+                assert!(
+                    out.ends_with("\\end{document}\n"),
+                    "{name}: a whole document"
+                );
+                assert_eq!(
+                    out.matches("\\begin{align*}").count(),
+                    1,
+                    "{name}: one align*"
+                );
+                assert_eq!(
+                    out.matches("\\end{align*}").count(),
+                    1,
+                    "{name}: one align*"
+                );
+                // One line per top-level disjunct, or per conjunct of a conjunctive one.
+                let disjuncts: Vec<&Formula> = match formula {
+                    Formula::Or(ps) => ps.iter().collect(),
+                    f => vec![f],
+                };
+                let lines: usize = disjuncts
+                    .iter()
+                    .map(|d| match d {
+                        Formula::And(cs) if cs.len() > 1 => cs.len(),
+                        _ => 1,
+                    })
+                    .sum();
+                let a = out.find("\\begin{align*}").expect("align*");
+                let b = out.find("\\end{align*}").expect("align*");
+                let body = &out[a..b];
+                assert_eq!(
+                    body.matches(" \\\\\n").count() + 1,
+                    lines,
+                    "{name}: align* lines"
+                );
+                assert_eq!(
+                    body.matches("\n\\lor{} & ").count() + 1,
+                    disjuncts.len(),
+                    "{name}: disjunct lines"
+                );
+            } else {
+                assert_eq!(out.lines().count(), 1, "{name}: the LaTeX body is one line");
+            }
+        }
+        "mathematica" => {
+            let mut args: Vec<String> = params.iter().map(|p| wolfram_symbol(p)).collect();
+            args.extend(["xo".to_string(), "yo".to_string()]);
+            let patterns: Vec<String> = args.iter().map(|a| format!("{a}_")).collect();
+            let lines: Vec<&str> = out.lines().collect();
+            assert!(
+                lines[0].starts_with("(*") && lines[0].ends_with("*)"),
+                "{name}: a comment first"
+            );
+            assert!(
+                lines[1].starts_with(&format!("unsafe[{}] := ", patterns.join(", "))),
+                "{name}: unsafe[params..., xo, yo] := ... in declaration order: {}",
+                &lines[1][..lines[1].len().min(120)]
+            );
+            let [x0, x1, y0, y1] = corners::load::window(loaded);
+            assert!(
+                x0 < x1 && y0 < y1,
+                "{name}: a window {:?}",
+                [x0, x1, y0, y1]
+            );
+            let plot = *lines.last().expect("lines");
+            assert!(
+                plot.starts_with(&format!("RegionPlot[unsafe[{}], {{xo, ", args.join(", "))),
+                "{name}: the RegionPlot line: {plot}"
+            );
+            assert_eq!(
+                out.matches("RegionPlot[").count(),
+                1,
+                "{name}: one RegionPlot"
+            );
+            if !params.is_empty() {
+                assert!(
+                    lines[lines.len() - 2].starts_with("(* Give the parameters values first"),
+                    "{name}: the plot says how to set parameters"
+                );
+            }
+            assert!(balanced(out, '[', ']') && balanced(out, '{', '}') && balanced(out, '(', ')'));
+            assert!(
+                !out.contains("\\land") && !out.contains("Surd["),
+                "{name}: Mathics3-safe"
+            );
+        }
+        "sympy" => {
+            assert_eq!(out.lines().count(), 1, "{name}: one SymPy expression");
+            assert!(
+                balanced(out, '(', ')') && balanced(out, '[', ']'),
+                "{name}: sympy parens"
+            );
+        }
+        "rust" => {
+            let mut args: Vec<String> = params.iter().map(|p| format!("{p}: f64")).collect();
+            args.extend(["xo: f64".to_string(), "yo: f64".to_string()]);
+            assert_eq!(
+                out.matches(&format!("pub fn is_unsafe({}) -> bool {{", args.join(", ")))
+                    .count(),
+                1,
+                "{name}: `is_unsafe(params..., xo, yo)` in declaration order"
+            );
+            assert!(
+                !out.contains("compile_error!"),
+                "{name}: every symbol is known"
+            );
+            assert!(
+                !out.contains("use ") && !out.contains("extern crate"),
+                "{name}: no dependencies"
+            );
+        }
+        "json" => {
+            let back: corners::load::FormulaFile =
+                serde_json::from_str(out).expect("the JSON export reads back");
+            assert_eq!(back.params, params, "{name}: JSON parameters");
+            assert_eq!(
+                &back.formula, formula,
+                "{name}: the JSON round trip is the identity"
+            );
+        }
+        "program" => {
+            let back: corners::compile::CompiledRegion =
+                serde_json::from_str(out).expect("the program reads back");
+            assert_eq!(back.params, params, "{name}: program parameters");
+            back.program()
+                .unwrap_or_else(|e| panic!("{name}: the program does not validate: {e:?}"));
+        }
+        f => panic!("no format {f}"),
+    }
+}
+
+/// Exports up to this size are snapshotted whole.
+const WHOLE_SNAPSHOT_BYTES: usize = 2_000_000;
+
+/// `text`, or, past [`WHOLE_SNAPSHOT_BYTES`] (the symbolic hexagon's pretty-printed JSON is
+/// some 19 MB, too large to review or keep in the repository), its size, a 64-bit FNV-1a hash
+/// of all of it, and its first and last lines: any change still changes the snapshot.
+fn digest_if_huge(text: &str) -> String {
+    if text.len() <= WHOLE_SNAPSHOT_BYTES {
+        return text.to_string();
+    }
+    let hash = text.bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    });
+    let lines: Vec<&str> = text.lines().collect();
+    format!(
+        "[{} bytes, {} lines, FNV-1a 64 {hash:016x}; the first 150 and the last 50 lines:]\n{}\n[...]\n{}\n",
+        text.len(),
+        lines.len(),
+        lines[..150.min(lines.len())].join("\n"),
+        lines[lines.len().saturating_sub(50)..].join("\n")
+    )
+}
+
+/// The snapshot directory of the exports and the names of the snapshots it must hold.
+const EXPORTS_DIR: &str = "clients/snapshots/exports";
+
+#[test]
+fn every_example_in_every_export_format_is_snapshotted() {
+    let mut settings = insta::Settings::clone_current();
+    settings.set_snapshot_path(EXPORTS_DIR);
+    settings.set_prepend_module_to_snapshot(false);
+    settings.set_omit_expression(true);
+    let _guard = settings.bind_to_scope();
+    let all = examples::all();
+    assert!(all.len() >= 12, "only {} examples", all.len());
+    let mut expected = Vec::new();
+    for ex in all {
+        let mut snap = |format: &str, text: &str| {
+            let id = format!("export__{}__{format}", ex.name);
+            insta::assert_snapshot!(id.clone(), digest_if_huge(text));
+            expected.push(format!("{id}.snap"));
+        };
+        match &ex.loaded {
+            Ok(loaded) => {
+                for format in exports::FORMATS {
+                    let text = exports::render(ex, loaded, format);
+                    check_export(ex, loaded, format, &text);
+                    snap(format, &text);
+                }
+            }
+            Err(e) => {
+                // `corners region` fails the same way in every format except `spec`.
+                assert!(e.starts_with("error: ") && e.contains(&ex.path.display().to_string()));
+                snap("spec", &exports::spec(ex));
+                snap("error", &format!("{e}\n"));
+            }
+        }
+    }
+    // No snapshot of an example or format that no longer exists.
+    let dir = root().join("tests").join(EXPORTS_DIR);
+    let mut found: Vec<String> = std::fs::read_dir(&dir)
+        .expect("the snapshot directory")
+        .filter_map(Result::ok)
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".snap"))
+        .collect();
+    found.sort();
+    expected.sort();
+    assert_eq!(
+        found,
+        expected,
+        "stale or missing snapshots in {}",
+        dir.display()
+    );
+    eprintln!(
+        "clients: {} export snapshots of {} examples ({} generated)",
+        expected.len(),
+        all.len(),
+        all.iter().filter(|e| e.loaded.is_ok()).count()
+    );
+}
+
+/// The snapshots hold what the CLI prints: `corners region` run on a numeric and a symbolic
+/// example in every format, and on the examples that do not generate.
+#[test]
+fn the_cli_prints_what_the_export_snapshots_hold() {
+    for ex in examples::all() {
+        let formats: Vec<&str> = match &ex.loaded {
+            Ok(_) if ["figure1", "acasx_symbolic", "xofy"].contains(&ex.name.as_str()) => {
+                exports::FORMATS.to_vec()
+            }
+            Ok(_) => continue,
+            Err(_) => vec!["spec", "text"],
+        };
+        for format in formats {
+            let mut args = vec!["region".to_string(), ex.path.display().to_string()];
+            args.extend(exports::cli_args(format).iter().map(|a| a.to_string()));
+            let out = Command::new(env!("CARGO_BIN_EXE_corners"))
+                .args(&args)
+                .current_dir(root())
+                .output()
+                .expect("the corners binary runs");
+            let (stdout, stderr) = (
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr),
+            );
+            match (&ex.loaded, format) {
+                (Ok(loaded), _) => {
+                    assert!(out.status.success(), "corners {args:?}: {stderr}");
+                    assert_eq!(
+                        stdout,
+                        exports::render(ex, loaded, format),
+                        "corners {args:?}"
+                    );
+                }
+                (Err(_), "spec") => {
+                    assert!(out.status.success(), "corners {args:?}: {stderr}");
+                    assert_eq!(stdout, exports::spec(ex), "corners {args:?}");
+                }
+                (Err(e), _) => {
+                    assert_eq!(out.status.code(), Some(1), "corners {args:?}");
+                    assert_eq!(stderr.trim_end(), e.trim_end(), "corners {args:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_json_export_of_every_example_loads_back_losslessly() {
+    let dir = scratch("clients_json");
+    for ex in examples::all() {
+        let Ok(loaded) = &ex.loaded else { continue };
+        let file = dir.join(format!("{}.json", ex.name));
+        std::fs::write(&file, exports::render(ex, loaded, "json")).expect("write");
+        match corners::load::load(&file, &[]) {
+            Ok(corners::load::Loaded::Formula(back)) => {
+                assert_eq!(back.params, loaded.params(), "{}", ex.name);
+                assert_eq!(
+                    &back.formula,
+                    loaded.formula(),
+                    "{}: JSON round trip",
+                    ex.name
+                );
+            }
+            Ok(_) => panic!("{}: a .json file loads as a formula", ex.name),
+            Err(e) => panic!("{}: the JSON export does not load: {e}", ex.name),
+        }
     }
 }

@@ -1,6 +1,6 @@
 //! The formulas fed to the real clients: hand-built ones that exercise every construct, random
 //! ones (proptest strategies, drawn deterministically), and the generated region of every
-//! numeric example once the generator handles it.
+//! example, numeric and symbolic (the latter at admissible parameter points).
 
 use corners::expr::{Expr, Formula, Func, Rel};
 use proptest::strategy::{Strategy, ValueTree};
@@ -17,6 +17,8 @@ pub struct Case {
     pub params: Vec<(String, f64)>,
     /// `[xmin, xmax, ymin, ymax]`.
     pub window: [f64; 4],
+    /// The example (`examples/NAME.corners`) the formula is generated from, if any.
+    pub example: Option<String>,
 }
 
 impl Case {
@@ -160,18 +162,21 @@ pub fn hand_built() -> Vec<Case> {
             formula: appendix_a,
             params: vec![("w".into(), 2.0), ("h".into(), 1.0)],
             window: [-5.0, 25.0, -14.0, 8.0],
+            example: None,
         },
         Case {
             name: "acas_corner_pairs".into(),
             formula: acas,
             params: vec![],
             window: [-6.0, 8.0, -4.0, 6.0],
+            example: None,
         },
         Case {
             name: "radicals".into(),
             formula: radicals,
             params: vec![],
             window: [-4.0, 6.0, -5.0, 5.0],
+            example: None,
         },
         Case {
             name: "trig".into(),
@@ -181,18 +186,21 @@ pub fn hand_built() -> Vec<Case> {
                 ("r".into(), 3.0),
             ],
             window: [-6.0, 6.0, -6.0, 6.0],
+            example: None,
         },
         Case {
             name: "transcendental".into(),
             formula: transcendental,
             params: vec![],
             window: [-5.0, 5.0, -4.0, 4.0],
+            example: None,
         },
         Case {
             name: "partial_piecewise".into(),
             formula: partial,
             params: vec![],
             window: [-4.0, 4.0, -4.0, 4.0],
+            example: None,
         },
     ]
 }
@@ -283,6 +291,7 @@ pub fn random(count: usize) -> Vec<Case> {
             formula,
             params: vec![],
             window,
+            example: None,
         };
         let sample = points::uniform(&case, 300, 11);
         let verdicts: Vec<bool> = sample
@@ -297,55 +306,155 @@ pub fn random(count: usize) -> Vec<Case> {
     out
 }
 
-/// The generated regions of the numeric examples (`examples/*.corners` without parameters), or
-/// none, with a printed notice, while the generator does not handle them.
+/// How many admissible parameter points the clients evaluate each symbolic example at.
+pub const PARAMETER_POINTS: usize = 3;
+
+/// The generated region of every example (`examples/*.corners`): a numeric one as it is; a
+/// symbolic one, its symbolic formula with values for its parameters (the values `check`
+/// evaluates it with), at [`PARAMETER_POINTS`] admissible parameter points. A symbolic example
+/// that does not generate is instantiated at those points and generated numerically, with a
+/// printed notice; one that still does not generate is left out, with a printed notice.
 pub fn examples() -> Vec<Case> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
-    let mut paths: Vec<_> = std::fs::read_dir(dir)
-        .map(|rd| rd.filter_map(Result::ok).map(|e| e.path()).collect())
-        .unwrap_or_default();
-    paths.retain(|p| p.extension().is_some_and(|e| e == "corners"));
-    paths.sort();
     let mut out = Vec::new();
-    for path in paths {
-        let name = path
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let Ok(src) = std::fs::read_to_string(&path) else {
-            continue;
-        };
-        let spec = match corners::lang::parse(&src, &path.display().to_string()) {
-            Ok(s) => s,
-            Err(e) => panic!("example {name} does not parse: {e}"),
-        };
-        if !spec.params.is_empty() {
-            continue;
-        }
-        match corners::region::generate(&spec) {
-            Ok(region) => {
-                let window = window_of(&region);
-                out.push(Case {
-                    name: format!("example_{name}"),
-                    formula: region.formula,
-                    params: vec![],
-                    window,
-                });
+    for ex in super::examples::all() {
+        let name = &ex.name;
+        match (&ex.loaded, ex.spec.params.is_empty()) {
+            (Ok(loaded), true) => out.push(Case {
+                name: format!("example_{name}"),
+                formula: loaded.formula().clone(),
+                params: vec![],
+                window: window_of(region_of(loaded), &[]),
+                example: Some(name.clone()),
+            }),
+            (Ok(loaded), false) => {
+                let region = region_of(loaded);
+                assert_eq!(
+                    region.params,
+                    ex.spec
+                        .params
+                        .iter()
+                        .map(|p| p.name.clone())
+                        .collect::<Vec<_>>(),
+                    "{name}: the region's parameters are the declared ones, in order"
+                );
+                let mut accept = |values: &[(String, f64)]| {
+                    let env: Vec<(&str, f64)> =
+                        values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+                    let case = Case {
+                        name: String::new(),
+                        formula: region.formula.clone(),
+                        params: values.to_vec(),
+                        window: window_of(region, &env),
+                        example: None,
+                    };
+                    interesting(&case)
+                };
+                let points =
+                    super::examples::parameter_points(&ex.spec, PARAMETER_POINTS, &mut accept);
+                assert_eq!(
+                    points.len(),
+                    PARAMETER_POINTS,
+                    "{name}: too few admissible parameter points where the region is defined and \
+                     not constant over its window"
+                );
+                for (k, values) in points.into_iter().enumerate() {
+                    let env: Vec<(&str, f64)> =
+                        values.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+                    let window = window_of(region, &env);
+                    out.push(Case {
+                        name: format!("example_{name}_p{k}"),
+                        formula: region.formula.clone(),
+                        params: values,
+                        window,
+                        example: Some(name.clone()),
+                    });
+                }
             }
-            Err(e) => eprintln!("clients: example {name} skipped: the generator says: {e}"),
+            (Err(e), true) => eprintln!("clients: example {name} skipped: {e}"),
+            (Err(e), false) => {
+                eprintln!(
+                    "clients: example {name} does not generate symbolically ({}); \
+                     instantiated instead",
+                    e.lines().next().unwrap_or("")
+                );
+                // Each try generates a region: a few tries at most.
+                let mut tries = 0;
+                let mut accept = |values: &[(String, f64)]| {
+                    tries += 1;
+                    if tries > 10 {
+                        return false;
+                    }
+                    let Some((spec, used)) = super::examples::instantiate(&ex.spec, values) else {
+                        return false;
+                    };
+                    let region = match corners::region::generate(&spec) {
+                        Ok(r) => r,
+                        Err(e) => {
+                            eprintln!("clients: example {name} at {used:?} skipped: {e}");
+                            return false;
+                        }
+                    };
+                    let case = Case {
+                        name: format!(
+                            "example_{name}_set_{}",
+                            used.iter()
+                                .map(|(n, v)| format!("{n}={v}"))
+                                .collect::<Vec<_>>()
+                                .join("_")
+                        ),
+                        formula: region.formula.clone(),
+                        params: vec![],
+                        window: window_of(&region, &[]),
+                        example: Some(name.clone()),
+                    };
+                    let ok = interesting(&case);
+                    if ok {
+                        out.push(case);
+                    }
+                    ok
+                };
+                let got =
+                    super::examples::parameter_points(&ex.spec, PARAMETER_POINTS, &mut accept);
+                if got.is_empty() {
+                    eprintln!("clients: example {name} skipped: no instance generates");
+                }
+            }
         }
     }
     out
 }
 
-/// A window around the region's transition points and polygon.
-fn window_of(region: &corners::region::Region) -> [f64; 4] {
-    let env: [(&str, f64); 0] = [];
-    let ev = |e: &Expr| e.eval(&env).ok().filter(|v| v.is_finite());
+fn region_of(loaded: &corners::load::Loaded) -> &corners::region::Region {
+    match loaded {
+        corners::load::Loaded::Spec { region, .. } => region,
+        corners::load::Loaded::Formula(_) => unreachable!("examples are .corners specs"),
+    }
+}
+
+/// Whether a case is worth comparing clients on: evaluation is real-valued at nine tenths of
+/// 300 random points of its window, and both verdicts occur at least 15 times.
+fn interesting(case: &Case) -> bool {
+    let verdicts: Vec<bool> = points::uniform(case, 300, 11)
+        .iter()
+        .filter_map(|&(x, y)| points::defined(case, x, y))
+        .collect();
+    let trues = verdicts.iter().filter(|&&v| v).count();
+    verdicts.len() >= 270 && trues >= 15 && verdicts.len() - trues >= 15
+}
+
+/// A window around the region's transition points, notches and polygon, with the parameters
+/// at `env`.
+fn window_of(region: &corners::region::Region, env: &[(&str, f64)]) -> [f64; 4] {
+    let ev = |e: &Expr| super::examples::value(e, env);
     let mut xs = vec![0.0];
     let mut ys = vec![0.0];
-    for t in &region.transition_points {
-        if let (Some(a), Some(b)) = (ev(&t.point.0), ev(&t.point.1)) {
+    let points = region
+        .transition_points
+        .iter()
+        .map(|t| &t.point)
+        .chain(region.notches.iter().map(|n| &n.at));
+    for (a, b) in points {
+        if let (Some(a), Some(b)) = (ev(a), ev(b)) {
             xs.push(a);
             ys.push(b);
         }
