@@ -362,11 +362,12 @@ fn mathics_agrees_with_eval() {
     // region of some 10 kB in a third of a second or more: every hand-built case, every example
     // and the first few random cases, 200 points each (a symbolic example's 200 shared by its
     // parameter points), split over two Mathics processes. A module past HUGE_MODULE (the
-    // symbolic hexagon's is 260 kB: 15 s to read in, several seconds a point, and past
-    // Mathics3's $IterationLimit when points are batched) gets HUGE_POINTS points in all, one
-    // evaluation each.
+    // symbolic hexagon's is 260 kB: 15 s to read in, 10 to 40 s a point on a loaded 2-core
+    // machine, and past Mathics3's $IterationLimit when points are batched) gets one point
+    // per parameter point (HUGE_POINTS in all), one evaluation each: proof that Mathics3
+    // reads and evaluates it, while SymPy and rustc compare it on thousands of points.
     const HUGE_MODULE: usize = 100_000;
-    const HUGE_POINTS: usize = 12;
+    const HUGE_POINTS: usize = corpus::PARAMETER_POINTS;
     let chosen: Vec<&Case> = cases()
         .iter()
         .filter(|c| !c.name.starts_with("random_") || c.name.as_str() < "random_3")
