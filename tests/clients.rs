@@ -1,6 +1,13 @@
 //! Real clients read our exports and must agree with `Formula::eval` (DESIGN.md, Testing):
 //! KaTeX renders the LaTeX, Mathics3 evaluates the Mathematica module, SymPy parses and
 //! lambdifies the SymPy form, rustc compiles the Rust module, and serde_json round-trips.
+//! The formulas: hand-built and random ones, and every example's generated region; a symbolic
+//! example at a few admissible parameter points, which every client is given as the leading
+//! arguments (the values `Formula::eval`, i.e. `check`, evaluates the formula with).
+//!
+//! Every example is also snapshotted in every export format of `corners region`
+//! (`clients/snapshots/exports/export__<example>__<format>.snap`), each export's promised shape
+//! asserted first; the CLI must print exactly those snapshots.
 //!
 //! The clients are installed by `.ci/clients.sh`. A missing client fails its test with a
 //! message saying so, unless `CORNERS_SKIP_CLIENTS=1`, which skips it with a printed notice.
