@@ -115,6 +115,35 @@ fn scratch(name: &str) -> PathBuf {
 
 // ---- comparison ---------------------------------------------------------------------------
 
+/// How many cases share `case`'s example (its parameter points; 1 for other cases): a
+/// client's points per example are shared between them.
+fn share(case: &Case) -> usize {
+    cases()
+        .iter()
+        .filter(|c| c.example.is_some() && c.example == case.example)
+        .count()
+        .max(1)
+}
+
+/// Counts points per example (or per case, for cases of no example), to check a minimum.
+#[derive(Default)]
+struct PerExample(std::collections::BTreeMap<String, usize>);
+
+impl PerExample {
+    fn add(&mut self, case: &Case, n: usize) {
+        *self
+            .0
+            .entry(case.example.clone().unwrap_or_else(|| case.name.clone()))
+            .or_default() += n;
+    }
+
+    fn require(&self, client: &str, min: usize) {
+        for (name, n) in &self.0 {
+            assert!(*n >= min, "{client} compared only {n} points of {name}");
+        }
+    }
+}
+
 /// Points for a client: grid, random and near-boundary points where the evaluation is
 /// real-valued, with their verdicts (at least `min` of them, else the case is too undefined).
 fn defined_points(case: &Case, random: usize, near: usize, seed: u64) -> Vec<((f64, f64), bool)> {
@@ -305,14 +334,18 @@ fn sympy_agrees_with_eval() {
     let started = Instant::now();
     let mut jobs = Vec::new();
     let mut all_pts = Vec::new();
+    let mut counts = PerExample::default();
     for (k, case) in cases().iter().enumerate() {
-        let pts = defined_points(case, 1100, 400, 100 + k as u64);
+        // 1000 points per example, shared by its parameter points.
+        let n = share(case);
+        let pts = defined_points(case, 1100 / n, 400 / n, 100 + k as u64);
         assert!(
-            pts.len() >= 1000,
+            pts.len() >= 1000usize.div_ceil(n),
             "{}: only {} defined points for SymPy",
             case.name,
             pts.len()
         );
+        counts.add(case, pts.len());
         let mut names = case.names();
         names.extend(["xo".to_string(), "yo".to_string()]);
         jobs.push(serde_json::json!({
@@ -348,6 +381,7 @@ fn sympy_agrees_with_eval() {
             .collect();
         tally.check("SymPy", case, pts, &got);
     }
+    counts.require("SymPy", 1000);
     tally.finish("SymPy", started);
 }
 
@@ -379,13 +413,6 @@ fn mathics_agrees_with_eval() {
         .iter()
         .filter(|c| !c.name.starts_with("random_") || c.name.as_str() < "random_3")
         .collect();
-    let per_example = |case: &Case| {
-        cases()
-            .iter()
-            .filter(|c| c.example.is_some() && c.example == case.example)
-            .count()
-            .max(1)
-    };
     let mut jobs = Vec::new();
     let mut all_pts = Vec::new();
     let mut per_example_points: std::collections::BTreeMap<String, (usize, bool)> =
@@ -394,7 +421,7 @@ fn mathics_agrees_with_eval() {
         let module = print::mathematica::module(&case.formula, &case.names(), case.window);
         let huge = module.len() > HUGE_MODULE;
         let total = if huge { HUGE_POINTS } else { 200 };
-        let budget = total.div_ceil(per_example(case));
+        let budget = total.div_ceil(share(case));
         let mut pts = defined_points(case, budget, 2 * budget / 5, 200 + k as u64);
         // Keep the near-boundary points (at the end) and enough of the others.
         let excess = pts.len().saturating_sub(budget);
@@ -596,13 +623,16 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
         );
     }
     // Points: grid, random, exactly at and near the boundary, signed zeros.
+    // (10,000 points per example, shared by its parameter points)
     let mut input = String::new();
     let mut expected = Vec::new();
+    let mut counts = PerExample::default();
     for (k, case) in cases.iter().enumerate() {
+        let share = share(case);
         let mut pts = points::grid(case, 21);
-        pts.extend(points::uniform(case, 10_000, 300 + k as u64));
+        pts.extend(points::uniform(case, 10_000 / share, 300 + k as u64));
         let classify = |x: f64, y: f64| points::eval(case, x, y);
-        let (at, near) = points::boundary(case, 300, 400 + k as u64, &classify);
+        let (at, near) = points::boundary(case, 300 / share, 400 + k as u64, &classify);
         pts.extend(at);
         pts.extend(near);
         pts.extend([
@@ -622,11 +652,13 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
             }
         }
         assert!(
-            n >= 10_000,
+            n >= 10_000usize.div_ceil(share),
             "{}: only {n} points where eval succeeds",
             case.name
         );
+        counts.add(case, n);
     }
+    counts.require("rustc", 10_000);
     let out = pipe(&bin.to_string_lossy(), &[], &input);
     let got: Vec<&str> = out.lines().collect();
     assert_eq!(got.len(), expected.len());

@@ -1,6 +1,7 @@
 """Reads [{"expr", "names", "values", "points"}] as JSON on stdin: parses each SymPy export with
-parse_expr, lambdifies it over (names..., xo, yo) with NumPy, and prints, per case, the verdict
-(1/0) at every point, as JSON. A parse failure is reported as {"error": ...} for that case."""
+parse_expr, lambdifies it over (names..., xo, yo) with NumPy (once per distinct expression),
+and prints, per case, the verdict (1/0) at every point, as JSON. A parse failure is reported as
+{"error": ...} for that case."""
 import json
 import sys
 
@@ -9,14 +10,17 @@ from sympy import Symbol, lambdify
 from sympy.parsing.sympy_parser import parse_expr
 
 out = []
+cache = {}  # (expr, names) -> function: a symbolic region at several parameter points
 for case in json.load(sys.stdin):
     try:
-        f = parse_expr(case["expr"])
-        names = [Symbol(n) for n in case["names"]]
-        extra = {str(s) for s in f.free_symbols} - set(case["names"])
-        if extra:
-            raise ValueError(f"unexpected free symbols {sorted(extra)}")
-        fn = lambdify(names, f, modules="numpy")
+        key = (case["expr"], tuple(case["names"]))
+        if key not in cache:
+            f = parse_expr(case["expr"])
+            extra = {str(s) for s in f.free_symbols} - set(case["names"])
+            if extra:
+                raise ValueError(f"unexpected free symbols {sorted(extra)}")
+            cache[key] = lambdify([Symbol(n) for n in case["names"]], f, modules="numpy")
+        fn = cache[key]
         pts = np.array(case["points"], dtype=float).reshape(-1, 2)
         args = [np.full(len(pts), v) for v in case["values"]] + [pts[:, 0], pts[:, 1]]
         with np.errstate(all="ignore"):
