@@ -6,6 +6,7 @@
 pub mod active_corners;
 pub mod decide;
 pub mod exact;
+pub mod invert;
 pub mod polygon;
 pub mod region;
 pub mod tidy;

@@ -73,7 +73,7 @@ fn unique_directions(
 }
 
 /// Whether `t` lies strictly inside the domain.
-fn inside(piece: &LocalPiece, t: &Expr, d: &mut Decider) -> Result<bool, RegionError> {
+pub(crate) fn inside(piece: &LocalPiece, t: &Expr, d: &mut Decider) -> Result<bool, RegionError> {
     if let Some(lo) = &piece.lo {
         if d.cmp(t, lo)? != Ordering::Greater {
             return Ok(false);
@@ -98,10 +98,13 @@ fn side_roots(piece: &LocalPiece, side: &Point, d: &mut Decider) -> Result<Vec<E
     if let Some(roots) = radical_roots(piece, side, d)? {
         return Ok(roots);
     }
+    if let Some(roots) = crate::invert::kernel_roots(piece, &phi, d)? {
+        return Ok(roots);
+    }
     if !piece.is_numeric() {
         return Err(RegionError::Unsupported(format!(
             "piece {}: the transition points of `{}` with symbolic parameters have no closed \
-             form here (polynomial and circle-arc pieces do); instantiate the parameters with --set",
+             form here (polynomial, circle-arc and single-kernel sin|cos|tan|exp|log pieces do); instantiate the parameters with --set",
             piece.index + 1,
             piece.f
         )));
@@ -168,7 +171,7 @@ fn cauchy_bound(c: &[Expr]) -> f64 {
 /// Roots of `c0 + c1 t + c2 t^2` (`c2 != 0`), exact. A double root is kept: it is no sign
 /// change of a polynomial `phi`, but squaring the radical equation of strategy 2 turns simple
 /// roots into double ones (and an extra split point is harmless).
-fn quadratic_roots(
+pub(crate) fn quadratic_roots(
     c0: &Expr,
     c1: &Expr,
     c2: &Expr,
@@ -269,7 +272,7 @@ fn radical_roots(
     Ok(Some(kept))
 }
 
-/// Strategy 3 on the whole domain; an unbounded end is cut where a tail `[T, oo)` provably has
+/// Strategy 4 on the whole domain; an unbounded end is cut where a tail `[T, oo)` provably has
 /// no sign change (its enclosure of `phi` has one closed sign).
 fn numeric_sign_changes(piece: &LocalPiece, phi: &Expr) -> Result<Vec<Expr>, RegionError> {
     let (mut lo, mut hi) = piece.approx_domain();
