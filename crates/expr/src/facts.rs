@@ -532,8 +532,10 @@ impl Facts {
                     Func::Sin => x.sin(),
                     Func::Cos => x.cos(),
                     Func::Tan => x.tan(),
-                    Func::Asin => x.asin(),
-                    Func::Acos => x.acos(),
+                    // Defined on [-1, 1] only: the enclosure of the defined part (an
+                    // argument enclosed in [0, 1 + ulp] still gives acos >= 0, <= pi/2).
+                    Func::Asin => unit_part(x).and_then(|u| u.asin()),
+                    Func::Acos => unit_part(x).and_then(|u| u.acos()),
                     Func::Atan => x.atan(),
                     Func::Exp => x.exp(),
                     Func::Log => x.log(),
@@ -772,6 +774,11 @@ impl Facts {
         }
         out
     }
+}
+
+/// `x` intersected with `[-1, 1]` (`None` when they do not meet).
+fn unit_part(x: Interval) -> Option<Interval> {
+    Interval::new(x.lo.max(-1.0), x.hi.min(1.0))
 }
 
 /// The possible signs of `x ^ r` for `x` of possible signs `sb`.
