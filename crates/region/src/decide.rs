@@ -142,6 +142,15 @@ impl Decider {
                 return Err(RegionError::Infeasible);
             }
         }
+        // A guard the facts already imply (`acos(w) >= 0` where they only knew `>= 0`, the
+        // other side being the tie) restricts nothing: it is taken, not written.
+        if self.facts.implies(&guard) == Some(true) {
+            return Ok(if choice {
+                Ordering::Less
+            } else {
+                Ordering::Greater
+            });
+        }
         self.facts.assume(guard.clone());
         if !self.facts.is_consistent() {
             return Err(RegionError::Infeasible);
