@@ -170,6 +170,169 @@ fn dubins_symbolic_rectangle_agrees_with_numeric_and_oracle() {
     );
 }
 
+/// Obstacles within `1e-10 .. 1e-4` of the boundary of the unsafe region: bisection between an
+/// unsafe point (a trajectory point plus an interior point of the polygon) and a safe point
+/// along a random ray, then small steps across.
+fn near_boundary(oracle: &Oracle, rng: &mut Rng, count: usize) -> Vec<(f64, f64)> {
+    let samples = oracle.trajectory_samples(64, 6.0);
+    let (x0, x1, y0, y1) = oracle.window(6.0, 1.0);
+    let diag = (x1 - x0).hypot(y1 - y0);
+    let mut out = Vec::new();
+    let mut tries = 0;
+    while out.len() < count && tries < 50 * count.max(1) {
+        tries += 1;
+        let c = samples[rng.int(0, samples.len() as i64 - 1) as usize];
+        let (mut ix, mut iy, mut tw) = (0.0, 0.0, 0.0);
+        for v in &oracle.polygon {
+            let w = rng.unit() + 0.05;
+            ix += w * v.0;
+            iy += w * v.1;
+            tw += w;
+        }
+        let u = (c.0 + ix / tw, c.1 + iy / tw);
+        if oracle.classify(u) != Verdict::Unsafe {
+            continue;
+        }
+        let th = rng.range(0.0, std::f64::consts::TAU);
+        let dir = (th.cos(), th.sin());
+        let mut r = 0.25 * oracle.radius.max(0.1);
+        let mut safe = None;
+        while r < 2.0 * diag + 4.0 * oracle.radius {
+            let p = (u.0 + r * dir.0, u.1 + r * dir.1);
+            if oracle.classify(p) == Verdict::Safe {
+                safe = Some(p);
+                break;
+            }
+            r *= 2.0;
+        }
+        let Some(s) = safe else { continue };
+        let b = oracle.boundary_point(u, s, 1e-13);
+        for _ in 0..5 {
+            let d = rng.log_range(1e-10, 1e-4) * if rng.chance(0.5) { 1.0 } else { -1.0 };
+            out.push((b.0 + d * dir.0, b.1 + d * dir.1));
+        }
+    }
+    out
+}
+
+/// The exactness bar for the closed-form transcendental transition points (issue #6): at each
+/// of `params` admissible points, `random` uniform obstacles and `near` near-boundary ones, every
+/// one classified by the oracle; the symbolic formula and the numeric generation must both match
+/// every certain verdict (zero missed detections, zero false alarms).
+fn check_exact(name: &str, sampler: Sampler, params: usize, random: usize, near: usize) {
+    let spec = load(name);
+    let symbolic = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let mut rng = Rng::new(11);
+    let (mut compared, mut certain, mut near_total) = (0, 0, 0);
+    for _ in 0..params {
+        let values = rounded(&sampler(&mut rng));
+        let numeric = corners::region::generate(&instantiate(&spec, &values))
+            .unwrap_or_else(|e| panic!("{name} at {values:?}: {e}"));
+        let oracle = Oracle::with_params(&spec, &values).expect("oracle");
+        let (x0, x1, y0, y1) = oracle.window(10.0, 2.0);
+        let mut points: Vec<(f64, f64)> = (0..random)
+            .map(|_| (rng.range(x0, x1), rng.range(y0, y1)))
+            .collect();
+        let close = near_boundary(&oracle, &mut rng, near);
+        near_total += close.len();
+        points.extend(close);
+        for o in points {
+            let mut env: Vec<(&str, f64)> = values.clone();
+            env.push(("xo", o.0));
+            env.push(("yo", o.1));
+            let s = symbolic
+                .formula
+                .eval(env.as_slice())
+                .unwrap_or_else(|e| panic!("{name} at {values:?}, {o:?}: {e}"));
+            let n = numeric
+                .formula
+                .eval(&[("xo", o.0), ("yo", o.1)])
+                .unwrap_or_else(|e| panic!("{name} at {values:?}, {o:?}: {e}"));
+            compared += 1;
+            let truth = oracle.classify(o);
+            if truth == Verdict::Uncertain {
+                continue;
+            }
+            certain += 1;
+            let unsafe_truth = truth == Verdict::Unsafe;
+            assert_eq!(
+                s, unsafe_truth,
+                "{name} at {values:?}, obstacle {o:?}: symbolic formula says {s}, oracle \
+                 {truth:?}; numeric generation says {n}"
+            );
+            assert_eq!(
+                n, unsafe_truth,
+                "{name} at {values:?}, obstacle {o:?}: numeric formula says {n}, oracle {truth:?}"
+            );
+        }
+    }
+    eprintln!(
+        "{name}: {params} parameter points, {} cases; {compared} obstacles ({near_total} near \
+         the boundary), {certain} certified by the oracle, 0 missed, 0 false alarms",
+        symbolic.stats.cases
+    );
+    assert!(
+        near_total >= params * near / 2,
+        "too few near-boundary points"
+    );
+    assert!(certain * 10 >= compared * 9, "too few certified points");
+}
+
+/// A value near one of `ties` (relative 1e-6) one time in four, else uniform in `[lo, hi]`.
+fn near_ties(r: &mut Rng, lo: f64, hi: f64, ties: &[f64]) -> f64 {
+    if !ties.is_empty() && r.chance(0.25) {
+        let t = ties[r.int(0, ties.len() as i64 - 1) as usize];
+        t * (1.0 + r.range(-1e-6, 1e-6))
+    } else {
+        r.range(lo, hi)
+    }
+}
+
+#[test]
+fn transcendental_agrees_with_numeric_and_oracle() {
+    // a = sqrt(3): the transition points acos(sqrt(3)/a) meet the domain end (a tangency).
+    check_exact(
+        "transcendental",
+        |r| vec![("a", near_ties(r, 0.05, 5.0, &[3f64.sqrt()]))],
+        50,
+        1000,
+        200,
+    );
+}
+
+#[test]
+fn trig_symbolic_agrees_with_numeric_and_oracle() {
+    // The existence guards' boundaries (tangencies) of the three pieces.
+    check_exact(
+        "trig_symbolic",
+        |r| {
+            vec![
+                ("a", near_ties(r, 0.01, 2.99, &[0.25, 2.0 / 3.0, 1.0, 1.5])),
+                ("c", r.range(0.01, 0.99)),
+            ]
+        },
+        50,
+        1000,
+        200,
+    );
+}
+
+#[test]
+fn exp_symbolic_agrees_with_numeric_and_oracle() {
+    check_exact(
+        "exp_symbolic",
+        |r| {
+            vec![
+                ("k", near_ties(r, 0.01, 2.99, &[3f64.sqrt()])),
+                ("c", r.range(0.01, 1.99)),
+            ]
+        },
+        50,
+        1000,
+        200,
+    );
+}
+
 #[test]
 fn parameters_outside_the_assumptions_are_rejected_by_name() {
     let spec = load("acasx_symbolic");
