@@ -30,6 +30,7 @@ fn param_value(file: &str, name: &str) -> Option<&'static str> {
         (_, "wo") => Some("1/2"),
         (_, "ho") => Some("1/4"),
         (_, "r") => Some("1/2"),
+        (_, "k") => Some("3/2"),
         (_, "a") => Some("3/2"),
         _ => None,
     }

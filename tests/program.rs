@@ -45,7 +45,9 @@ const VALUES: &[(&str, &[(&str, &str)])] = &[
         "obstacle_area",
         &[("w", "2"), ("h", "1"), ("wo", "1/2"), ("ho", "1/4")],
     ),
+    ("exp_symbolic", &[("k", "3/2"), ("c", "1/2")]),
     ("transcendental", &[("a", "2")]),
+    ("trig_symbolic", &[("a", "3/2"), ("c", "1/2")]),
     (
         "uav_symbolic",
         &[("R", "10"), ("theta", "pi/3"), ("r", "2")],

@@ -713,6 +713,7 @@ const PARAM_VALUES: &[(&str, &str)] = &[
     ("ho", "1/4"),
     ("r", "1/2"),
     ("a", "3/2"),
+    ("k", "3/2"),
 ];
 
 /// Per-example overrides of [`PARAM_VALUES`].

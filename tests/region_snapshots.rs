@@ -4,7 +4,8 @@
 use corners::expr::Expr;
 
 /// Values for the symbolic examples (the papers' numeric instances where they have one).
-const SETS: &[(&str, &[(&str, &str)])] = &[("transcendental", &[("a", "1")])];
+/// (None since the transition points of `transcendental` have a closed form in `a`.)
+const SETS: &[(&str, &[(&str, &str)])] = &[];
 
 fn generate(name: &str) -> corners::region::Region {
     let path = format!("{}/examples/{name}.corners", env!("CARGO_MANIFEST_DIR"));
@@ -92,6 +93,11 @@ fn xofy() {
 #[test]
 fn transcendental() {
     snapshot("transcendental");
+}
+
+#[test]
+fn exp_symbolic() {
+    snapshot("exp_symbolic");
 }
 
 #[test]
