@@ -87,6 +87,15 @@ pub fn kernel_roots(
     if d.sign(&k.beta)? == Ordering::Equal {
         return Ok(Some(Vec::new()));
     }
+    // A numeric piece over thousands of periods: listing them is no better than the
+    // sign-change isolation of strategy 4, which handled it before.
+    if piece.is_numeric() && matches!(k.h, Func::Sin | Func::Cos | Func::Tan) {
+        if let Ok((lo, hi)) = argument_range(piece, k, d) {
+            if (hi - lo) / PI > MAX_CANDIDATES / 2.0 {
+                return Ok(None);
+            }
+        }
+    }
     check_poles(piece, &form, d)?;
     let mut c = form.coefficients.clone();
     while let Some(lead) = c.last() {
@@ -789,6 +798,10 @@ mod tests {
         let p = piece(&phi, Some(Expr::zero()), None);
         let e = kernel_roots(&p, &phi, &mut d).expect_err("unbounded");
         assert!(e.to_string().contains("periodic"), "{e}");
+        // A numeric piece over more periods than are listed: left to numeric isolation.
+        let phi = x().apply(Func::Sin) - half.clone();
+        let p = piece(&phi, Some(Expr::zero()), Some(Expr::int(100_000)));
+        assert_eq!(kernel_roots(&p, &phi, &mut d), Ok(None));
         // sin(x) + 2 on x >= 0: no root at all, so no bound is needed.
         let phi = x().apply(Func::Sin) + Expr::int(2);
         let p = piece(&phi, Some(Expr::zero()), None);
