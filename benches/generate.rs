@@ -94,6 +94,8 @@ const OTHERS: &[(&str, Speed)] = &[
     ("xofy", Speed::Fast),
     ("obstacle_area", Speed::Fast),
     ("transcendental", Speed::Slow),
+    ("trig_symbolic", Speed::Slow),
+    ("exp_symbolic", Speed::Slow),
 ];
 
 fn load(file: &str, sets: &[(&str, &str)]) -> Spec {
