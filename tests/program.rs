@@ -46,6 +46,7 @@ const VALUES: &[(&str, &[(&str, &str)])] = &[
         &[("w", "2"), ("h", "1"), ("wo", "1/2"), ("ho", "1/4")],
     ),
     ("exp_symbolic", &[("k", "3/2"), ("c", "1/2")]),
+    ("sine_squared", &[("a", "2")]),
     ("transcendental", &[("a", "2")]),
     ("trig_symbolic", &[("a", "3/2"), ("c", "1/2")]),
     (

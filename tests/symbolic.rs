@@ -219,7 +219,14 @@ fn near_boundary(oracle: &Oracle, rng: &mut Rng, count: usize) -> Vec<(f64, f64)
 /// of `params` admissible points, `random` uniform obstacles and `near` near-boundary ones, every
 /// one classified by the oracle; the symbolic formula and the numeric generation must both match
 /// every certain verdict (zero missed detections, zero false alarms).
+///
+/// `CORNERS_ORACLE_HEAVY=1` takes four times the parameter points.
 fn check_exact(name: &str, sampler: Sampler, params: usize, random: usize, near: usize) {
+    let params = if std::env::var("CORNERS_ORACLE_HEAVY").is_ok_and(|v| v == "1") {
+        4 * params
+    } else {
+        params
+    };
     let spec = load(name);
     let symbolic = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
     let mut rng = Rng::new(11);
@@ -311,6 +318,18 @@ fn trig_symbolic_agrees_with_numeric_and_oracle() {
                 ("c", r.range(0.01, 0.99)),
             ]
         },
+        50,
+        1000,
+        200,
+    );
+}
+
+#[test]
+fn sine_squared_agrees_with_numeric_and_oracle() {
+    // a = sqrt(3): the largest slope a of a*sin(x)^2 is the hexagon's sqrt(3) (a tangency).
+    check_exact(
+        "sine_squared",
+        |r| vec![("a", near_ties(r, 0.01, 2.99, &[3f64.sqrt()]))],
         50,
         1000,
         200,

@@ -191,8 +191,9 @@ fn find_kernel(e: &Expr, var: &str, found: &mut Option<Kernel>) -> bool {
     }
 }
 
-/// `e` with `sin(L)^p cos(L)^-p` written `tan(L)^p` in every product (`log(cos(u))' =
-/// -sin(u)/cos(u)`), so that `L` occurs in one kernel.
+/// `e` with `sin(L)^p cos(L)^-p` written `tan(L)^p` (`log(cos(u))' = -sin(u)/cos(u)`) and
+/// `sin(L) cos(L)` written `sin(2 L)/2` (`(sin(u)^2)' = 2 sin(u) cos(u)`) in every product, so
+/// that `L` occurs in one kernel.
 fn tangents(e: &Expr) -> Expr {
     match e {
         Expr::Num(_) | Expr::Pi | Expr::Sym(_) => e.clone(),
@@ -213,9 +214,15 @@ fn tangents(e: &Expr) -> Expr {
                 };
                 for j in 0..fs.len() {
                     if let Some((Func::Cos, l2, q)) = split(&fs[j]) {
-                        if l2 == l && (p.clone() + q).is_zero() {
+                        if l2 == l && (p.clone() + q.clone()).is_zero() {
                             // sin(L)^p / cos(L)^p = tan(L)^p.
                             fs[i] = Expr::pow(l.apply(Func::Tan), p);
+                            fs[j] = Expr::one();
+                            continue 'pairs;
+                        }
+                        if l2 == l && p.is_one() && q.is_one() {
+                            // sin(L) cos(L) = sin(2 L) / 2 (the slope of sin(L)^2).
+                            fs[i] = (Expr::int(2) * l).apply(Func::Sin) / Expr::int(2);
                             fs[j] = Expr::one();
                             continue 'pairs;
                         }
@@ -674,6 +681,9 @@ mod tests {
         assert_eq!(s(dlog), Some((Func::Tan, 0, 2)));
         let e = (Expr::int(2) * Expr::Pi - x()).apply(Func::Exp) * a();
         assert_eq!(s(e), Some((Func::Exp, 0, 2)));
+        // (sin(x)^2)' = 2 sin(x) cos(x) is read as sin(2 x).
+        let e = a() * sin.clone().powi(2).diff("x") - Expr::one();
+        assert_eq!(s(e), Some((Func::Sin, 0, 2)));
         // Not of the form: t outside the kernel, two kernels, a nonlinear argument, degree 3.
         assert_eq!(s(x() * sin.clone()), None);
         assert_eq!(s(sin.clone() + cos), None);
@@ -709,6 +719,15 @@ mod tests {
         let phi = (x() + a()).apply(Func::Sin) - Expr::rat(1, 2);
         let facts = positive_a().with(Formula::rel(a(), Rel::Lt, Expr::int(6)));
         agrees(&phi, Some(-3.0), Some(10.0), &facts, &values_around(1.0));
+        // (a sin(x)^2)' - 1 = 2 a sin(x) cos(x) - 1, read as a sin(2 x) - 1.
+        let phi = a() * x().apply(Func::Sin).powi(2).diff("x") - Expr::one();
+        agrees(
+            &phi,
+            Some(-1.0),
+            Some(6.0),
+            &positive_a(),
+            &values_around(1.0),
+        );
         // Amplitude against 1: a sin(2 x) - 1 is tangent at a = 1.
         let phi = a() * (Expr::int(2) * x()).apply(Func::Sin) - Expr::one();
         agrees(
