@@ -96,6 +96,7 @@ const OTHERS: &[(&str, Speed)] = &[
     ("transcendental", Speed::Slow),
     ("trig_symbolic", Speed::Slow),
     ("exp_symbolic", Speed::Slow),
+    ("sine_squared", Speed::Slow),
 ];
 
 fn load(file: &str, sets: &[(&str, &str)]) -> Spec {
