@@ -8,7 +8,8 @@
 //!
 //! [`Expr::simplify_under`] also uses the sign of subexpressions under [`Assumptions`]:
 //! `abs(u) = u` when `u >= 0` (so `sqrt(x^2) = abs(x) = x` when `x >= 0`), `abs(u) = -u` when
-//! `u <= 0`, and piecewise conditions and relations decided by the assumptions are folded.
+//! `u <= 0`, `(a b)^q = a^q b^q` when `a, b >= 0`, and piecewise conditions and relations
+//! decided by the assumptions are folded.
 
 use crate::assume::Assumptions;
 use crate::expr::{Expr, Func};
@@ -27,7 +28,28 @@ impl Expr {
             Expr::Add(ts) => Expr::add_all(ts.iter().map(|t| t.simplify_under(facts))),
             Expr::Mul(ts) => Expr::mul_all(ts.iter().map(|t| t.simplify_under(facts))),
             Expr::Pow(b, e) => {
-                let p = Expr::pow(b.simplify_under(facts), e.simplify_under(facts));
+                let (b, e) = (b.simplify_under(facts), e.simplify_under(facts));
+                // (a b)^q = a^q b^q for a, b >= 0: sqrt(p^2/cos(t)^2) = p/cos(t) when both are
+                // positive.
+                if let (Expr::Mul(fs), Some(_)) = (&b, e.as_rational()) {
+                    if fs.iter().all(|f| facts.sign(f).is_nonnegative()) {
+                        return Expr::mul_all(
+                            fs.iter()
+                                .map(|f| Expr::pow(f.clone(), e.clone()).simplify_under(facts)),
+                        );
+                    }
+                }
+                // (c u + c v)^q = c^q (u + v)^q for a common factor c >= 0:
+                // sqrt(R^2 u + R^2 v) = R sqrt(u + v) when R >= 0.
+                if let (Expr::Add(ts), Some(_)) = (&b, e.as_rational()) {
+                    if let Some((c, rest)) = common_nonnegative_factor(ts, facts) {
+                        return Expr::mul_all([
+                            Expr::pow(c, e.clone()).simplify_under(facts),
+                            Expr::pow(rest, e),
+                        ]);
+                    }
+                }
+                let p = Expr::pow(b, e);
                 // The power may have become `abs(..)^r` (sqrt(x^2) = abs(x)).
                 match p {
                     Expr::Func(Func::Abs, u) => abs_under(*u, facts),
@@ -45,6 +67,39 @@ impl Expr {
                     .map(|(v, c)| (v.simplify_under(facts), c.simplify_under(facts))),
             ),
         }
+    }
+}
+
+/// The product `c` of the symbolic factors common to every term of `ts` that are nonnegative
+/// under `facts`, and the sum divided by it.
+fn common_nonnegative_factor(ts: &[Expr], facts: &Assumptions) -> Option<(Expr, Expr)> {
+    let mut common = Expr::common_factors(ts);
+    common.retain(|f| facts.sign(f).is_nonnegative());
+    if common.is_empty() {
+        return None;
+    }
+    let c = Expr::mul_all(common);
+    let rest = Expr::add_all(ts.iter().map(|t| t.clone() / c.clone()));
+    Some((c, rest))
+}
+
+impl Expr {
+    /// The non-constant factors common to every one of `terms` (`[R]` for `2 R t` and `R`).
+    pub fn common_factors(terms: &[Expr]) -> Vec<Expr> {
+        let factors = |t: &Expr| match t {
+            Expr::Mul(fs) => fs.clone(),
+            t => vec![t.clone()],
+        };
+        let Some((first, rest)) = terms.split_first() else {
+            return Vec::new();
+        };
+        let mut common = factors(first);
+        for t in rest {
+            let fs = factors(t);
+            common.retain(|f| fs.contains(f));
+        }
+        common.retain(|f| !f.is_constant());
+        common
     }
 }
 

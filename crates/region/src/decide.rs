@@ -13,7 +13,9 @@ use crate::exact::{approx, compare};
 use crate::witness::{holds, Pool};
 use crate::RegionError;
 use corners_expr::{Assumptions, Expr, Formula, Rel, Sign};
+use std::cell::RefCell;
 use std::cmp::Ordering;
+use std::collections::HashMap;
 use std::rc::Rc;
 
 /// How many undecided comparisons one case may take.
@@ -34,17 +36,56 @@ pub struct Decider {
     witnesses: Option<(Rc<Pool>, Vec<usize>)>,
     /// The differences forked on in this run and the side taken.
     forked: Vec<(Expr, Ordering)>,
+    /// Simplifications shared by the runs of one generation.
+    memo: Option<Rc<RefCell<Memo>>>,
+    /// The memo's id of `taken` (the facts in force are a function of it).
+    context: u32,
+}
+
+/// Results shared across the runs of one symbolic generation.
+///
+/// Every run replays the choices of a script from the start, so runs that share a prefix of
+/// choices repeat the same simplifications under the same facts. The facts in force are
+/// determined by the choices taken so far, so `(choices, e)` keys the result of simplifying `e`.
+#[derive(Debug, Default)]
+pub struct Memo {
+    /// An id per sequence of choices taken.
+    contexts: HashMap<Vec<bool>, u32>,
+    /// `simplify_under(facts of context, e)`.
+    simplified: HashMap<(u32, Expr), Expr>,
+}
+
+impl Memo {
+    /// A memo to share among the deciders of one generation.
+    pub fn shared() -> Rc<RefCell<Memo>> {
+        Rc::new(RefCell::new(Memo::default()))
+    }
+
+    /// The id of the context after `taken` (0 for no choice taken yet).
+    fn context(&mut self, taken: &[bool]) -> u32 {
+        if taken.is_empty() {
+            return 0;
+        }
+        let next = self.contexts.len() as u32 + 1;
+        *self.contexts.entry(taken.to_vec()).or_insert(next)
+    }
 }
 
 impl Decider {
     /// A decider for a fully numeric instance (it never forks).
     pub fn numeric() -> Decider {
-        Decider::symbolic(Assumptions::new(), Vec::new(), None)
+        Decider::symbolic(Assumptions::new(), Vec::new(), None, None)
     }
 
     /// A decider under `facts` that replays `script` at its first forks; a fork none of the
-    /// `witnesses` satisfies is infeasible.
-    pub fn symbolic(facts: Assumptions, script: Vec<bool>, witnesses: Option<Rc<Pool>>) -> Decider {
+    /// `witnesses` satisfies is infeasible. `memo`, if any, is shared by the runs of one generation
+    /// under the same declared `facts`.
+    pub fn symbolic(
+        facts: Assumptions,
+        script: Vec<bool>,
+        witnesses: Option<Rc<Pool>>,
+        memo: Option<Rc<RefCell<Memo>>>,
+    ) -> Decider {
         let witnesses = witnesses.filter(|p| !p.points.is_empty()).map(|p| {
             let all = (0..p.points.len()).collect();
             (p, all)
@@ -56,6 +97,8 @@ impl Decider {
             guards: Vec::new(),
             witnesses,
             forked: Vec::new(),
+            context: 0,
+            memo,
         }
     }
 
@@ -76,7 +119,16 @@ impl Decider {
 
     /// Simplify under the facts in force.
     pub fn simplify(&self, e: Expr) -> Expr {
-        e.simplify_under(&self.facts)
+        let Some(memo) = &self.memo else {
+            return e.simplify_under(&self.facts);
+        };
+        let key = (self.context, e);
+        if let Some(done) = memo.borrow().simplified.get(&key) {
+            return done.clone();
+        }
+        let done = key.1.clone().simplify_under(&self.facts);
+        memo.borrow_mut().simplified.insert(key, done.clone());
+        done
     }
 
     /// Compare `a` with `b`.
@@ -91,27 +143,93 @@ impl Decider {
                 approx(&d).partial_cmp(&0.0).unwrap_or(Ordering::Equal)
             }));
         }
+        let (d, flip) = self.without_signed_factors(d);
+        let ord = self.sign_reduced(d)?;
+        Ok(if flip { ord.reverse() } else { ord })
+    }
+
+    /// `d` divided by the symbolic factors common to all its terms whose sign the facts
+    /// decide, and whether their product is negative: `R*sqrt(3)/2 - R` is `sqrt(3)/2 - 1`
+    /// when `R > 0`, so its sign is decided and a guard on it is smaller.
+    fn without_signed_factors(&self, d: Expr) -> (Expr, bool) {
+        let common = match &d {
+            Expr::Add(ts) => Expr::common_factors(ts),
+            t => Expr::common_factors(std::slice::from_ref(t)),
+        };
+        let (mut divisor, mut negative) = (Vec::new(), false);
+        for f in common {
+            match self.facts.sign(&f) {
+                Sign::Positive => divisor.push(f),
+                Sign::Negative => {
+                    negative = !negative;
+                    divisor.push(f);
+                }
+                _ => {}
+            }
+        }
+        if divisor.is_empty() {
+            return (d, false);
+        }
+        let reduced = self.simplify((d / Expr::mul_all(divisor)).expand());
+        (reduced, negative)
+    }
+
+    /// The sign of a simplified, reduced difference `d`, forking when the facts do not decide.
+    fn sign_reduced(&mut self, d: Expr) -> Result<Ordering, RegionError> {
+        if d.is_zero() {
+            return Ok(Ordering::Equal);
+        }
+        if d.is_constant() {
+            return Ok(compare(&d, &Expr::zero())
+                .unwrap_or_else(|| approx(&d).partial_cmp(&0.0).unwrap_or(Ordering::Equal)));
+        }
         match self.facts.sign(&d) {
             Sign::Positive => Ok(Ordering::Greater),
             Sign::Negative => Ok(Ordering::Less),
             Sign::Zero => Ok(Ordering::Equal),
+            // Products of sums hide cancellations (`(a/sqrt(q) + b/sqrt(q)) sqrt(q)` is
+            // `a + b`): multiplied out, the difference may be decided, or at least smaller.
             _ => {
-                // The same difference (or its negation) forked before in this run: answer as
-                // then, without a second guard.
-                let neg = (-d.clone()).simplify();
-                for (g, ord) in &self.forked {
-                    if *g == d {
-                        return Ok(*ord);
-                    }
-                    if *g == neg {
-                        return Ok(ord.reverse());
-                    }
+                let expanded = self.simplify(d.clone().expand());
+                if expanded == d || size(&expanded) > size(&d) {
+                    return self.fork_once(d);
                 }
-                let ord = self.fork(d.clone())?;
-                self.forked.push((d, ord));
-                Ok(ord)
+                if expanded.is_zero() {
+                    return Ok(Ordering::Equal);
+                }
+                if expanded.is_constant() {
+                    return Ok(compare(&expanded, &Expr::zero()).unwrap_or_else(|| {
+                        approx(&expanded)
+                            .partial_cmp(&0.0)
+                            .unwrap_or(Ordering::Equal)
+                    }));
+                }
+                match self.facts.sign(&expanded) {
+                    Sign::Positive => Ok(Ordering::Greater),
+                    Sign::Negative => Ok(Ordering::Less),
+                    Sign::Zero => Ok(Ordering::Equal),
+                    _ => self.fork_once(expanded),
+                }
             }
         }
+    }
+
+    /// Fork on the sign of `d`, unless this run forked on `d` (or `-d`) before.
+    fn fork_once(&mut self, d: Expr) -> Result<Ordering, RegionError> {
+        // The same difference (or its negation) forked before in this run: answer as then,
+        // without a second guard.
+        let neg = (-d.clone()).simplify();
+        for (g, ord) in &self.forked {
+            if *g == d {
+                return Ok(*ord);
+            }
+            if *g == neg {
+                return Ok(ord.reverse());
+            }
+        }
+        let ord = self.fork(d.clone())?;
+        self.forked.push((d, ord));
+        Ok(ord)
     }
 
     /// The sign of `e` as an ordering against zero.
@@ -156,6 +274,9 @@ impl Decider {
             return Err(RegionError::Infeasible);
         }
         self.guards.push(guard);
+        if let Some(memo) = &self.memo {
+            self.context = memo.borrow_mut().context(&self.taken);
+        }
         Ok(if choice {
             Ordering::Less
         } else {
@@ -177,5 +298,16 @@ impl Decider {
             }
         }
         Ok(())
+    }
+}
+
+/// The number of nodes of `e`.
+pub(crate) fn size(e: &Expr) -> usize {
+    1 + match e {
+        Expr::Add(ts) | Expr::Mul(ts) => ts.iter().map(size).sum(),
+        Expr::Pow(b, x) => size(b) + size(x),
+        Expr::Func(_, a) => size(a),
+        Expr::Piecewise(bs) => bs.iter().map(|(v, _)| size(v)).sum(),
+        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => 0,
     }
 }

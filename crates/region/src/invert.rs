@@ -593,7 +593,7 @@ mod tests {
         let mut out = Vec::new();
         let mut stack = vec![Vec::new()];
         while let Some(script) = stack.pop() {
-            let mut d = Decider::symbolic(facts.clone(), script.clone(), None);
+            let mut d = Decider::symbolic(facts.clone(), script.clone(), None, None);
             let r = kernel_roots(p, phi, &mut d);
             let taken = d.taken().to_vec();
             for k in script.len()..taken.len() {

@@ -1,7 +1,7 @@
 //! The result of generation and its entry point (Eq. 6).
 
 use crate::active_corners::{active_corners, band, SubInterval};
-use crate::decide::Decider;
+use crate::decide::{Decider, Memo};
 use crate::polygon::Polygon;
 use crate::trajectory::LocalPiece;
 use crate::transition::transition_points;
@@ -113,6 +113,7 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
         }
     }
     let pool = Rc::new(Pool::sample(&spec.params));
+    let memo = Memo::shared();
     let mut stack: Vec<Vec<bool>> = vec![Vec::new()];
     let mut cases: Vec<(Vec<Formula>, Case)> = Vec::new();
     let mut runs = 0;
@@ -124,7 +125,12 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
                  assumptions or instantiate parameters"
             )));
         }
-        let mut d = Decider::symbolic(facts.clone(), script.clone(), Some(pool.clone()));
+        let mut d = Decider::symbolic(
+            facts.clone(),
+            script.clone(),
+            Some(pool.clone()),
+            Some(memo.clone()),
+        );
         let result = generate_case(spec, &mut d);
         let taken = d.taken();
         for k in script.len()..taken.len() {
@@ -133,7 +139,11 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
             stack.push(alt);
         }
         match result {
-            Ok(case) => cases.push((d.guards().to_vec(), case)),
+            Ok(mut case) => {
+                // Exact under this case's guards, which the disjunct conjoins with it.
+                case.formula = case.formula.simplify_under(d.facts());
+                cases.push((d.guards().to_vec(), case));
+            }
             Err(RegionError::Infeasible) => {}
             Err(e) => return Err(e),
         }
@@ -165,6 +175,21 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
         });
     }
     let mut case = merged.ok_or(RegionError::Infeasible)?;
+    // Transition points: simplified under the declared assumptions, multiplied out where
+    // that is smaller (`(a/sqrt(q) + b/sqrt(q)) sqrt(q)` is `a + b`).
+    let tidy = |e: &Expr| {
+        let e = e.simplify_under(&facts);
+        let expanded = e.expand().simplify_under(&facts);
+        if crate::decide::size(&expanded) < crate::decide::size(&e) {
+            expanded
+        } else {
+            e
+        }
+    };
+    for t in &mut case.transitions {
+        t.t = tidy(&t.t);
+        t.point = (tidy(&t.point.0), tidy(&t.point.1));
+    }
     // Parameter values outside every kept case (a case no witness satisfied, or values outside
     // the assumptions): unsafe everywhere, never a silent "safe".
     disjuncts.push(Formula::or(covered).not());
