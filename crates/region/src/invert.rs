@@ -5,7 +5,8 @@
 //! `sin cos tan exp log` and `L = beta t + gamma` linear in `t` (`beta`, `gamma` free of `t`).
 //! Then `z^m phi = P(z)` for some `m >= 0` (`m > 0` where `phi` holds negative powers of the
 //! kernel, as `tan' = cos^-2` gives) and a polynomial `P` of degree at most 2 whose
-//! coefficients are free of `t`.
+//! coefficients are free of `t`. Before matching, `sin(L)^p cos(L)^-p` is read as `tan(L)^p`
+//! (the slope of `log(cos(L))`) and `sin(L) cos(L)` as `sin(2 L)/2` (the slope of `sin(L)^2`).
 //!
 //! Soundness (no sign change of `phi` is missed):
 //! 1. `phi` is continuous wherever it is defined, so on the domain it changes sign only where it
@@ -20,7 +21,9 @@
 //!    condition for a solution to exist decided by the [`Decider`] (forking into closed
 //!    guards when the assumptions do not decide it). On the boundary of such a guard (`r = +-1`
 //!    for `sin` and `cos`) the solutions are tangencies: `h(L) - r` touches zero at an extremum
-//!    of `h` without changing sign, so both neighbouring cases are exact there.
+//!    of `h` without changing sign, so both neighbouring cases are exact there. (For a root `r`
+//!    of a quadratic `P` likewise: `z = h(L)` stays on one side of `r = +-1`, so `P(z)` keeps
+//!    its sign; and `exp(L) = r` has no solution on either side of `r = 0`.)
 //! 4. The periodic solutions `L = c + p k` (`k` integer) are enumerated for every `k` whose
 //!    member can reach the enclosure of `L` over the domain, from an enclosure of `c` (so
 //!    `acos(w)` in `[0, pi]`, narrowed by what the facts bound `w` by). A periodic `h` on an
