@@ -23,7 +23,9 @@
 //!    for `sin` and `cos`) the solutions are tangencies: `h(L) - r` touches zero at an extremum
 //!    of `h` without changing sign, so both neighbouring cases are exact there. (For a root `r`
 //!    of a quadratic `P` likewise: `z = h(L)` stays on one side of `r = +-1`, so `P(z)` keeps
-//!    its sign; and `exp(L) = r` has no solution on either side of `r = 0`.)
+//!    its sign. For `exp(L) = r` at the boundary `r = 0` only the case `r <= 0`, no root, is
+//!    exact: the other one's `log(r)` is undefined there, a parameter set of measure zero
+//!    that arises only when the sign of `r` is itself undecided, never in the examples.)
 //! 4. The periodic solutions `L = c + p k` (`k` integer) are enumerated for every `k` whose
 //!    member can reach the enclosure of `L` over the domain, from an enclosure of `c` (so
 //!    `acos(w)` in `[0, pi]`, narrowed by what the facts bound `w` by). A periodic `h` on an
