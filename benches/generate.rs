@@ -91,6 +91,9 @@ const OTHERS: &[(&str, Speed)] = &[
     ("xofy", Speed::Fast),
     ("obstacle_area", Speed::Fast),
     ("transcendental", Speed::Slow),
+    ("trig_symbolic", Speed::Slow),
+    ("exp_symbolic", Speed::Slow),
+    ("sine_squared", Speed::Slow),
 ];
 
 fn load(file: &str, sets: &[(&str, &str)]) -> Spec {

@@ -1,0 +1,844 @@
+//! Transition points by closed-form inversion of one transcendental kernel (issue #6).
+//!
+//! Strategy 3 of [`crate::transition`]: the piece's variable `t` occurs in
+//! `phi = s_a f'(t) - s_b` only through one *kernel* `z = h(L)`, with `h` one of
+//! `sin cos tan exp log` and `L = beta t + gamma` linear in `t` (`beta`, `gamma` free of `t`).
+//! Then `z^m phi = P(z)` for some `m >= 0` (`m > 0` where `phi` holds negative powers of the
+//! kernel, as `tan' = cos^-2` gives) and a polynomial `P` of degree at most 2 whose
+//! coefficients are free of `t`. Before matching, `sin(L)^p cos(L)^-p` is read as `tan(L)^p`
+//! (the slope of `log(cos(L))`) and `sin(L) cos(L)` as `sin(2 L)/2` (the slope of `sin(L)^2`).
+//!
+//! Soundness (no sign change of `phi` is missed):
+//! 1. `phi` is continuous wherever it is defined, so on the domain it changes sign only where it
+//!    vanishes or where it is undefined. It is undefined only at poles: of `tan` (`cos(L) = 0`)
+//!    and, when `m > 0`, at `z = 0`. A pole inside the domain makes `f'` unbounded there, so the
+//!    piece itself is undefined: generation fails with an error naming the piece.
+//! 2. Away from poles, `phi = 0` iff `P(h(L)) = 0` iff `h(L) = r` for a real root `r` of `P`
+//!    (`P` identically zero: `phi = 0` on the whole piece, no sign change). The roots come from
+//!    the exact linear or quadratic formula; a double root is kept (an extra split point is
+//!    harmless).
+//! 3. `h(L) = r` is solved in closed form (the math comment at each `h` below), with the
+//!    condition for a solution to exist decided by the [`Decider`] (forking into closed
+//!    guards when the assumptions do not decide it). On the boundary of such a guard (`r = +-1`
+//!    for `sin` and `cos`) the solutions are tangencies: `h(L) - r` touches zero at an extremum
+//!    of `h` without changing sign, so both neighbouring cases are exact there. (For a root `r`
+//!    of a quadratic `P` likewise: `z = h(L)` stays on one side of `r = +-1`, so `P(z)` keeps
+//!    its sign. For `exp(L) = r` at the boundary `r = 0` only the case `r <= 0`, no root, is
+//!    exact: the other one's `log(r)` is undefined there, a parameter set of measure zero
+//!    that arises only when the sign of `r` is itself undecided, never in the examples.)
+//! 4. The periodic solutions `L = c + p k` (`k` integer) are enumerated for every `k` whose
+//!    member can reach the enclosure of `L` over the domain, from an enclosure of `c` (so
+//!    `acos(w)` in `[0, pi]`, narrowed by what the facts bound `w` by). A periodic `h` on an
+//!    unbounded domain (or one whose ends the facts cannot bound) is unsupported: infinitely
+//!    many candidates.
+//! 5. A candidate is dropped here only if the facts prove it outside the open domain; the rest
+//!    go to the domain check of [`crate::transition`], which forks where it cannot decide.
+//!    Extra candidates cost split points, never exactness.
+
+use crate::decide::Decider;
+use crate::trajectory::LocalPiece;
+use crate::transition::{inside, quadratic_roots};
+use crate::RegionError;
+use corners_expr::{Expr, Func};
+use std::cmp::Ordering;
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// The symbol standing for the kernel in `P` (not a possible parameter name: `#` starts a
+/// comment in the spec language).
+const Z: &str = "#z";
+
+/// The most periodic candidates one family may give before the piece is rejected.
+const MAX_CANDIDATES: f64 = 4096.0;
+
+/// The kernel `h(beta t + gamma)` of a transition equation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Kernel {
+    /// The function `h`.
+    pub h: Func,
+    /// `beta`, the coefficient of `t` in the argument (free of `t`).
+    pub beta: Expr,
+    /// `gamma`, the rest of the argument (free of `t`).
+    pub gamma: Expr,
+    /// The whole subterm `h(L)`, as it occurs in `phi`.
+    pub term: Expr,
+}
+
+/// `phi` as `z^-m P(z)` in its kernel `z`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KernelForm {
+    /// The kernel.
+    pub kernel: Kernel,
+    /// The power of `z` that clears negative powers of the kernel from `phi`.
+    pub m: u32,
+    /// The coefficients of `P`, lowest degree first (free of `t`), at most three.
+    pub coefficients: Vec<Expr>,
+}
+
+/// The parameters where `phi` may change sign, or `None` when `phi` is not of the kernel form.
+///
+/// Every sign change of `phi` strictly inside the domain is among the returned candidates (see
+/// the module documentation); a candidate may lie outside the domain or be a tangency.
+pub fn kernel_roots(
+    piece: &LocalPiece,
+    phi: &Expr,
+    d: &mut Decider,
+) -> Result<Option<Vec<Expr>>, RegionError> {
+    let var = piece.var.name();
+    let Some(form) = kernel_form(phi, var) else {
+        return Ok(None);
+    };
+    let k = &form.kernel;
+    // L constant: phi does not depend on t, so it changes sign nowhere.
+    if d.sign(&k.beta)? == Ordering::Equal {
+        return Ok(Some(Vec::new()));
+    }
+    // A numeric piece over thousands of periods: listing them is no better than the
+    // sign-change isolation of strategy 4, which handled it before.
+    if piece.is_numeric() && matches!(k.h, Func::Sin | Func::Cos | Func::Tan) {
+        if let Ok((lo, hi)) = argument_range(piece, k, d) {
+            if (hi - lo) / PI > MAX_CANDIDATES / 2.0 {
+                return Ok(None);
+            }
+        }
+    }
+    check_poles(piece, &form, d)?;
+    let mut c = form.coefficients.clone();
+    while let Some(lead) = c.last() {
+        if d.sign(lead)? != Ordering::Equal {
+            break;
+        }
+        c.pop();
+    }
+    // The values r of the kernel where P vanishes, each as a fraction (num, den), den != 0.
+    let values: Vec<(Expr, Expr)> = match c.len() {
+        // P a nonzero constant (no root) or identically zero (phi = 0 on the piece).
+        0 | 1 => Vec::new(),
+        2 => vec![(d.simplify(-c[0].clone()), c[1].clone())],
+        _ => quadratic_roots(&c[0], &c[1], &c[2], d)?
+            .into_iter()
+            .map(|r| (r, Expr::one()))
+            .collect(),
+    };
+    let mut out = Vec::new();
+    for (num, den) in values {
+        for family in solve(k.h, &num, &den, d)? {
+            out.extend(members(piece, k, &family, d)?);
+        }
+    }
+    Ok(Some(out))
+}
+
+/// `phi` in the kernel form, if it has one.
+pub fn kernel_form(phi: &Expr, var: &str) -> Option<KernelForm> {
+    let phi = &tangents(phi);
+    let mut found = None;
+    if !find_kernel(phi, var, &mut found) {
+        return None;
+    }
+    let kernel = found?;
+    let in_z = replace(phi, &kernel.term, &Expr::sym(Z));
+    if in_z.contains_symbol(var) {
+        return None;
+    }
+    for m in 0..=4u32 {
+        let cleared = (in_z.clone() * Expr::sym(Z).powi(i64::from(m))).expand();
+        let Some(mut coefficients) = cleared.as_polynomial(Z) else {
+            continue;
+        };
+        if coefficients.len() > 3 || coefficients.iter().any(|c| c.contains_symbol(Z)) {
+            return None;
+        }
+        // A factor z of P cancels one negative power: z^-m P = z^-(m-1) (P / z).
+        let mut m = m;
+        while m > 0 && coefficients.len() > 1 && coefficients[0].is_zero() {
+            coefficients.remove(0);
+            m -= 1;
+        }
+        return Some(KernelForm {
+            kernel,
+            m,
+            coefficients,
+        });
+    }
+    None
+}
+
+/// Record in `found` the one kernel through which `var` occurs in `e`; `false` when `var`
+/// occurs otherwise (bare, under another function, in an exponent) or in two kernels.
+fn find_kernel(e: &Expr, var: &str, found: &mut Option<Kernel>) -> bool {
+    if !e.contains_symbol(var) {
+        return true;
+    }
+    match e {
+        Expr::Add(ts) | Expr::Mul(ts) => ts.iter().all(|t| find_kernel(t, var, found)),
+        Expr::Pow(b, x) => !x.contains_symbol(var) && find_kernel(b, var, found),
+        Expr::Func(h @ (Func::Sin | Func::Cos | Func::Tan | Func::Exp | Func::Log), arg) => {
+            let Some(c) = arg.as_polynomial(var) else {
+                return false;
+            };
+            if c.len() != 2 || c.iter().any(|k| k.contains_symbol(var)) {
+                return false;
+            }
+            match found {
+                Some(k) => k.term == *e,
+                None => {
+                    *found = Some(Kernel {
+                        h: *h,
+                        beta: c[1].clone(),
+                        gamma: c[0].clone(),
+                        term: e.clone(),
+                    });
+                    true
+                }
+            }
+        }
+        _ => false,
+    }
+}
+
+/// `e` with `sin(L)^p cos(L)^-p` written `tan(L)^p` (`log(cos(u))' = -sin(u)/cos(u)`) and
+/// `sin(L) cos(L)` written `sin(2 L)/2` (`(sin(u)^2)' = 2 sin(u) cos(u)`) in every product, so
+/// that `L` occurs in one kernel.
+fn tangents(e: &Expr) -> Expr {
+    match e {
+        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => e.clone(),
+        Expr::Add(ts) => Expr::add_all(ts.iter().map(tangents)),
+        Expr::Mul(fs) => {
+            let mut fs: Vec<Expr> = fs.iter().map(tangents).collect();
+            let split = |f: &Expr| match f {
+                Expr::Func(h, a) => Some((*h, (**a).clone(), Expr::one())),
+                Expr::Pow(b, x) => match &**b {
+                    Expr::Func(h, a) => Some((*h, (**a).clone(), (**x).clone())),
+                    _ => None,
+                },
+                _ => None,
+            };
+            'pairs: for i in 0..fs.len() {
+                let Some((Func::Sin, l, p)) = split(&fs[i]) else {
+                    continue;
+                };
+                for j in 0..fs.len() {
+                    if let Some((Func::Cos, l2, q)) = split(&fs[j]) {
+                        if l2 == l && (p.clone() + q.clone()).is_zero() {
+                            // sin(L)^p / cos(L)^p = tan(L)^p.
+                            fs[i] = Expr::pow(l.apply(Func::Tan), p);
+                            fs[j] = Expr::one();
+                            continue 'pairs;
+                        }
+                        if l2 == l && p.is_one() && q.is_one() {
+                            // sin(L) cos(L) = sin(2 L) / 2 (the slope of sin(L)^2).
+                            fs[i] = (Expr::int(2) * l).apply(Func::Sin) / Expr::int(2);
+                            fs[j] = Expr::one();
+                            continue 'pairs;
+                        }
+                    }
+                }
+            }
+            Expr::mul_all(fs)
+        }
+        Expr::Pow(b, x) => Expr::pow(tangents(b), tangents(x)),
+        Expr::Func(f, a) => Expr::func(*f, tangents(a)),
+        Expr::Piecewise(_) => e.clone(),
+    }
+}
+
+/// `e` with every occurrence of the subterm `from` replaced by `to`, rebuilt canonically.
+fn replace(e: &Expr, from: &Expr, to: &Expr) -> Expr {
+    if e == from {
+        return to.clone();
+    }
+    match e {
+        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => e.clone(),
+        Expr::Add(ts) => Expr::add_all(ts.iter().map(|t| replace(t, from, to))),
+        Expr::Mul(fs) => Expr::mul_all(fs.iter().map(|f| replace(f, from, to))),
+        Expr::Pow(b, x) => Expr::pow(replace(b, from, to), replace(x, from, to)),
+        Expr::Func(f, a) => Expr::func(*f, replace(a, from, to)),
+        Expr::Piecewise(bs) => {
+            Expr::piecewise(bs.iter().map(|(v, c)| (replace(v, from, to), c.clone())))
+        }
+    }
+}
+
+/// Solutions of `h(L) = r` in `L`: `L = c + p k` for every integer `k` (`p = None`: only `c`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Family {
+    /// The base solution.
+    pub c: Expr,
+    /// A numeric enclosure `[lo, hi]` of `c`.
+    pub c_range: (f64, f64),
+    /// The period, for a periodic `h`.
+    pub period: Option<(Expr, f64)>,
+}
+
+/// The solution families of `h(L) = num / den` (`den != 0`), under the existence condition
+/// decided by `d`.
+fn solve(h: Func, num: &Expr, den: &Expr, d: &mut Decider) -> Result<Vec<Family>, RegionError> {
+    let w = d.simplify(num.clone() / den.clone());
+    let two_pi = (Expr::int(2) * Expr::Pi, 2.0 * PI);
+    let pi = (Expr::Pi, PI);
+    // What the facts bound w by, within [lo, hi].
+    let enclosed = |d: &Decider, lo: f64, hi: f64| {
+        d.facts()
+            .enclosure(&w)
+            .map_or((lo, hi), |iv| (iv.lo.max(lo), iv.hi.min(hi)))
+    };
+    Ok(match h {
+        Func::Sin => {
+            if !in_unit_range(num, den, d)? {
+                return Ok(Vec::new());
+            }
+            // sin(L) = w, |w| <= 1  <=>  L = asin(w) + 2 pi k  or  L = pi - asin(w) + 2 pi k,
+            // asin(w) in [-pi/2, pi/2] (increasing in w).
+            let (lo, hi) = enclosed(d, -1.0, 1.0);
+            let (a_lo, a_hi) = if lo <= hi {
+                (lo.asin(), hi.asin())
+            } else {
+                (-FRAC_PI_2, FRAC_PI_2)
+            };
+            let asin = d.simplify(w.clone().apply(Func::Asin));
+            vec![
+                Family {
+                    c: asin.clone(),
+                    c_range: (a_lo, a_hi),
+                    period: Some(two_pi.clone()),
+                },
+                Family {
+                    c: d.simplify(Expr::Pi - asin),
+                    c_range: (PI - a_hi, PI - a_lo),
+                    period: Some(two_pi),
+                },
+            ]
+        }
+        Func::Cos => {
+            if !in_unit_range(num, den, d)? {
+                return Ok(Vec::new());
+            }
+            // cos(L) = w, |w| <= 1  <=>  L = +-acos(w) + 2 pi k, acos(w) in [0, pi]
+            // (decreasing in w).
+            let (lo, hi) = enclosed(d, -1.0, 1.0);
+            let (a_lo, a_hi) = if lo <= hi {
+                (hi.acos(), lo.acos())
+            } else {
+                (0.0, PI)
+            };
+            let acos = d.simplify(w.clone().apply(Func::Acos));
+            vec![
+                Family {
+                    c: acos.clone(),
+                    c_range: (a_lo, a_hi),
+                    period: Some(two_pi.clone()),
+                },
+                Family {
+                    c: d.simplify(-acos),
+                    c_range: (-a_hi, -a_lo),
+                    period: Some(two_pi),
+                },
+            ]
+        }
+        Func::Tan => {
+            // tan(L) = w  <=>  L = atan(w) + pi k, atan(w) in (-pi/2, pi/2), for every real w.
+            let (lo, hi) = enclosed(d, f64::NEG_INFINITY, f64::INFINITY);
+            let (a_lo, a_hi) = if lo <= hi {
+                (lo.atan(), hi.atan())
+            } else {
+                (-FRAC_PI_2, FRAC_PI_2)
+            };
+            vec![Family {
+                c: d.simplify(w.clone().apply(Func::Atan)),
+                c_range: (a_lo, a_hi),
+                period: Some(pi),
+            }]
+        }
+        Func::Exp => {
+            // exp(L) = w  <=>  L = log(w), for w > 0 only (num and den of one sign).
+            let sn = d.sign(num)?;
+            let sd = d.sign(den)?;
+            if sn == Ordering::Equal || sn != sd {
+                return Ok(Vec::new());
+            }
+            vec![Family {
+                c: d.simplify(w.clone().apply(Func::Log)),
+                c_range: (f64::NEG_INFINITY, f64::INFINITY),
+                period: None,
+            }]
+        }
+        Func::Log => {
+            // log(L) = w  <=>  L = exp(w), for every real w.
+            vec![Family {
+                c: d.simplify(w.clone().apply(Func::Exp)),
+                c_range: (f64::NEG_INFINITY, f64::INFINITY),
+                period: None,
+            }]
+        }
+        // `find_kernel` admits no other function.
+        _ => Vec::new(),
+    })
+}
+
+/// Whether `-1 <= num / den <= 1`, i.e. `num^2 <= den^2` (`den != 0`); equality, `w = +-1`,
+/// is a tangency and counts as inside (harmless).
+///
+/// Where the facts give the signs of `num` and `den`, the question is `|num| <= |den|` with the
+/// absolute values written out: linear when they are, so a guard such as `a >= sqrt(3)` bounds
+/// the parameter for every later question.
+fn in_unit_range(num: &Expr, den: &Expr, d: &mut Decider) -> Result<bool, RegionError> {
+    let abs = |e: &Expr, d: &Decider| {
+        let s = d.facts().sign(e);
+        if s.is_nonnegative() {
+            Some(e.clone())
+        } else if s.is_nonpositive() {
+            Some(d.simplify(-e.clone()))
+        } else {
+            None
+        }
+    };
+    let (a, b) = match (abs(num, d), abs(den, d)) {
+        (Some(a), Some(b)) => (a, b),
+        _ => (num.clone().powi(2).expand(), den.clone().powi(2).expand()),
+    };
+    Ok(d.cmp(&a, &b)? != Ordering::Greater)
+}
+
+/// The parameters `t = (c + p k - gamma) / beta` of the family's members that may lie in the
+/// open domain.
+fn members(
+    piece: &LocalPiece,
+    k: &Kernel,
+    family: &Family,
+    d: &mut Decider,
+) -> Result<Vec<Expr>, RegionError> {
+    let at = |l: Expr, d: &Decider| d.simplify((l - k.gamma.clone()) / k.beta.clone());
+    let Some((p, p_f64)) = &family.period else {
+        let t = at(family.c.clone(), d);
+        return Ok(if surely_outside(piece, &t, d) {
+            Vec::new()
+        } else {
+            vec![t]
+        });
+    };
+    let (l_lo, l_hi) = argument_range(piece, k, d)?;
+    // c + p k in [l_lo, l_hi] with c in [c_lo, c_hi] needs k in
+    // [(l_lo - c_hi) / p, (l_hi - c_lo) / p]; widened against rounding.
+    let (c_lo, c_hi) = family.c_range;
+    let q_lo = (l_lo - c_hi) / p_f64;
+    let q_hi = (l_hi - c_lo) / p_f64;
+    let k_lo = (q_lo - 1e-9 * (1.0 + q_lo.abs())).floor();
+    let k_hi = (q_hi + 1e-9 * (1.0 + q_hi.abs())).ceil();
+    if !(k_lo.is_finite() && k_hi.is_finite()) || k_hi - k_lo > MAX_CANDIDATES {
+        return Err(RegionError::Unsupported(format!(
+            "piece {}: `{}` has too many transition points on its domain to list",
+            piece.index + 1,
+            piece.f
+        )));
+    }
+    let mut out = Vec::new();
+    let mut j = k_lo;
+    while j <= k_hi {
+        // Exact: |j| <= 2^53 here.
+        let shift = Expr::int(j as i64) * p.clone();
+        let t = at(family.c.clone() + shift, d);
+        if !surely_outside(piece, &t, d) {
+            out.push(t);
+        }
+        j += 1.0;
+    }
+    Ok(out)
+}
+
+/// An enclosure of `L = beta t + gamma` over the domain; a periodic kernel needs it bounded.
+fn argument_range(piece: &LocalPiece, k: &Kernel, d: &Decider) -> Result<(f64, f64), RegionError> {
+    let unbounded = || {
+        RegionError::Unsupported(format!(
+            "piece {}: `{}` is periodic in its variable and may have infinitely many \
+             transition points on this domain; bound the domain (with ends the assumptions \
+             bound)",
+            piece.index + 1,
+            piece.f
+        ))
+    };
+    let (Some(lo), Some(hi)) = (&piece.lo, &piece.hi) else {
+        return Err(unbounded());
+    };
+    let mut range = (f64::INFINITY, f64::NEG_INFINITY);
+    for end in [lo, hi] {
+        let l = d.simplify(k.beta.clone() * end.clone() + k.gamma.clone());
+        let iv = d.facts().enclosure(&l).ok_or_else(unbounded)?;
+        if !(iv.lo.is_finite() && iv.hi.is_finite()) {
+            return Err(unbounded());
+        }
+        range = (range.0.min(iv.lo), range.1.max(iv.hi));
+    }
+    Ok(range)
+}
+
+/// Whether the facts prove `t <= lo` or `t >= hi` (so `t` is no interior point), without
+/// forking.
+fn surely_outside(piece: &LocalPiece, t: &Expr, d: &Decider) -> bool {
+    let facts = d.facts();
+    let below = piece.lo.as_ref().is_some_and(|lo| {
+        facts
+            .sign(&d.simplify(t.clone() - lo.clone()))
+            .is_nonpositive()
+    });
+    let above = piece.hi.as_ref().is_some_and(|hi| {
+        facts
+            .sign(&d.simplify(t.clone() - hi.clone()))
+            .is_nonnegative()
+    });
+    below || above
+}
+
+/// Fail when `phi` has a pole strictly inside the domain (the piece is undefined there).
+fn check_poles(piece: &LocalPiece, form: &KernelForm, d: &mut Decider) -> Result<(), RegionError> {
+    let k = &form.kernel;
+    let pi = Some((Expr::Pi, PI));
+    let half_pi = Expr::Pi / Expr::int(2);
+    let mut poles = Vec::new();
+    if k.h == Func::Tan {
+        // tan(L) is undefined where cos(L) = 0: L = pi/2 + pi k.
+        poles.push(Family {
+            c: half_pi.clone(),
+            c_range: (FRAC_PI_2, FRAC_PI_2),
+            period: pi.clone(),
+        });
+    }
+    if form.m > 0 {
+        // z^-m is undefined where the kernel vanishes: sin(L) = 0 and tan(L) = 0 at L = pi k,
+        // cos(L) = 0 at L = pi/2 + pi k, log(L) = 0 at L = 1; exp never vanishes.
+        match k.h {
+            Func::Sin | Func::Tan => poles.push(Family {
+                c: Expr::zero(),
+                c_range: (0.0, 0.0),
+                period: pi.clone(),
+            }),
+            Func::Cos => poles.push(Family {
+                c: half_pi,
+                c_range: (FRAC_PI_2, FRAC_PI_2),
+                period: pi,
+            }),
+            Func::Log => poles.push(Family {
+                c: Expr::one(),
+                c_range: (1.0, 1.0),
+                period: None,
+            }),
+            _ => {}
+        }
+    }
+    for family in &poles {
+        for t in members(piece, k, family, d)? {
+            if inside(piece, &t, d)? {
+                return Err(RegionError::Unsupported(format!(
+                    "piece {}: the slope of `{}` has a pole at {} = {t}, inside its domain \
+                     (the piece is undefined there)",
+                    piece.index + 1,
+                    piece.f,
+                    piece.var.name()
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use corners_expr::{Assumptions, Formula, Rational, Rel};
+    use corners_lang::Axis;
+
+    fn x() -> Expr {
+        Expr::sym("x")
+    }
+
+    fn a() -> Expr {
+        Expr::sym("a")
+    }
+
+    fn piece(phi: &Expr, lo: Option<Expr>, hi: Option<Expr>) -> LocalPiece {
+        LocalPiece {
+            index: 0,
+            var: Axis::X,
+            f: phi.clone(),
+            df: phi.diff("x"),
+            lo,
+            hi,
+        }
+    }
+
+    /// Sign changes of `phi(x)` (parameters set by `env`) on `(lo, hi)`: the cells of a dense
+    /// grid whose end values differ in sign.
+    fn scan(phi: &Expr, env: &[(&str, f64)], lo: f64, hi: f64) -> Vec<(f64, f64)> {
+        let n = 20_000;
+        let at = |t: f64| {
+            let mut e = env.to_vec();
+            e.push(("x", t));
+            phi.eval(e.as_slice()).unwrap_or(f64::NAN)
+        };
+        // The last grid point with a nonzero value: a zero value is no sign.
+        let mut out = Vec::new();
+        let mut prev: Option<(f64, bool)> = None;
+        for i in 0..=n {
+            let t = lo + (hi - lo) * i as f64 / n as f64;
+            let v = at(t);
+            if !v.is_finite() || v == 0.0 {
+                continue;
+            }
+            if let Some((t0, positive)) = prev {
+                if positive != (v > 0.0) {
+                    out.push((t0, t));
+                }
+            }
+            prev = Some((t, v > 0.0));
+        }
+        out
+    }
+
+    /// Every case of `kernel_roots` over the forks (no witnesses): `(guards, candidates)`.
+    fn cases(p: &LocalPiece, phi: &Expr, facts: &Assumptions) -> Vec<(Vec<Formula>, Vec<Expr>)> {
+        let mut out = Vec::new();
+        let mut stack = vec![Vec::new()];
+        while let Some(script) = stack.pop() {
+            let mut d = Decider::symbolic(facts.clone(), script.clone(), None, None);
+            let r = kernel_roots(p, phi, &mut d);
+            let taken = d.taken().to_vec();
+            for k in script.len()..taken.len() {
+                let mut alt = taken[..k].to_vec();
+                alt.push(!taken[k]);
+                stack.push(alt);
+            }
+            match r {
+                Ok(Some(roots)) => out.push((d.guards().to_vec(), roots)),
+                Ok(None) => panic!("{phi}: not of the kernel form"),
+                Err(RegionError::Infeasible) => {}
+                Err(e) => panic!("{phi}: {e}"),
+            }
+        }
+        out
+    }
+
+    /// At each parameter value, every case whose guards hold has a candidate in every sign
+    /// change cell of the scan, and every candidate inside the domain is a root of `phi`.
+    fn agrees(phi: &Expr, lo: Option<f64>, hi: Option<f64>, facts: &Assumptions, values: &[f64]) {
+        let num = |v: Option<f64>| v.map(|v| Expr::num(Rational::from_float(v).expect("finite")));
+        let p = piece(phi, num(lo), num(hi));
+        let all = cases(&p, phi, facts);
+        let (slo, shi) = (lo.unwrap_or(-30.0), hi.unwrap_or(30.0));
+        for &v in values {
+            let env = [("a", v)];
+            let mut applicable = 0;
+            for (guards, roots) in &all {
+                if !guards.iter().all(|g| g.eval(&env[..]).unwrap_or(false)) {
+                    continue;
+                }
+                applicable += 1;
+                let ts: Vec<f64> = roots
+                    .iter()
+                    .filter_map(|r| r.eval(&env[..]).ok())
+                    .filter(|t| t.is_finite() && *t > slo - 1e-9 && *t < shi + 1e-9)
+                    .collect();
+                for (c0, c1) in scan(phi, &env, slo, shi) {
+                    assert!(
+                        ts.iter().any(|t| *t >= c0 - 1e-9 && *t <= c1 + 1e-9),
+                        "{phi} at a = {v}: the sign change in [{c0}, {c1}] is missed by {roots:?} \
+                         (guards {guards:?})"
+                    );
+                }
+                for t in &ts {
+                    let e = [("a", v), ("x", *t)];
+                    let r = phi.eval(&e[..]).expect("defined");
+                    assert!(r.abs() < 1e-7, "{phi} at a = {v}: candidate {t} gives {r}");
+                }
+            }
+            assert!(applicable > 0, "{phi} at a = {v}: no case applies");
+        }
+    }
+
+    fn positive_a() -> Assumptions {
+        Assumptions::new().with(Formula::rel(a(), Rel::Gt, Expr::zero()))
+    }
+
+    /// Parameter values: a spread, the tangency `a = t` exactly and within 1e-9 of it.
+    fn values_around(tangency: f64) -> Vec<f64> {
+        let mut v: Vec<f64> = (1..60).map(|k| 0.09 * k as f64).collect();
+        v.extend([tangency, tangency * (1.0 + 1e-9), tangency * (1.0 - 1e-9)]);
+        v
+    }
+
+    #[test]
+    fn the_kernel_forms_are_recognised() {
+        let s = |e: Expr| kernel_form(&e, "x").map(|f| (f.kernel.h, f.m, f.coefficients.len()));
+        let sin = x().apply(Func::Sin);
+        let cos = x().apply(Func::Cos);
+        assert_eq!(
+            s(a() * cos.clone() - Expr::int(3).sqrt()),
+            Some((Func::Cos, 0, 2))
+        );
+        assert_eq!(
+            s(sin.clone().powi(2) - sin.clone()),
+            Some((Func::Sin, 0, 3))
+        );
+        assert_eq!(
+            s(cos.clone().powi(-2) - Expr::int(2)),
+            Some((Func::Cos, 2, 3))
+        );
+        // log(cos(x))' = -sin(x)/cos(x) is read as -tan(x).
+        let dlog = cos.clone().apply(Func::Log).diff("x");
+        assert_eq!(s(dlog), Some((Func::Tan, 0, 2)));
+        let e = (Expr::int(2) * Expr::Pi - x()).apply(Func::Exp) * a();
+        assert_eq!(s(e), Some((Func::Exp, 0, 2)));
+        // (sin(x)^2)' = 2 sin(x) cos(x) is read as sin(2 x).
+        let e = a() * sin.clone().powi(2).diff("x") - Expr::one();
+        assert_eq!(s(e), Some((Func::Sin, 0, 2)));
+        // Not of the form: t outside the kernel, two kernels, a nonlinear argument, degree 3.
+        assert_eq!(s(x() * sin.clone()), None);
+        assert_eq!(s(sin.clone() + cos), None);
+        assert_eq!(s(x().powi(2).apply(Func::Sin)), None);
+        assert_eq!(s(sin.powi(3)), None);
+    }
+
+    #[test]
+    fn cos_kernel_with_a_symbolic_amplitude_matches_a_scan() {
+        // phi = a cos(x) - sqrt(3): roots +-acos(sqrt(3)/a) + 2 pi k iff a >= sqrt(3).
+        let phi = a() * x().apply(Func::Cos) - Expr::int(3).sqrt();
+        let two_pi = 2.0 * PI;
+        agrees(
+            &phi,
+            Some(0.0),
+            Some(two_pi),
+            &positive_a(),
+            &values_around(3f64.sqrt()),
+        );
+        // The k range reaches past one period on both sides.
+        agrees(
+            &phi,
+            Some(-7.0),
+            Some(13.0),
+            &positive_a(),
+            &values_around(3f64.sqrt()),
+        );
+    }
+
+    #[test]
+    fn sin_kernel_with_a_phase_matches_a_scan() {
+        // phi = sin(x + a) - 1/2 on [-3, 10]: both families asin(w) and pi - asin(w).
+        let phi = (x() + a()).apply(Func::Sin) - Expr::rat(1, 2);
+        let facts = positive_a().with(Formula::rel(a(), Rel::Lt, Expr::int(6)));
+        agrees(&phi, Some(-3.0), Some(10.0), &facts, &values_around(1.0));
+        // (a sin(x)^2)' - 1 = 2 a sin(x) cos(x) - 1, read as a sin(2 x) - 1.
+        let phi = a() * x().apply(Func::Sin).powi(2).diff("x") - Expr::one();
+        agrees(
+            &phi,
+            Some(-1.0),
+            Some(6.0),
+            &positive_a(),
+            &values_around(1.0),
+        );
+        // Amplitude against 1: a sin(2 x) - 1 is tangent at a = 1.
+        let phi = a() * (Expr::int(2) * x()).apply(Func::Sin) - Expr::one();
+        agrees(
+            &phi,
+            Some(0.0),
+            Some(7.0),
+            &positive_a(),
+            &values_around(1.0),
+        );
+    }
+
+    #[test]
+    fn tan_exp_and_log_kernels_match_a_scan() {
+        let facts = positive_a().with(Formula::rel(a(), Rel::Lt, Expr::int(6)));
+        // tan(x - 1) - a on (0, 2): poles at 1 +- pi/2 outside.
+        let phi = (x() - Expr::one()).apply(Func::Tan) - a();
+        agrees(&phi, Some(0.0), Some(2.0), &facts, &values_around(1.0));
+        // a exp(a x - 1) - 1 on x <= 1 (unbounded: exp is monotone, one root at most).
+        let phi = a() * (a() * x() - Expr::one()).apply(Func::Exp) - Expr::one();
+        agrees(&phi, None, Some(1.0), &facts, &values_around(1.0));
+        // -exp(2 - x) + a: a root iff a > 0; here a > 0 always, with the root on either side.
+        let phi = a() - (Expr::int(2) - x()).apply(Func::Exp);
+        agrees(&phi, Some(0.0), None, &facts, &values_around(1.0));
+        // log(x) + 1 - a on [1/2, 4].
+        let phi = x().apply(Func::Log) + Expr::one() - a();
+        agrees(&phi, Some(0.5), Some(4.0), &facts, &values_around(1.0));
+    }
+
+    #[test]
+    fn quadratic_in_the_kernel_matches_a_scan() {
+        // (tan(x)/a)' - 2 = 1/(a cos(x)^2) - 2: cos(x)^2 = 1/(2a) on [-1, 1].
+        let phi = (a() * x().apply(Func::Cos).powi(2)).powi(-1) - Expr::int(2);
+        agrees(
+            &phi,
+            Some(-1.0),
+            Some(1.0),
+            &positive_a(),
+            &values_around(0.5),
+        );
+        // sin(x)^2 - a sin(x) - 1/4 on [0, 7].
+        let s = x().apply(Func::Sin);
+        let phi = s.clone().powi(2) - a() * s - Expr::rat(1, 4);
+        agrees(
+            &phi,
+            Some(0.0),
+            Some(7.0),
+            &positive_a(),
+            &values_around(0.75),
+        );
+    }
+
+    #[test]
+    fn roots_at_the_domain_ends_and_tangencies_are_exact() {
+        let mut d = Decider::numeric();
+        // sin(x) on [0, 3 pi]: roots pi k; only pi and 2 pi are interior, found exactly.
+        let phi = x().apply(Func::Sin);
+        let p = piece(&phi, Some(Expr::zero()), Some(Expr::int(3) * Expr::Pi));
+        let roots = kernel_roots(&p, &phi, &mut d).expect("ok").expect("form");
+        let mut interior: Vec<Expr> = Vec::new();
+        for r in roots {
+            if inside(&p, &r, &mut d).expect("ok") && !interior.contains(&r) {
+                interior.push(r);
+            }
+        }
+        interior.sort();
+        let mut want = vec![Expr::Pi, Expr::int(2) * Expr::Pi];
+        want.sort();
+        assert_eq!(interior, want);
+        // cos(x) - 1 on [-pi, pi]: the tangency w = 1 at x = 0 is kept (harmless).
+        let phi = x().apply(Func::Cos) - Expr::one();
+        let p = piece(&phi, Some(-Expr::Pi), Some(Expr::Pi));
+        let roots = kernel_roots(&p, &phi, &mut d).expect("ok").expect("form");
+        assert!(roots.iter().any(|r| r.is_zero()), "{roots:?}");
+        // cos(x) - 2: no root.
+        let phi = x().apply(Func::Cos) - Expr::int(2);
+        let p = piece(&phi, Some(Expr::zero()), Some(Expr::int(9)));
+        let roots = kernel_roots(&p, &phi, &mut d).expect("ok").expect("form");
+        assert!(roots.is_empty(), "{roots:?}");
+    }
+
+    #[test]
+    fn unbounded_periodic_pieces_and_inner_poles_are_errors() {
+        let mut d = Decider::numeric();
+        let half = Expr::rat(1, 2);
+        // sin(x) - 1/2 on x >= 0: infinitely many transition points.
+        let phi = x().apply(Func::Sin) - half.clone();
+        let p = piece(&phi, Some(Expr::zero()), None);
+        let e = kernel_roots(&p, &phi, &mut d).expect_err("unbounded");
+        assert!(e.to_string().contains("periodic"), "{e}");
+        // A numeric piece over more periods than are listed: left to numeric isolation.
+        let phi = x().apply(Func::Sin) - half.clone();
+        let p = piece(&phi, Some(Expr::zero()), Some(Expr::int(100_000)));
+        assert_eq!(kernel_roots(&p, &phi, &mut d), Ok(None));
+        // sin(x) + 2 on x >= 0: no root at all, so no bound is needed.
+        let phi = x().apply(Func::Sin) + Expr::int(2);
+        let p = piece(&phi, Some(Expr::zero()), None);
+        assert_eq!(kernel_roots(&p, &phi, &mut d), Ok(Some(Vec::new())));
+        // 1/cos(x)^2 - 2 on [0, 2]: the pole pi/2 is inside.
+        let phi = x().apply(Func::Cos).powi(-2) - Expr::int(2);
+        let p = piece(&phi, Some(Expr::zero()), Some(Expr::int(2)));
+        let e = kernel_roots(&p, &phi, &mut d).expect_err("pole");
+        assert!(e.to_string().contains("pole"), "{e}");
+        // tan(x) - 1/2 on [0, 2]: the pole of tan itself.
+        let phi = x().apply(Func::Tan) - half;
+        let p = piece(&phi, Some(Expr::zero()), Some(Expr::int(2)));
+        let e = kernel_roots(&p, &phi, &mut d).expect_err("pole");
+        assert!(e.to_string().contains("pole"), "{e}");
+    }
+}
