@@ -35,6 +35,7 @@ mod intervals;
 mod polygon;
 pub mod program;
 mod quad;
+pub mod roots;
 mod time_interval;
 mod vect2;
 mod well_formed;
