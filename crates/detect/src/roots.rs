@@ -150,7 +150,7 @@ fn horner(c: &[f64], x: f64) -> f64 {
 }
 
 /// The sign change of `p` in `(a, b)` (`p(a)` has sign `sa`, `p(b)` the other), bisected on
-/// the ordered bit patterns of `f64` to adjacent floats (or an exact zero).
+/// the ordered bit patterns of `f64` to adjacent floats; the one nearer zero in `|p|`.
 fn bisect(c: &[f64], a: f64, b: f64, sa: f64) -> Option<f64> {
     let (mut ka, mut kb) = (ordered(a), ordered(b));
     while kb - ka > 1 {
@@ -169,7 +169,9 @@ fn bisect(c: &[f64], a: f64, b: f64, sa: f64) -> Option<f64> {
             kb = km;
         }
     }
-    Some(unordered(ka))
+    // Adjacent floats: the one where |p| is smaller (an exact zero when there is one).
+    let (a, b) = (unordered(ka), unordered(kb));
+    Some(if horner(c, b).abs() < horner(c, a).abs() { b } else { a })
 }
 
 /// An integer that orders like the `f64` (for finite values; -0.0 just below 0.0).
