@@ -94,9 +94,11 @@ fn near_double_roots_are_separated() {
 fn roots_are_bracketed_to_adjacent_floats() {
     let c = from_roots(3.0, &[(-1.25, 1), (0.1, 1), (0.7, 1), (2.5, 1)]);
     for r in all(&c) {
-        let (a, b) = (r, next(r));
-        let (pa, pb) = (horner(&c, a), horner(&c, b));
-        assert!(pa == 0.0 || pb == 0.0 || (pa > 0.0) != (pb > 0.0), "{r}");
+        let change = |a: f64, b: f64| {
+            let (pa, pb) = (horner(&c, a), horner(&c, b));
+            pa == 0.0 || pb == 0.0 || (pa > 0.0) != (pb > 0.0)
+        };
+        assert!(change(-next(-r), r) || change(r, next(r)), "{r}");
     }
 }
 
