@@ -149,6 +149,8 @@ enum Slot {
 enum Key<'f> {
     Op(Op),
     Piecewise(&'f Expr),
+    /// A root by its coefficients' registers and index.
+    Root(Vec<Reg>, u32),
 }
 
 struct Compiler<'f> {
@@ -389,7 +391,38 @@ impl<'f> Compiler<'f> {
                 self.value(|dst| make(dst, a))
             }
             Expr::Piecewise(branches) => self.piecewise(e, branches),
+            Expr::Root { coeffs, index } => self.root(coeffs, *index),
         }
+    }
+
+    /// `root_index(coeffs)`: the coefficients copied into consecutive registers, then
+    /// [`Op::Root`] (the tree walk's `sign_change_root` on the same values).
+    fn root(&mut self, coeffs: &'f [Expr], index: u32) -> Result<Reg, CompileError> {
+        let regs = coeffs
+            .iter()
+            .map(|c| self.expr(c))
+            .collect::<Result<Vec<Reg>, _>>()?;
+        let key = Key::Root(regs.clone(), index);
+        if let Some(&r) = self.memo.get(&key) {
+            return Ok(r);
+        }
+        let n = u32::try_from(regs.len()).map_err(|_| CompileError::TooLarge)?;
+        let mut base = None;
+        for &c in &regs {
+            let dst = self.fresh()?;
+            base.get_or_insert(dst);
+            self.code.push(Op::Copy { dst, a: c });
+        }
+        // No coefficient at all: the zero polynomial (one zero coefficient, the same value).
+        let a = match base {
+            Some(a) => a,
+            None => self.constant(0.0)?,
+        };
+        let n = n.max(1);
+        let dst = self.fresh()?;
+        self.code.push(Op::Root { dst, a, n, index });
+        self.remember(key, dst);
+        Ok(dst)
     }
 
     /// `Formula::eval`'s product: `1.0 * f1 * f2 * ...`, left to right (`1.0 * f1 == f1`).
@@ -583,6 +616,7 @@ fn expr_may_fail(e: &Expr) -> bool {
             bs.last().is_none_or(|(_, c)| *c != Formula::True)
                 || bs.iter().any(|(v, c)| expr_may_fail(v) || may_fail(c))
         }
+        Expr::Root { coeffs, .. } => coeffs.iter().any(expr_may_fail),
     }
 }
 
@@ -612,6 +646,8 @@ fn expr_cost(e: &Expr) -> u64 {
         Expr::Func(_, a) => 30 + expr_cost(a),
         // Conditions run until one holds; then one value: count them all, once.
         Expr::Piecewise(bs) => bs.iter().map(|(v, c)| cost(c) + expr_cost(v) + 1).sum(),
+        // Recursive isolation: hundreds of polynomial evaluations.
+        Expr::Root { coeffs, .. } => 2000 + coeffs.iter().map(expr_cost).sum::<u64>(),
     }
 }
 

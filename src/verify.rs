@@ -295,6 +295,11 @@ impl Enc<'_> {
                 format!("(ite (>= {a} 0.0) {a} (- {a}))")
             }
             Expr::Func(f, _) => return Err(VerifyError::Unsupported(f.name().into())),
+            Expr::Root { .. } => {
+                return Err(VerifyError::Unsupported(
+                    "a real algebraic root (root_k, a symbolic transition point)".into(),
+                ))
+            }
             Expr::Piecewise(bs) => {
                 let mut out = match bs.last() {
                     Some((v, Formula::True)) => self.expr(v)?,

@@ -207,6 +207,20 @@ pub enum Op {
         /// Whether the numerator of `q` is odd.
         odd: bool,
     },
+    /// `r[dst] = root_index(r[a] + r[a+1] t + ... + r[a+n-1] t^(n-1))`: the `index`-th
+    /// smallest real root of odd multiplicity of the polynomial whose `n` coefficients (lowest
+    /// degree first) are in consecutive registers from `a`, `-inf` when there are fewer
+    /// ([`crate::roots::sign_change_root`]).
+    Root {
+        /// Destination register.
+        dst: Reg,
+        /// The first coefficient's register.
+        a: Reg,
+        /// How many coefficients.
+        n: u32,
+        /// Which sign change, from 1.
+        index: u32,
+    },
     /// `r[dst] = r[a]^r[b]` (`powf`).
     Powf {
         /// Destination register.
@@ -322,6 +336,7 @@ impl Op {
             | Powi { dst, a, .. }
             | Sqrt { dst, a }
             | OddRoot { dst, a, .. }
+            | Root { dst, a, .. }
             | Abs { dst, a }
             | Sin { dst, a }
             | Cos { dst, a }
@@ -541,6 +556,16 @@ fn validate(
             Op::Const { k, .. } | Op::OddRoot { k, .. } if k as usize >= n_consts => {
                 return Err(ProgramError::BadConst { pc, k });
             }
+            Op::Root { a, n, .. }
+                if n == 0
+                    || n as usize > crate::roots::MAX_DEGREE + 1
+                    || a as usize + n as usize > n_regs =>
+            {
+                return Err(ProgramError::BadRegister {
+                    pc,
+                    reg: a.saturating_add(n),
+                });
+            }
             Op::Branch { then, other, .. } => {
                 for target in [then, other] {
                     check_target(pc, target, code.len())?;
@@ -582,6 +607,10 @@ fn run(code: &[Op], consts: &[f64], r: &mut [f64]) -> Result<bool, ProgramError>
                 let x = r[a as usize];
                 let v = math::powf(math::abs(x), consts[k as usize]);
                 (dst, if x < 0.0 && odd { -v } else { v })
+            }
+            Op::Root { dst, a, n, index } => {
+                let c = &r[a as usize..a as usize + n as usize];
+                (dst, crate::roots::sign_change_root(c, index))
             }
             Op::Powf { dst, a, b } => (dst, math::powf(r[a as usize], r[b as usize])),
             Op::Abs { dst, a } => (dst, math::abs(r[a as usize])),

@@ -11,7 +11,7 @@ impl Expr {
     /// are not checked to agree). A power with a symbolic exponent differentiates as
     /// `exp(e*log(b))`. The chain rule's formula may be undefined at points where the
     /// expression is smooth (`u^(1/3)` where `u` vanishes identically), never wrong where it
-    /// is defined.
+    /// is defined. A root ([`Expr::Root`]) differentiates implicitly, where it is simple.
     pub fn diff(&self, var: &str) -> Expr {
         if !self.contains_symbol(var) {
             return Expr::zero();
@@ -70,6 +70,7 @@ impl Expr {
             Expr::Piecewise(bs) => {
                 Expr::piecewise(bs.iter().map(|(v, c)| (v.diff(var), c.clone())))
             }
+            Expr::Root { coeffs, .. } => self.root_diff(coeffs, var),
         }
     }
 }

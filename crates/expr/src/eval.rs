@@ -105,6 +105,13 @@ impl Expr {
                 }
                 return Err(EvalError::NoBranch);
             }
+            Expr::Root { coeffs, index } => {
+                let mut c = Vec::with_capacity(coeffs.len());
+                for k in coeffs {
+                    c.push(k.eval(env)?);
+                }
+                crate::root::eval_root(&c, *index)
+            }
         })
     }
 }

@@ -89,6 +89,16 @@ pub enum Expr {
     Func(Func, Box<Expr>),
     /// The value of the first branch whose condition holds; undefined when none holds.
     Piecewise(Vec<(Expr, Formula)>),
+    /// `root_index(c0 + c1 t + ... + cn t^n)`: the `index`-th smallest (from 1) real root of
+    /// odd multiplicity (a sign change) of the polynomial with these coefficients, lowest
+    /// degree first, as evaluated (a vanishing leading coefficient lowers the degree);
+    /// `-infinity` when there are fewer. Build with [`Expr::root`]; see [`crate::root`].
+    Root {
+        /// The coefficients, lowest degree first (free of the polynomial's variable).
+        coeffs: Vec<Expr>,
+        /// Which sign change, counted from the smallest, from 1.
+        index: u32,
+    },
 }
 
 impl Expr {

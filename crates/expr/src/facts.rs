@@ -544,6 +544,13 @@ impl Facts {
                 constant = false;
                 self.piecewise(bs, level)
             }
+            Expr::Root { .. } => {
+                // Possibly -infinity (no such root): all signs, unless the verified enclosure
+                // under the symbols' intervals says more.
+                constant = e.is_constant();
+                let env = |name: &str| Some(self.symbol_interval(name));
+                (ALL, e.eval_interval(&env))
+            }
         };
         if let Some(v) = &iv {
             bits &= interval_bits(v);

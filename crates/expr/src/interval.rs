@@ -482,6 +482,13 @@ impl Expr {
                 // Possibly no branch applies.
                 None
             }
+            Expr::Root { coeffs, index } => {
+                let c = coeffs
+                    .iter()
+                    .map(|k| k.eval_interval(env))
+                    .collect::<Option<Vec<_>>>()?;
+                crate::root::enclose_root(&c, *index)
+            }
         }
     }
 }

@@ -17,7 +17,7 @@
 //! ```
 //!
 //! Modules: [`expr`] (the tree, `add_all`/`mul_all`/`pow`), [`func`] (function rules),
-//! [`radical`] (exact rational powers), [`piecewise`], [`simplify`], [`diff`], [`subs`]
+//! [`radical`] (exact rational powers), [`root`] (real algebraic roots), [`piecewise`], [`simplify`], [`diff`], [`subs`]
 //! (substitution, free symbols), [`poly`] (expand, coefficients, numerator/denominator),
 //! [`eval`] (f64), [`interval`] (sound enclosures), [`assume`] (sign, implication,
 //! consistency), [`print`] (text and exporters).
@@ -35,6 +35,7 @@ pub mod piecewise;
 pub mod poly;
 pub mod print;
 pub mod radical;
+pub mod root;
 pub mod simplify;
 pub mod subs;
 

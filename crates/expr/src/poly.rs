@@ -36,6 +36,9 @@ impl Expr {
             }
             Expr::Func(f, a) => Expr::func(*f, a.expand()),
             Expr::Piecewise(bs) => Expr::piecewise(bs.iter().map(|(v, c)| (v.expand(), c.clone()))),
+            Expr::Root { coeffs, index } => {
+                Expr::root(coeffs.iter().map(Expr::expand).collect(), *index)
+            }
         }
     }
 

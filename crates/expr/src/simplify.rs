@@ -44,6 +44,10 @@ impl Expr {
                 bs.iter()
                     .map(|(v, c)| (v.simplify_under(facts), c.simplify_under(facts))),
             ),
+            Expr::Root { coeffs, index } => Expr::root(
+                coeffs.iter().map(|c| c.simplify_under(facts)).collect(),
+                *index,
+            ),
         }
     }
 }

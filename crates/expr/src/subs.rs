@@ -31,6 +31,7 @@ impl Expr {
                     c.collect_symbols(out);
                 }
             }
+            Expr::Root { coeffs, .. } => coeffs.iter().for_each(|c| c.collect_symbols(out)),
         }
     }
 
@@ -43,6 +44,7 @@ impl Expr {
             Expr::Pow(b, e) => b.is_constant() && e.is_constant(),
             Expr::Func(_, a) => a.is_constant(),
             Expr::Piecewise(_) => self.free_symbols().is_empty(),
+            Expr::Root { coeffs, .. } => coeffs.iter().all(Expr::is_constant),
         }
     }
 
@@ -55,6 +57,7 @@ impl Expr {
             Expr::Pow(b, e) => b.contains_symbol(var) || e.contains_symbol(var),
             Expr::Func(_, a) => a.contains_symbol(var),
             Expr::Piecewise(_) => self.free_symbols().contains(var),
+            Expr::Root { coeffs, .. } => coeffs.iter().any(|c| c.contains_symbol(var)),
         }
     }
 
@@ -79,6 +82,9 @@ impl Expr {
             Expr::Func(g, a) => Expr::func(*g, a.map_symbols(f)),
             Expr::Piecewise(bs) => {
                 Expr::piecewise(bs.iter().map(|(v, c)| (v.map_symbols(f), c.map_symbols(f))))
+            }
+            Expr::Root { coeffs, index } => {
+                Expr::root(coeffs.iter().map(|c| c.map_symbols(f)).collect(), *index)
             }
         }
     }

@@ -223,6 +223,8 @@ fn defined(e: &Expr, span: Span, cx: &Ctx<'_>) -> Result<(), SpecError> {
             defined(v, span, cx)?;
             defined_formula(c, span, cx)
         }),
+        // Not written in specs; its coefficients are what must be defined.
+        Expr::Root { coeffs, .. } => coeffs.iter().try_for_each(|c| defined(c, span, cx)),
     }
 }
 

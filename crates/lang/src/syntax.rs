@@ -208,6 +208,7 @@ fn max_bits(e: &Expr) -> u64 {
         Expr::Pow(b, x) => max_bits(b).max(max_bits(x)),
         Expr::Func(_, a) => max_bits(a),
         Expr::Piecewise(bs) => bs.iter().map(|(v, _)| max_bits(v)).max().unwrap_or(0),
+        Expr::Root { coeffs, .. } => coeffs.iter().map(max_bits).max().unwrap_or(0),
     }
 }
 

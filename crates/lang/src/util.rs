@@ -24,6 +24,7 @@ pub(crate) fn symbols(e: &Expr, out: &mut BTreeSet<String>) {
                 formula_symbols(c, out);
             }
         }
+        Expr::Root { coeffs, .. } => coeffs.iter().for_each(|c| symbols(c, out)),
     }
 }
 
@@ -69,6 +70,13 @@ pub(crate) fn subst(e: &Expr, map: &HashMap<String, Expr>) -> Result<Expr, Strin
             bs.iter()
                 .map(|(v, c)| Ok((subst(v, map)?, subst_formula(c, map)?)))
                 .collect::<Result<Vec<_>, String>>()?,
+        ),
+        Expr::Root { coeffs, index } => Expr::root(
+            coeffs
+                .iter()
+                .map(|c| subst(c, map))
+                .collect::<Result<Vec<_>, _>>()?,
+            *index,
         ),
     })
 }
@@ -148,6 +156,7 @@ fn node_count(e: &Expr) -> usize {
         Expr::Pow(b, x) => node_count(b) + node_count(x),
         Expr::Func(_, a) => node_count(a),
         Expr::Piecewise(bs) => bs.iter().map(|(v, _)| node_count(v) + 1).sum(),
+        Expr::Root { coeffs, .. } => coeffs.iter().map(node_count).sum(),
     }
 }
 

@@ -80,7 +80,26 @@ impl Decider {
     }
 
     /// Compare `a` with `b`.
+    ///
+    /// Two roots of one polynomial compare by index (`root_j > root_k` for `j > k` wherever
+    /// `root_j` exists; the generator compares candidates only after their existence guard,
+    /// see [`crate::transition`]).
     pub fn cmp(&mut self, a: &Expr, b: &Expr) -> Result<Ordering, RegionError> {
+        if let (
+            Expr::Root {
+                coeffs: ca,
+                index: ka,
+            },
+            Expr::Root {
+                coeffs: cb,
+                index: kb,
+            },
+        ) = (a, b)
+        {
+            if ca == cb {
+                return Ok(ka.cmp(kb));
+            }
+        }
         let d = self.simplify(a.clone() - b.clone());
         if d.is_zero() {
             return Ok(Ordering::Equal);

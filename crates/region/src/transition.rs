@@ -8,7 +8,8 @@
 //! and none may miss a sign change.
 //!
 //! Strategies, most exact first:
-//! 1. `phi` polynomial: closed form up to degree 2; exact isolation beyond.
+//! 1. `phi` polynomial: closed form up to degree 2; beyond, exact isolation when numeric, and
+//!    the real algebraic roots `root_k(phi)` ([`corners_expr::root`]) when symbolic.
 //! 2. `f = A(t) + k sqrt(q(t))`, `A` linear, `q` quadratic (circle arcs): isolate the radical,
 //!    square, solve the quadratic exactly, keep roots where `phi` vanishes.
 //! 3. Anything else: sign-change isolation on the domain, refined to adjacent floats.
@@ -134,13 +135,7 @@ fn polynomial_roots(
         0 | 1 => Vec::new(),
         2 => vec![d.simplify(-c[0].clone() / c[1].clone())],
         3 => quadratic_roots(&c[0], &c[1], &c[2], d)?,
-        _ if !c.iter().all(Expr::is_constant) => {
-            return Err(RegionError::Unsupported(format!(
-                "piece {}: a transition equation of degree {} with symbolic coefficients",
-                piece.index + 1,
-                c.len() - 1
-            )))
-        }
+        _ if !c.iter().all(Expr::is_constant) => symbolic_roots(piece, c, d)?,
         _ => {
             // Exact isolation needs rational coefficients; radicals (a hexagon's sqrt(3)) fall
             // back to sign-change isolation on a bounded window holding every real root.
@@ -155,6 +150,41 @@ fn polynomial_roots(
         }
     })
 }
+/// Degree >= 3 with symbolic coefficients: the candidates `root_1(phi), ..., root_n(phi)`
+/// ([`Expr::Root`]: the k-th sign change of `phi`, `-inf` where there are fewer).
+///
+/// At every parameter point the finite candidates are exactly the sign changes of `phi`, so
+/// keeping those inside the domain (the decider forks on `lo < root_k`, see
+/// [`corners_expr::root`]) misses none. The first comparison of a candidate must tell
+/// "exists" from "-inf": on a domain bounded below `inside` makes it (`root_k - lo > 0`);
+/// unbounded below, it is `root_k > -(1 + sum |c_i / c_n|)` (Cauchy's bound, below every real
+/// root), made here.
+fn symbolic_roots(
+    piece: &LocalPiece,
+    c: Vec<Expr>,
+    d: &mut Decider,
+) -> Result<Vec<Expr>, RegionError> {
+    let degree = c.len() - 1;
+    if degree > corners_expr::root::MAX_DEGREE {
+        return Err(RegionError::Unsupported(format!(
+            "piece {}: a transition equation of degree {degree} with symbolic coefficients (at \
+             most {} is supported); instantiate the parameters with --set",
+            piece.index + 1,
+            corners_expr::root::MAX_DEGREE
+        )));
+    }
+    let bound = d.simplify(Expr::root_lower_bound(&c));
+    let mut out = Vec::with_capacity(degree);
+    for k in 1..=degree as u32 {
+        let r = Expr::root(c.clone(), k);
+        if piece.lo.is_none() && d.cmp(&r, &bound)? != Ordering::Greater {
+            continue;
+        }
+        out.push(r);
+    }
+    Ok(out)
+}
+
 /// `1 + max |c_k / c_n|`: every real root lies in `[-bound, bound]`.
 fn cauchy_bound(c: &[Expr]) -> f64 {
     let lead = approx(&c[c.len() - 1]).abs();

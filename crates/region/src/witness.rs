@@ -80,8 +80,13 @@ pub fn holds(f: &Formula, env: &[(&str, f64)], slack: f64) -> bool {
             let (Ok(x), Ok(y)) = (a.eval(env), b.eval(env)) else {
                 return false;
             };
-            if !(x.is_finite() && y.is_finite()) {
+            if x.is_nan() || y.is_nan() {
                 return false;
+            }
+            if x.is_infinite() || y.is_infinite() {
+                // A root that does not exist at this point is -inf (corners_expr::root): the
+                // IEEE comparison is its meaning (`root - lo <= 0` holds, `>= 0` does not).
+                return r.holds(x, y);
             }
             if slack == 0.0 {
                 return r.holds(x, y);

@@ -200,7 +200,7 @@ fn prec(e: &Expr) -> Prec {
         Expr::Num(q) if q.is_negative() => Prec::Sum,
         Expr::Num(q) if !q.is_integer() => Prec::Product,
         Expr::Num(_) | Expr::Pi | Expr::Sym(_) | Expr::Piecewise(_) => Prec::Atom,
-        Expr::Func(..) => Prec::Atom,
+        Expr::Func(..) | Expr::Root { .. } => Prec::Atom,
         Expr::Add(_) => Prec::Sum,
         Expr::Mul(fs) => match fs.first() {
             Some(Expr::Num(q)) if q.is_negative() => Prec::Sum,
@@ -304,6 +304,14 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
                 out.push_str(" \\\\ \\text{undefined} & \\text{otherwise}");
             }
             out.push_str(" \\end{cases}");
+        }
+        Expr::Root { coeffs, index } => {
+            // The index-th sign change of the polynomial: `root_2(a t^4 - t)`.
+            let var = Expr::root_variable(coeffs);
+            out.push_str(&format!("\\operatorname{{root}}_{{{index}}}\\!"));
+            paren(out, |out| {
+                write_expr(out, &Expr::root_polynomial(coeffs, &var), Prec::Lowest)
+            });
         }
     }
 }

@@ -94,8 +94,23 @@ pub fn module(formula: &Formula, params: &[String], fn_name: &str) -> String {
     }
     let _ = writeln!(out, "    {body}");
     out.push_str("}\n");
+    if formula.has_root() {
+        // The one f64 algorithm of `Expr::Root` (corners-detect's roots.rs, verbatim).
+        out.push_str("\n/// Real roots where a polynomial changes sign (corners' `root_k`).\nmod corners_roots {\n");
+        for line in ROOT_HELPER.lines() {
+            if line.is_empty() {
+                out.push('\n');
+            } else {
+                let _ = writeln!(out, "    {line}");
+            }
+        }
+        out.push_str("}\n");
+    }
     out
 }
+
+/// The source of `corners_detect::roots`, emitted into modules whose formula holds a root.
+const ROOT_HELPER: &str = include_str!("../../../detect/src/roots.rs");
 
 /// An index into the expression arena (children always have smaller ids than parents).
 type EId = usize;
@@ -115,6 +130,7 @@ enum ENode {
     Pow(EId, EId),
     Func(Func, EId),
     Piecewise(Vec<(EId, FId)>),
+    Root(Vec<EId>, u32),
 }
 
 /// A formula node (not hash-consed: each occurrence is its own node).
@@ -231,6 +247,9 @@ impl Gen {
                     })
                     .collect(),
             ),
+            Expr::Root { coeffs, index } => {
+                ENode::Root(coeffs.iter().map(|c| self.intern_expr(c)).collect(), *index)
+            }
         };
         let id = self.exprs.len();
         self.exprs.push(node);
@@ -302,6 +321,12 @@ impl Gen {
                         self.zero_sign[v] = true;
                     }
                 }
+                // A root's zero sign follows its coefficients' (`-c0 / c1`).
+                ENode::Root(cs, _) if self.zero_sign[id] => {
+                    for c in cs {
+                        self.zero_sign[c] = true;
+                    }
+                }
                 _ => {}
             }
         }
@@ -351,6 +376,11 @@ impl Gen {
                 for (v, c) in bs {
                     self.count_formula(c);
                     self.count_expr(v);
+                }
+            }
+            ENode::Root(cs, _) => {
+                for c in cs {
+                    self.count_expr(c);
                 }
             }
         }
@@ -414,7 +444,7 @@ impl Gen {
         }
         match self.exprs[e].clone() {
             ENode::Num(_) | ENode::Pi | ENode::Sym(_) => {}
-            ENode::Add(cs) | ENode::Mul(cs) => {
+            ENode::Add(cs) | ENode::Mul(cs) | ENode::Root(cs, _) => {
                 for c in cs {
                     self.walk_expr(c, scope);
                 }
@@ -446,7 +476,7 @@ impl Gen {
         }
         match &self.exprs[e] {
             ENode::Num(_) | ENode::Pi | ENode::Sym(_) => {}
-            ENode::Add(cs) | ENode::Mul(cs) => {
+            ENode::Add(cs) | ENode::Mul(cs) | ENode::Root(cs, _) => {
                 for &c in cs {
                     self.def_refs(c, out, false);
                 }
@@ -750,6 +780,19 @@ impl Gen {
                 (format!("{arg}.{m}()"), P::Atom)
             }
             ENode::Piecewise(bs) => (self.piecewise(e, bs, indent), P::Atom),
+            ENode::Root(cs, index) => {
+                let cs: Vec<String> = cs
+                    .iter()
+                    .map(|&c| self.emit_at(c, indent, P::Lowest))
+                    .collect();
+                (
+                    format!(
+                        "corners_roots::sign_change_root(&[{}], {index})",
+                        cs.join(", ")
+                    ),
+                    P::Atom,
+                )
+            }
         };
         if prec < min {
             format!("({text})")
@@ -1040,6 +1083,8 @@ fn expr_cost(e: &Expr) -> u64 {
             expr_cost(a) + own
         }
         Expr::Piecewise(bs) => bs.iter().map(|(v, c)| formula_cost(c) + expr_cost(v)).sum(),
+        // Recursive isolation and bisection: hundreds of polynomial evaluations.
+        Expr::Root { coeffs, .. } => coeffs.iter().map(expr_cost).sum::<u64>() + 2000,
     }
 }
 
@@ -1087,6 +1132,10 @@ fn order_expr(e: &Expr) -> Expr {
                 .map(|(v, c)| (order_expr(v), order_by_cost(c)))
                 .collect(),
         ),
+        Expr::Root { coeffs, index } => Expr::Root {
+            coeffs: coeffs.iter().map(order_expr).collect(),
+            index: *index,
+        },
     }
 }
 

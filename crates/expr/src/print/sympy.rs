@@ -9,6 +9,10 @@
 //! [`crate::eval`]. A real odd root `x^(p/q)` (odd `q`) is written `sign(x)*Abs(x)**Rational(p, q)`
 //! (odd `p`) or `Abs(x)**Rational(p, q)` (even `p`), because SymPy's `x**Rational(1, 3)` is the
 //! complex principal root.
+//!
+//! A root [`Expr::Root`] is `corners_root(k, c0, c1, ..., cn)`, which `parse_expr` reads as an
+//! undefined function; [`ROOT_HELPER`] is the Python (NumPy) definition of its value, to pass to
+//! `lambdify` as `modules=[{"corners_root": corners_root}, "numpy"]`.
 
 use super::{half, positive_constant, split_sign};
 use crate::expr::{Expr, Func};
@@ -40,6 +44,13 @@ pub fn expr(e: &Expr) -> String {
     write_expr(&mut out, e, Prec::Lowest);
     out
 }
+
+/// The name of the function a root is written as.
+pub const ROOT_FN: &str = "corners_root";
+
+/// Python source defining `corners_root(k, c0, ..., cn)` with the semantics of [`Expr::Root`]
+/// (the algorithm of `corners_detect::roots`, vectorised over NumPy arrays).
+pub const ROOT_HELPER: &str = include_str!("sympy_root.py");
 
 /// Names that `parse_expr` would not turn into plain symbols.
 const RESERVED: &[&str] = &[
@@ -272,7 +283,12 @@ fn prec(e: &Expr) -> Prec {
     match e {
         Expr::Num(q) if q.is_negative() => Prec::Neg,
         Expr::Num(q) if !q.is_integer() => Prec::Atom,
-        Expr::Num(_) | Expr::Pi | Expr::Sym(_) | Expr::Func(..) | Expr::Piecewise(_) => Prec::Atom,
+        Expr::Num(_)
+        | Expr::Pi
+        | Expr::Sym(_)
+        | Expr::Func(..)
+        | Expr::Piecewise(_)
+        | Expr::Root { .. } => Prec::Atom,
         Expr::Add(_) => Prec::Sum,
         Expr::Mul(fs) => match fs.first() {
             Some(Expr::Num(q)) if q.is_negative() => Prec::Neg,
@@ -337,6 +353,15 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
                 out.push_str("), ");
             }
             out.push_str("(nan, True))");
+        }
+        Expr::Root { coeffs, index } => {
+            // An undefined function for `parse_expr`; [`ROOT_HELPER`] gives it its value.
+            out.push_str(&format!("{ROOT_FN}({index}"));
+            for c in coeffs {
+                out.push_str(", ");
+                write_expr(out, c, Prec::Lowest);
+            }
+            out.push(')');
         }
     }
     if p < min {

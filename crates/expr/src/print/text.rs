@@ -37,7 +37,9 @@ fn prec(e: &Expr) -> Prec {
                 Prec::Atom
             }
         }
-        Expr::Pi | Expr::Sym(_) | Expr::Func(..) | Expr::Piecewise(_) => Prec::Atom,
+        Expr::Pi | Expr::Sym(_) | Expr::Func(..) | Expr::Piecewise(_) | Expr::Root { .. } => {
+            Prec::Atom
+        }
         Expr::Add(_) => Prec::Sum,
         Expr::Mul(_) => Prec::Product,
         Expr::Pow(_, e) => match e.as_rational() {
@@ -195,6 +197,13 @@ fn write_expr(f: &mut Formatter<'_>, e: &Expr) -> fmt::Result {
                 }
                 write!(f, "({value}, {cond})")?;
             }
+            f.write_char(')')
+        }
+        Expr::Root { coeffs, index } => {
+            // `root_2(a*t^4 - t)`: the polynomial in a variable no coefficient holds.
+            let var = Expr::root_variable(coeffs);
+            write!(f, "root_{index}(")?;
+            write_expr(f, &Expr::root_polynomial(coeffs, &var))?;
             f.write_char(')')
         }
     }
