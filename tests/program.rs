@@ -45,6 +45,7 @@ const VALUES: &[(&str, &[(&str, &str)])] = &[
         "obstacle_area",
         &[("w", "2"), ("h", "1"), ("wo", "1/2"), ("ho", "1/4")],
     ),
+    ("quartic_symbolic", &[("a", "1/2"), ("b", "1")]),
     ("transcendental", &[("a", "2")]),
     (
         "uav_symbolic",
@@ -265,6 +266,54 @@ fn parameters_are_registers() {
                 .ok();
         }
     }
+}
+
+/// The symbolic quartic (transition points `root_k(...)` of cubics with parameters, `-inf`
+/// where they do not exist): [`Op::Root`] agrees with the tree walk at 20 parameter points
+/// (one or three real roots), on uniform points and near the boundary.
+#[test]
+fn symbolic_roots_agree_with_the_tree_walk() {
+    let path = format!(
+        "{}/examples/quartic_symbolic.corners",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let src = std::fs::read_to_string(&path).unwrap();
+    let spec = corners::lang::parse(&src, &path).unwrap();
+    let region = corners::region::generate(&spec).unwrap();
+    assert!(region.formula.has_root());
+    let compiled = compile(&region.formula, &region.params).unwrap();
+    assert!(compiled.code.iter().any(|op| matches!(op, Op::Root { .. })));
+    let mut rng = Rng(11);
+    let mut checked = 0;
+    for _ in 0..20 {
+        let p = [rng.uniform(0.05, 4.0), rng.uniform(-3.0, 6.0)];
+        let mut ck = Checker {
+            name: "quartic_symbolic",
+            formula: &region.formula,
+            region: &compiled,
+            params: &p,
+            scratch: vec![0.0; compiled.n_regs],
+            checked: 0,
+        };
+        check_region(&mut ck, &mut rng);
+        checked += ck.checked;
+    }
+    assert!(checked > 20 * 5000, "{checked}");
+    // A Root reading past the registers is rejected.
+    let mut bad = compiled.clone();
+    bad.code.insert(
+        0,
+        Op::Root {
+            dst: 2,
+            a: 0,
+            n: bad.n_regs as u32 + 1,
+            index: 1,
+        },
+    );
+    assert!(matches!(
+        bad.program(),
+        Err(ProgramError::BadRegister { pc: 0, .. })
+    ));
 }
 
 #[test]

@@ -113,3 +113,8 @@ fn uav_symbolic() {
 fn dubins_symbolic() {
     snapshot("dubins_symbolic");
 }
+
+#[test]
+fn quartic_symbolic() {
+    snapshot("quartic_symbolic");
+}

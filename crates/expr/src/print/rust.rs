@@ -98,6 +98,15 @@ pub fn module(formula: &Formula, params: &[String], fn_name: &str) -> String {
         // The one f64 algorithm of `Expr::Root` (corners-detect's roots.rs, verbatim).
         out.push_str("\n/// Real roots where a polynomial changes sign (corners' `root_k`).\nmod corners_roots {\n");
         for line in ROOT_HELPER.lines() {
+            // Doc comments become plain ones: their examples are no doctests of the host crate.
+            let trimmed = line.trim_start();
+            let line = match trimmed
+                .strip_prefix("///")
+                .or_else(|| trimmed.strip_prefix("//!"))
+            {
+                Some(rest) => format!("{}//{rest}", &line[..line.len() - trimmed.len()]),
+                None => line.to_string(),
+            };
             if line.is_empty() {
                 out.push('\n');
             } else {
