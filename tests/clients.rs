@@ -285,6 +285,7 @@ fn sympy_agrees_with_eval() {
         names.extend(["xo".to_string(), "yo".to_string()]);
         jobs.push(serde_json::json!({
             "expr": print::sympy::formula(&case.formula),
+            "helper": print::sympy::ROOT_HELPER,
             "names": names,
             "values": case.params.iter().map(|(_, v)| *v).collect::<Vec<_>>(),
             "points": pts.iter().map(|((x, y), _)| [*x, *y]).collect::<Vec<_>>(),

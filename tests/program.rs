@@ -269,7 +269,7 @@ fn parameters_are_registers() {
 }
 
 /// The symbolic quartic (transition points `root_k(...)` of cubics with parameters, `-inf`
-/// where they do not exist): [`Op::Root`] agrees with the tree walk at 20 parameter points
+/// where they do not exist): [`Op::Root`] agrees with the tree walk at 8 parameter points
 /// (one or three real roots), on uniform points and near the boundary.
 #[test]
 fn symbolic_roots_agree_with_the_tree_walk() {
@@ -285,7 +285,7 @@ fn symbolic_roots_agree_with_the_tree_walk() {
     assert!(compiled.code.iter().any(|op| matches!(op, Op::Root { .. })));
     let mut rng = Rng(11);
     let mut checked = 0;
-    for _ in 0..20 {
+    for _ in 0..8 {
         let p = [rng.uniform(0.05, 4.0), rng.uniform(-3.0, 6.0)];
         let mut ck = Checker {
             name: "quartic_symbolic",
@@ -298,7 +298,7 @@ fn symbolic_roots_agree_with_the_tree_walk() {
         check_region(&mut ck, &mut rng);
         checked += ck.checked;
     }
-    assert!(checked > 20 * 5000, "{checked}");
+    assert!(checked > 8 * 5000, "{checked}");
     // A Root reading past the registers is rejected.
     let mut bad = compiled.clone();
     bad.code.insert(

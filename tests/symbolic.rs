@@ -41,7 +41,11 @@ fn rounded(values: &[(&'static str, f64)]) -> Vec<(&'static str, f64)> {
 }
 
 fn check(name: &str, sampler: Sampler, params: usize, points: usize) {
-    let spec = load(name);
+    check_spec(name, &load(name), sampler, params, points);
+}
+
+fn check_spec(name: &str, spec: &Spec, sampler: Sampler, params: usize, points: usize) {
+    let spec = spec.clone();
     let symbolic = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
     let mut rng = Rng::new(7);
     let (mut compared, mut certain) = (0, 0);
@@ -308,4 +312,22 @@ fn quartic_symbolic_agrees_with_numeric_and_oracle_near_boundaries() {
     );
     assert!(near >= 50 * 400, "too few near-boundary points: {near}");
     assert!(certain > compared * 9 / 10, "too few certified points");
+}
+
+/// A symbolic quartic on a domain unbounded below: a candidate `root_k` is kept only where it
+/// exists, decided against Cauchy's bound `-(1 + sum |c_i / c_n|)` (there is no lower end to
+/// compare it with); `b` of both signs gives one or three sign changes of `4 a x^3 - 2 b x`.
+#[test]
+fn quartic_unbounded_below_agrees_with_numeric_and_oracle() {
+    let src = "param a > 0\nparam b\nvehicle rectangle(1, 1/2)\ntrajectory\n    y = a*x^4 - b*x^2 for x <= 1\n";
+    let spec = corners::lang::parse(src, "unbounded.corners").unwrap_or_else(|e| panic!("{e}"));
+    let region = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{e}"));
+    assert!(region.formula.has_root());
+    check_spec(
+        "quartic_unbounded_below",
+        &spec,
+        |r| vec![("a", r.log_range(0.1, 4.0)), ("b", r.range(-3.0, 6.0))],
+        50,
+        400,
+    );
 }

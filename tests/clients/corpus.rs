@@ -373,5 +373,28 @@ pub fn all() -> Vec<Case> {
     let mut out = hand_built();
     out.extend(random(10));
     out.extend(examples());
+    out.extend(symbolic_roots());
     out
+}
+
+/// The symbolic quartic (transition points `root_k(...)` with parameters), given parameter
+/// values with three real roots (`b > 0`) and with one (`b < 0`, so two are `-inf`).
+pub fn symbolic_roots() -> Vec<Case> {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/quartic_symbolic.corners"
+    );
+    let src = std::fs::read_to_string(path).expect("examples/quartic_symbolic.corners");
+    let spec = corners::lang::parse(&src, path).unwrap_or_else(|e| panic!("{e}"));
+    let region = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{e}"));
+    assert!(region.formula.has_root());
+    [("three_roots", 0.5, 1.5), ("one_root", 2.0, -1.0)]
+        .into_iter()
+        .map(|(tag, a, b)| Case {
+            name: format!("quartic_symbolic_{tag}"),
+            formula: region.formula.clone(),
+            params: vec![("a".to_string(), a), ("b".to_string(), b)],
+            window: [-3.0, 3.0, -2.0, 6.0],
+        })
+        .collect()
 }

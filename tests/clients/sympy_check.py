@@ -1,5 +1,6 @@
 """Reads [{"expr", "names", "values", "points"}] as JSON on stdin: parses each SymPy export with
-parse_expr, lambdifies it over (names..., xo, yo) with NumPy, and prints, per case, the verdict
+parse_expr, lambdifies it over (names..., xo, yo) with NumPy (and "helper", Python source
+defining corners_root, when given), and prints, per case, the verdict
 (1/0) at every point, as JSON. A parse failure is reported as {"error": ...} for that case."""
 import json
 import sys
@@ -12,11 +13,15 @@ out = []
 for case in json.load(sys.stdin):
     try:
         f = parse_expr(case["expr"])
+        # Exports holding roots call corners_root (print::sympy::ROOT_HELPER defines it).
+        ns = {}
+        exec(case.get("helper", ""), ns)
+        modules = [{"corners_root": ns["corners_root"]}, "numpy"] if "corners_root" in ns else "numpy"
         names = [Symbol(n) for n in case["names"]]
         extra = {str(s) for s in f.free_symbols} - set(case["names"])
         if extra:
             raise ValueError(f"unexpected free symbols {sorted(extra)}")
-        fn = lambdify(names, f, modules="numpy")
+        fn = lambdify(names, f, modules=modules)
         pts = np.array(case["points"], dtype=float).reshape(-1, 2)
         args = [np.full(len(pts), v) for v in case["values"]] + [pts[:, 0], pts[:, 1]]
         with np.errstate(all="ignore"):

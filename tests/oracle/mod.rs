@@ -316,6 +316,9 @@ fn compile(e: &Expr, var: &str, env: &HashMap<String, f64>) -> Result<Node, Stri
         Expr::Piecewise(_) => {
             return Err("piecewise trajectory functions are not supported by the oracle".into())
         }
+        Expr::Root { .. } => {
+            return Err("root_k in a trajectory function is not supported by the oracle".into())
+        }
     };
     Ok(fold(node))
 }
@@ -1094,6 +1097,7 @@ pub fn expr_text(e: &Expr) -> String {
         },
         Expr::Func(f, a) => format!("{}({})", f.name(), expr_text(a)),
         Expr::Piecewise(bs) => format!("piecewise{bs:?}"),
+        Expr::Root { coeffs, index } => format!("root_{index}{coeffs:?}"),
     }
 }
 
