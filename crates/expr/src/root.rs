@@ -15,6 +15,15 @@
 //! finite values among `root_1 .. root_n` are exactly the sign changes of `phi` (a superset
 //! in `f64`, where rounding may split a double root into two), in ascending order.
 //!
+//! **Forms.** Text `root_2(a*t^4 - t)` (the polynomial in `t`, or `t1`, ... when a coefficient
+//! holds `t`); LaTeX `\operatorname{root}_{2}\!\left(...\right)`; Mathematica
+//! `cornersRoot[{c0, ..., cn}, k]` and SymPy `corners_root(k, c0, ..., cn)`, each with a helper
+//! of the same semantics ([`crate::print::mathematica::ROOT_HELPER`],
+//! [`crate::print::sympy::ROOT_HELPER`]); Rust `corners_roots::sign_change_root(&[c0, ..], k)`
+//! with the helper module emitted once. JSON (serde, stable): `{"root": {"coeffs": [c0, ...,
+//! cn], "index": k}}`, coefficients lowest degree first, `index` from 1. SMT export
+//! (`corners verify`) does not support roots.
+//!
 //! **Why `-infinity` is sound, and where it flows.**
 //! - *Guards.* The first comparison the generator makes with a candidate is against the
 //!   domain's lower end (`root - lo > 0`?), or, on a domain unbounded below, against a bound
@@ -26,7 +35,7 @@
 //! - *Later guards* (ordering two candidates, the slope at a midpoint) may compare `-inf`
 //!   with `-inf` (NaN, so false both ways), but only in cases whose existence guards already
 //!   fail at that point, i.e. in conjunctions that are false anyway. The catch-all
-//!   `not(any case's guards)` of [`corners-region`'s generate] is false wherever some case
+//!   `not(any case's guards)` of `corners_region::region::generate` is false wherever some case
 //!   applies, and the case that dropped the missing candidate applies; where every case's
 //!   guards are false or NaN, the catch-all makes the point unsafe: never a silent "safe".
 //! - *Evaluation* ([`Expr::eval`], compiled programs, the Rust export) uses one `f64`
