@@ -20,7 +20,7 @@ pub fn eval(case: &Case, x: f64, y: f64) -> Option<bool> {
 }
 
 /// The verdict where every value `Formula::eval` computes on its way is finite (a real-valued
-/// evaluation, on which every client must agree), else `None`: there the clients' notions of
+/// evaluation, on which every client must agree; infinite where a missing root makes it), else `None`: there the clients' notions of
 /// "undefined" (NaN, `Indeterminate`, complex numbers, `zoo`) legitimately differ.
 pub fn defined(case: &Case, x: f64, y: f64) -> Option<bool> {
     let env = |name: &str| -> Option<f64> {
@@ -123,8 +123,21 @@ fn expr(e: &Expr, env: &dyn Fn(&str) -> Option<f64>) -> Option<f64> {
             }
             found?
         }
+        Expr::Root { coeffs, index } => {
+            let c = coeffs
+                .iter()
+                .map(|k| expr(k, env))
+                .collect::<Option<Vec<f64>>>()?;
+            corners::detect::roots::sign_change_root(&c, *index)
+        }
     };
-    v.is_finite().then_some(v)
+    // A root that does not exist is -inf, and infinities it makes (`root - lo`, `b*root`) are
+    // values every client computes alike; NaN (`-inf - -inf`) is not.
+    if e.has_root() {
+        (!v.is_nan()).then_some(v)
+    } else {
+        v.is_finite().then_some(v)
+    }
 }
 
 /// An obstacle position `(xo, yo)`.

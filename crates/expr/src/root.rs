@@ -16,7 +16,7 @@
 //! in `f64`, where rounding may split a double root into two), in ascending order.
 //!
 //! **Forms.** Text `root_2(a*t^4 - t)` (the polynomial in `t`, or `t1`, ... when a coefficient
-//! holds `t`); LaTeX `\operatorname{root}_{2}\!\left(...\right)`; Mathematica
+//! holds `t`); LaTeX `\mathrm{root}_{2}\left(...\right)`; Mathematica
 //! `cornersRoot[{c0, ..., cn}, k]` and SymPy `corners_root(k, c0, ..., cn)`, each with a helper
 //! of the same semantics ([`crate::print::mathematica::ROOT_HELPER`],
 //! [`crate::print::sympy::ROOT_HELPER`]); Rust `corners_roots::sign_change_root(&[c0, ..], k)`

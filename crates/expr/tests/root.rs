@@ -134,7 +134,7 @@ fn printers() {
     assert_eq!(with_t.to_string(), "root_1(t + t1^3)");
     assert_eq!(
         print::latex::expr(&cubic(2)),
-        "\\operatorname{root}_{2}\\!\\left(-t + a t^{3}\\right)"
+        "\\mathrm{root}_{2}\\left(-t + a t^{3}\\right)"
     );
     assert_eq!(
         print::mathematica::expr(&cubic(2)),

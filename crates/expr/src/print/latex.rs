@@ -306,9 +306,10 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
             out.push_str(" \\end{cases}");
         }
         Expr::Root { coeffs, index } => {
-            // The index-th sign change of the polynomial: `root_2(a t^4 - t)`.
+            // The index-th sign change of the polynomial: `root_2(a t^4 - t)`. `\mathrm`, not
+            // `\operatorname`: a macro, which KaTeX's expansion limit counts per occurrence.
             let var = Expr::root_variable(coeffs);
-            out.push_str(&format!("\\operatorname{{root}}_{{{index}}}\\!"));
+            out.push_str(&format!("\\mathrm{{root}}_{{{index}}}"));
             paren(out, |out| {
                 write_expr(out, &Expr::root_polynomial(coeffs, &var), Prec::Lowest)
             });

@@ -76,13 +76,15 @@ pub fn module(f: &Formula, params: &[String], window: [f64; 4]) -> String {
 /// Wolfram Language definitions of `cornersRoot[{c0, ..., cn}, k]`: the `k`-th smallest real
 /// root of odd multiplicity of `c0 + c1 t + ... + cn t^n` (machine reals), `-Infinity` when
 /// there are fewer (see [`Expr::Root`]); recursive isolation between the sign changes of the
-/// derivative and bisection, as `corners_detect::roots`. One definition per line.
+/// derivative and bisection, as `corners_detect::roots`; the roots of each coefficient list are
+/// memoised (one isolation per parameter point). One definition per line.
 pub const ROOT_HELPER: &str = "\
 (* cornersRoot[{c0, ..., cn}, k]: the k-th smallest real root of odd multiplicity of c0 + c1 t + ... + cn t^n, -Infinity when there are fewer. *)
 cornersHorner[c_List, x_] := Fold[#1 x + #2 &, 0., Reverse[c]]
 cornersBisect[c_List, a0_, b0_, sa_] := Module[{a = a0, b = b0, m, v, k = 0}, While[k < 2200 && a < (m = (a + b)/2) && m < b, v = cornersHorner[c, m]; If[v == 0, a = m; b = m, If[Sign[v] == sa, a = m, b = m]]; k++]; If[Abs[cornersHorner[c, b]] < Abs[cornersHorner[c, a]], b, a]]
 cornersRoots[c0_List] := Module[{c = c0, n, lead, bound, crit, last, lastx, zero = None, out = {}, x, v, s}, While[Length[c] > 0 && Last[c] == 0, c = Most[c]]; n = Length[c] - 1; If[n < 1, {}, lead = Last[c]; If[n == 1, {-First[c]/lead}, bound = 2 (1 + Max[Abs[Most[c]/lead]]); crit = Select[cornersRoots[Table[k c[[k + 1]], {k, 1, n}]], -bound < # < bound &]; last = If[EvenQ[n], Sign[lead], -Sign[lead]]; lastx = -bound; Do[If[j <= Length[crit], x = crit[[j]]; v = cornersHorner[c, x], x = bound; v = Sign[lead]]; If[v == 0, If[zero === None, zero = x], s = Sign[v]; If[s != last, AppendTo[out, If[zero === None, cornersBisect[c, lastx, x, last], zero]]]; zero = None; last = s; lastx = x], {j, 1, Length[crit] + 1}]; out]]]
-cornersRoot[c_List, k_Integer] := With[{r = cornersRoots[N[c]]}, If[1 <= k <= Length[r], r[[k]], -Infinity]]";
+cornersRootsOf[c_List] := cornersRootsOf[c] = cornersRoots[c]
+cornersRoot[c_List, k_Integer] := With[{r = cornersRootsOf[N[c]]}, If[1 <= k <= Length[r], r[[k]], -Infinity]]";
 
 /// The formula as one Wolfram Language expression.
 ///

@@ -4,6 +4,7 @@
 # recursive isolation on the monotone pieces between the sign changes of p', bisection to
 # adjacent floats. Vectorised over NumPy arrays; lambdify(..., modules=[{"corners_root":
 # corners_root}, "numpy"]) evaluates SymPy exports that hold roots.
+import functools as _functools
 import math as _math
 import numpy as _np
 
@@ -57,6 +58,7 @@ def _corners_roots(c):
     return out
 
 
+@_functools.lru_cache(maxsize=4096)
 def _corners_root1(k, *c):
     c = [float(x) for x in c]
     if not all(_math.isfinite(x) for x in c):
