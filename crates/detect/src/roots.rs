@@ -101,15 +101,19 @@ pub fn sign_change_roots(c: &[f64], out: &mut [f64; MAX_DEGREE]) -> Option<usize
     let mut last_sign = sign_lo;
     let mut last_x = -bound;
     let mut zero_at: Option<f64> = None;
-    for j in 0..=n_crit {
-        let (x, v) = if j < n_crit {
-            let x = crit[j];
-            if x <= -bound || x >= bound {
-                continue;
+    for point in crit[..n_crit]
+        .iter()
+        .map(Some)
+        .chain(core::iter::once(None))
+    {
+        let (x, v) = match point {
+            Some(&x) => {
+                if x <= -bound || x >= bound {
+                    continue;
+                }
+                (x, horner(c, x))
             }
-            (x, horner(c, x))
-        } else {
-            (bound, sign_hi)
+            None => (bound, sign_hi),
         };
         if v.is_nan() {
             return None;
