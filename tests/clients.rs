@@ -350,6 +350,7 @@ fn sympy_agrees_with_eval() {
         names.extend(["xo".to_string(), "yo".to_string()]);
         jobs.push(serde_json::json!({
             "expr": print::sympy::formula(&case.formula),
+            "helper": print::sympy::ROOT_HELPER,
             "names": names,
             "values": case.params.iter().map(|(_, v)| *v).collect::<Vec<_>>(),
             "points": pts.iter().map(|((x, y), _)| [*x, *y]).collect::<Vec<_>>(),
@@ -774,6 +775,14 @@ fn check_export(ex: &examples::Example, loaded: &corners::load::Loaded, format: 
                 "{name}: the spec format reads back as the spec"
             );
         }
+        // The spec language has no `root_k(...)` (real algebraic roots are output only; the
+        // JSON format carries them losslessly): such a text is checked for its notation.
+        "text" if formula.has_root() => {
+            assert!(
+                out.contains("root_1("),
+                "{name}: roots print as root_k(...)"
+            );
+        }
         "text" => {
             let back = corners::lang::parse_formula(out.trim_end())
                 .unwrap_or_else(|e| panic!("{name}: the text format does not parse back: {e}"));
@@ -887,10 +896,23 @@ fn check_export(ex: &examples::Example, loaded: &corners::load::Loaded, format: 
                 lines[0].starts_with("(*") && lines[0].ends_with("*)"),
                 "{name}: a comment first"
             );
+            // Formulas with real algebraic roots define their helpers (cornersRoot) first.
+            let def = lines
+                .iter()
+                .position(|l| l.starts_with("unsafe["))
+                .unwrap_or_else(|| panic!("{name}: no unsafe[...] definition"));
+            assert_eq!(
+                def > 1,
+                formula.has_root(),
+                "{name}: helpers only for roots"
+            );
+            if def > 1 {
+                assert!(out.contains("cornersRoot[c_List, k_Integer] :="), "{name}");
+            }
             assert!(
-                lines[1].starts_with(&format!("unsafe[{}] := ", patterns.join(", "))),
+                lines[def].starts_with(&format!("unsafe[{}] := ", patterns.join(", "))),
                 "{name}: unsafe[params..., xo, yo] := ... in declaration order: {}",
-                &lines[1][..lines[1].len().min(120)]
+                &lines[def][..lines[def].len().min(120)]
             );
             let [x0, x1, y0, y1] = corners::load::window(loaded);
             assert!(
@@ -940,8 +962,10 @@ fn check_export(ex: &examples::Example, loaded: &corners::load::Loaded, format: 
                 !out.contains("compile_error!"),
                 "{name}: every symbol is known"
             );
+            let code = out.lines().filter(|l| !l.trim_start().starts_with("//"));
             assert!(
-                !out.contains("use ") && !out.contains("extern crate"),
+                code.clone().all(|l| !l.trim_start().starts_with("use "))
+                    && code.clone().all(|l| !l.contains("extern crate")),
                 "{name}: no dependencies"
             );
         }

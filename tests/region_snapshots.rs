@@ -124,3 +124,8 @@ fn dubins_symbolic() {
 fn dubins_symbolic_hexagon() {
     snapshot("dubins_symbolic_hexagon");
 }
+
+#[test]
+fn quartic_symbolic() {
+    snapshot("quartic_symbolic");
+}

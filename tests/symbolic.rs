@@ -48,7 +48,19 @@ fn rounded(values: &[(&'static str, f64)]) -> Vec<(&'static str, f64)> {
 /// `params` admissible parameter points; at each, `points` random obstacles and about `near`
 /// obstacles within 1e-4 of the boundary.
 fn check(name: &str, sampler: Sampler, params: usize, points: usize, near: usize) {
-    let spec = load(name);
+    check_spec(name, &load(name), sampler, params, points, near);
+}
+
+/// [`check`] of a spec that need not be an example file.
+fn check_spec(
+    name: &str,
+    spec: &Spec,
+    sampler: Sampler,
+    params: usize,
+    points: usize,
+    near: usize,
+) {
+    let spec = spec.clone();
     let symbolic = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
     let mut rng = Rng::new(7);
     let (mut compared, mut certain, mut near_certain, mut uncertain) = (0, 0, 0, 0);
@@ -375,4 +387,116 @@ fn parameters_outside_the_assumptions_are_rejected_by_name() {
         .expect_err("c = -1 violates c > 0");
     let text = err.to_string();
     assert!(text.contains("c > 0"), "{text}");
+}
+
+/// Random obstacles in the window, then about `near` points within 1e-10 .. 1e-4 of the boundary.
+fn points_with_boundary(
+    oracle: &Oracle,
+    rng: &mut Rng,
+    random: usize,
+    near: usize,
+) -> Vec<(f64, f64)> {
+    let (x0, x1, y0, y1) = oracle.window(6.0, 1.0);
+    let mut pts: Vec<(f64, f64)> = (0..random)
+        .map(|_| (rng.range(x0, x1), rng.range(y0, y1)))
+        .collect();
+    pts.extend(oracle.near_boundary_points(rng, near));
+    pts
+}
+
+/// The quartic's transition points are real algebraic roots (`root_k` of a cubic with symbolic
+/// coefficients, `-inf` where there are fewer sign changes): at 50 random parameter points
+/// (`b` of both signs, so one or three roots), the symbolic formula agrees with the numeric
+/// generation and with the oracle on 1,000 random obstacles and 500 near-boundary ones each.
+/// Zero missed detections and zero false alarms where the oracle is certain.
+#[test]
+fn quartic_symbolic_agrees_with_numeric_and_oracle_near_boundaries() {
+    let name = "quartic_symbolic";
+    let spec = load(name);
+    let symbolic = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
+    assert!(
+        symbolic.formula.has_root(),
+        "the example exercises Expr::Root"
+    );
+    let mut rng = Rng::new(41);
+    let (mut compared, mut near, mut certain, mut disagree) = (0usize, 0usize, 0usize, 0usize);
+    let mut failures = Vec::new();
+    for _ in 0..50 {
+        let values = rounded(&[("a", rng.log_range(0.05, 4.0)), ("b", rng.range(-3.0, 6.0))]);
+        let numeric_spec = instantiate(&spec, &values).expect("every piece is defined");
+        let numeric = corners::region::generate(&numeric_spec)
+            .unwrap_or_else(|e| panic!("{name} at {values:?}: {e}"));
+        // The parameters substituted into the symbolic formula (exact coefficients in the roots).
+        let sets: Vec<(String, Expr)> = values
+            .iter()
+            .map(|(n, v)| {
+                let q = corners::expr::Rational::from_float(*v).expect("finite");
+                (n.to_string(), Expr::num(q))
+            })
+            .collect();
+        let substituted = symbolic.formula.subs_all(&sets);
+        let oracle = Oracle::with_params(&spec, &values).expect("oracle");
+        let pts = points_with_boundary(&oracle, &mut rng, 1000, 500);
+        near += pts.len() - 1000;
+        for o in pts {
+            let mut env: Vec<(&str, f64)> = values.clone();
+            env.push(("xo", o.0));
+            env.push(("yo", o.1));
+            let s = symbolic
+                .formula
+                .eval(env.as_slice())
+                .expect("symbolic evaluates");
+            let s2 = substituted
+                .eval(&[("xo", o.0), ("yo", o.1)])
+                .expect("substituted evaluates");
+            let n = numeric
+                .formula
+                .eval(&[("xo", o.0), ("yo", o.1)])
+                .expect("numeric evaluates");
+            compared += 1;
+            disagree += usize::from(s != n || s != s2);
+            let truth = oracle.classify(o);
+            if truth == Verdict::Uncertain {
+                continue;
+            }
+            certain += 1;
+            let u = truth == Verdict::Unsafe;
+            if s != u || n != u || s2 != u {
+                failures.push(format!(
+                    "{values:?}, obstacle {o:?}: oracle {truth:?}, symbolic {s}, substituted {s2}, numeric {n}"
+                ));
+            }
+        }
+    }
+    eprintln!(
+        "{name}: 50 parameter points, {compared} obstacles ({near} near the boundary), {certain} \
+         certified by the oracle, {} wrong, {disagree} symbolic/numeric disagreements",
+        failures.len()
+    );
+    assert!(
+        failures.is_empty(),
+        "{}",
+        failures[..failures.len().min(10)].join("\n")
+    );
+    assert!(near >= 50 * 400, "too few near-boundary points: {near}");
+    assert!(certain > compared * 9 / 10, "too few certified points");
+}
+
+/// A symbolic quartic on a domain unbounded below: a candidate `root_k` is kept only where it
+/// exists, decided against Cauchy's bound `-(1 + sum |c_i / c_n|)` (there is no lower end to
+/// compare it with); `b` of both signs gives one or three sign changes of `4 a x^3 - 2 b x`.
+#[test]
+fn quartic_unbounded_below_agrees_with_numeric_and_oracle() {
+    let src = "param a > 0\nparam b\nvehicle rectangle(1, 1/2)\ntrajectory\n    y = a*x^4 - b*x^2 for x <= 1\n";
+    let spec = corners::lang::parse(src, "unbounded.corners").unwrap_or_else(|e| panic!("{e}"));
+    let region = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{e}"));
+    assert!(region.formula.has_root());
+    check_spec(
+        "quartic_unbounded_below",
+        &spec,
+        |r| vec![("a", r.log_range(0.1, 4.0)), ("b", r.range(-3.0, 6.0))],
+        50,
+        400,
+        40,
+    );
 }

@@ -1,7 +1,8 @@
 """Reads [{"expr", "names", "values", "points"}] as JSON on stdin: parses each SymPy export with
-parse_expr, lambdifies it over (names..., xo, yo) with NumPy (once per distinct expression),
-and prints, per case, the verdict (1/0) at every point, as JSON. A parse failure is reported as
-{"error": ...} for that case."""
+parse_expr, lambdifies it over (names..., xo, yo) with NumPy (and "helper", Python source
+defining corners_root, when given), once per distinct expression, and prints, per case, the
+verdict (1/0) at every point, as JSON. A parse failure is reported as {"error": ...} for that
+case."""
 import json
 import sys
 
@@ -13,13 +14,17 @@ out = []
 cache = {}  # (expr, names) -> function: a symbolic region at several parameter points
 for case in json.load(sys.stdin):
     try:
-        key = (case["expr"], tuple(case["names"]))
+        key = (case["expr"], tuple(case["names"]), case.get("helper", ""))
         if key not in cache:
             f = parse_expr(case["expr"])
             extra = {str(s) for s in f.free_symbols} - set(case["names"])
             if extra:
                 raise ValueError(f"unexpected free symbols {sorted(extra)}")
-            cache[key] = lambdify([Symbol(n) for n in case["names"]], f, modules="numpy")
+            # Exports holding roots call corners_root (print::sympy::ROOT_HELPER defines it).
+            ns = {}
+            exec(case.get("helper", ""), ns)
+            modules = [{"corners_root": ns["corners_root"]}, "numpy"] if "corners_root" in ns else "numpy"
+            cache[key] = lambdify([Symbol(n) for n in case["names"]], f, modules=modules)
         fn = cache[key]
         pts = np.array(case["points"], dtype=float).reshape(-1, 2)
         args = [np.full(len(pts), v) for v in case["values"]] + [pts[:, 0], pts[:, 1]]

@@ -238,7 +238,7 @@ fn tangents(e: &Expr) -> Expr {
         }
         Expr::Pow(b, x) => Expr::pow(tangents(b), tangents(x)),
         Expr::Func(f, a) => Expr::func(*f, tangents(a)),
-        Expr::Piecewise(_) => e.clone(),
+        Expr::Piecewise(_) | Expr::Root { .. } => e.clone(),
     }
 }
 
@@ -256,6 +256,10 @@ fn replace(e: &Expr, from: &Expr, to: &Expr) -> Expr {
         Expr::Piecewise(bs) => {
             Expr::piecewise(bs.iter().map(|(v, c)| (replace(v, from, to), c.clone())))
         }
+        Expr::Root { coeffs, index } => Expr::root(
+            coeffs.iter().map(|c| replace(c, from, to)).collect(),
+            *index,
+        ),
     }
 }
 
