@@ -402,26 +402,35 @@ fn mathics_agrees_with_eval() {
     let started = Instant::now();
     // Mathics3 evaluates some 20 to 50 points of a small formula a second, and a symbolic
     // region of some 10 kB in a third of a second or more: every hand-built case, every example
-    // and the first few random cases, 200 points each (a symbolic example's 200 shared by its
-    // parameter points), split over two Mathics processes. A module past HUGE_MODULE (the
-    // symbolic hexagon's is 260 kB: 15 s to read in, 10 to 40 s a point on a loaded 2-core
-    // machine, and past Mathics3's $IterationLimit when points are batched) gets one point
-    // per parameter point (HUGE_POINTS in all), one evaluation each: proof that Mathics3
-    // reads and evaluates it, while SymPy and rustc compare it on thousands of points.
+    // and the first few random cases, split over two Mathics processes. Mathics3 is an
+    // interpreter: a point costs about 0.1 s plus 0.03 s per kB of module (measured: 85 kB
+    // trig_symbolic 2.3 s a point), so an example's points shrink with its module past
+    // SMALL_MODULE (200 * SMALL_MODULE / size, at least MIN_POINTS), which keeps the suite
+    // inside CI's budget; SymPy (>= 1000) and rustc (>= 10,000) carry the volume for those.
+    // A module past HUGE_MODULE gets one point per parameter point, one evaluation each
+    // (batches of such modules pass Mathics3's $IterationLimit). The symbolic quartic's corpus
+    // cases are left to the other clients: its example runs here (root helpers included).
+    const SMALL_MODULE: usize = 8_000;
+    const MIN_POINTS: usize = 24;
     const HUGE_MODULE: usize = 100_000;
     const HUGE_POINTS: usize = corpus::PARAMETER_POINTS;
     let chosen: Vec<&Case> = cases()
         .iter()
         .filter(|c| !c.name.starts_with("random_") || c.name.as_str() < "random_3")
+        .filter(|c| !c.name.starts_with("quartic_symbolic_"))
         .collect();
     let mut jobs = Vec::new();
     let mut all_pts = Vec::new();
-    let mut per_example_points: std::collections::BTreeMap<String, (usize, bool)> =
+    let mut per_example_points: std::collections::BTreeMap<String, (usize, usize)> =
         Default::default();
     for (k, case) in chosen.iter().enumerate() {
         let module = print::mathematica::module(&case.formula, &case.names(), case.window);
         let huge = module.len() > HUGE_MODULE;
-        let total = if huge { HUGE_POINTS } else { 200 };
+        let total = if huge {
+            HUGE_POINTS
+        } else {
+            (200 * SMALL_MODULE / module.len().max(SMALL_MODULE)).max(MIN_POINTS)
+        };
         let budget = total.div_ceil(share(case));
         let mut pts = defined_points(case, budget, 2 * budget / 5, 200 + k as u64);
         // Keep the near-boundary points (at the end) and enough of the others.
@@ -437,7 +446,7 @@ fn mathics_agrees_with_eval() {
             .entry(case.example.clone().unwrap_or_else(|| case.name.clone()))
             .or_default();
         entry.0 += pts.len();
-        entry.1 |= huge;
+        entry.1 = entry.1.max(total);
         let args: Vec<Vec<String>> = pts
             .iter()
             .map(|((x, y), _)| {
@@ -523,11 +532,13 @@ fn mathics_agrees_with_eval() {
         );
         tally.check("Mathics3", case, pts, &got);
     }
-    for (name, (n, huge)) in &per_example_points {
-        let want = if *huge { HUGE_POINTS } else { 200 };
-        assert!(*n >= want, "Mathics3 compared only {n} points of {name}");
-        if *huge {
-            eprintln!("clients: Mathics3: {name} is huge: {n} points only, one at a time");
+    for (name, (n, want)) in &per_example_points {
+        assert!(
+            *n >= *want,
+            "Mathics3 compared only {n} of {want} points of {name}"
+        );
+        if *want < 200 {
+            eprintln!("clients: Mathics3: {name} is large: {n} points");
         }
     }
     tally.finish("Mathics3", started);
