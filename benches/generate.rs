@@ -94,6 +94,7 @@ const OTHERS: &[(&str, Speed)] = &[
     ("trig_symbolic", Speed::Slow),
     ("exp_symbolic", Speed::Slow),
     ("sine_squared", Speed::Slow),
+    ("quartic_symbolic", Speed::Slow),
 ];
 
 fn load(file: &str, sets: &[(&str, &str)]) -> Spec {
