@@ -60,12 +60,7 @@ for case in json.load(sys.stdin):
             res = session.evaluate(expr)
             vs = [int(str(v)) for v in res.elements]
         except Exception:  # noqa: BLE001 - Mathics raises on some undefined comparisons
-            vs = []
-            for p in pts:
-                try:
-                    vs.append(verdict(session.evaluate("unsafe[" + ", ".join(p) + "]")))
-                except Exception:  # noqa: BLE001
-                    vs.append(-1)
+            vs = one_by_one(pts)
         out.append({"verdicts": vs, "seconds": time.time() - t0})
     except Exception as e:  # noqa: BLE001
         out.append({"error": f"{type(e).__name__}: {e}"})

@@ -195,41 +195,37 @@ impl Decider {
 
     /// The sign of a simplified, reduced difference `d`, forking when the facts do not decide.
     fn sign_reduced(&mut self, d: Expr) -> Result<Ordering, RegionError> {
+        if let Some(ord) = self.decided(&d) {
+            return Ok(ord);
+        }
+        // Products of sums hide cancellations (`(a/sqrt(q) + b/sqrt(q)) sqrt(q)` is `a + b`):
+        // multiplied out, the difference may be decided, or at least smaller.
+        let expanded = self.simplify(d.clone().expand());
+        if expanded == d || size(&expanded) > size(&d) {
+            return self.fork_once(d);
+        }
+        match self.decided(&expanded) {
+            Some(ord) => Ok(ord),
+            None => self.fork_once(expanded),
+        }
+    }
+
+    /// The sign of `d` where it is a number or the facts decide it.
+    fn decided(&self, d: &Expr) -> Option<Ordering> {
         if d.is_zero() {
-            return Ok(Ordering::Equal);
+            return Some(Ordering::Equal);
         }
         if d.is_constant() {
-            return Ok(compare(&d, &Expr::zero())
-                .unwrap_or_else(|| approx(&d).partial_cmp(&0.0).unwrap_or(Ordering::Equal)));
+            return Some(
+                compare(d, &Expr::zero())
+                    .unwrap_or_else(|| approx(d).partial_cmp(&0.0).unwrap_or(Ordering::Equal)),
+            );
         }
-        match self.facts.sign(&d) {
-            Sign::Positive => Ok(Ordering::Greater),
-            Sign::Negative => Ok(Ordering::Less),
-            Sign::Zero => Ok(Ordering::Equal),
-            // Products of sums hide cancellations (`(a/sqrt(q) + b/sqrt(q)) sqrt(q)` is
-            // `a + b`): multiplied out, the difference may be decided, or at least smaller.
-            _ => {
-                let expanded = self.simplify(d.clone().expand());
-                if expanded == d || size(&expanded) > size(&d) {
-                    return self.fork_once(d);
-                }
-                if expanded.is_zero() {
-                    return Ok(Ordering::Equal);
-                }
-                if expanded.is_constant() {
-                    return Ok(compare(&expanded, &Expr::zero()).unwrap_or_else(|| {
-                        approx(&expanded)
-                            .partial_cmp(&0.0)
-                            .unwrap_or(Ordering::Equal)
-                    }));
-                }
-                match self.facts.sign(&expanded) {
-                    Sign::Positive => Ok(Ordering::Greater),
-                    Sign::Negative => Ok(Ordering::Less),
-                    Sign::Zero => Ok(Ordering::Equal),
-                    _ => self.fork_once(expanded),
-                }
-            }
+        match self.facts.sign(d) {
+            Sign::Positive => Some(Ordering::Greater),
+            Sign::Negative => Some(Ordering::Less),
+            Sign::Zero => Some(Ordering::Equal),
+            _ => None,
         }
     }
 
