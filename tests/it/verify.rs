@@ -2,7 +2,8 @@
 //! installed (`.ci/verify-deps.sh`), end-to-end verification, a dropped clause caught as a
 //! real missed point, and a spurious clause caught as a real false alarm.
 //!
-//! Without z3 the solver tests print a note and pass, unless `CORNERS_REQUIRE_Z3=1`.
+//! Without z3 the solver tests skip loudly, or fail under `CORNERS_REQUIRE_CLIENTS=1` (see
+//! `tools.rs`).
 
 use corners::expr::{Expr, Formula};
 use corners::lang::Spec;
@@ -22,15 +23,7 @@ fn load(name: &str) -> (Spec, Region) {
 }
 
 fn z3() -> bool {
-    let ok = z3_available();
-    if !ok {
-        assert!(
-            std::env::var("CORNERS_REQUIRE_Z3").is_err(),
-            "z3 is required (CORNERS_REQUIRE_Z3) but not installed: run .ci/verify-deps.sh"
-        );
-        eprintln!("z3 not installed (.ci/verify-deps.sh installs it): skipping");
-    }
-    ok
+    crate::tools::available("z3", z3_available(), ".ci/verify-deps.sh")
 }
 
 const TIMEOUT: Duration = Duration::from_secs(20);

@@ -460,6 +460,9 @@ fn explicit_window_and_errors() {
         [1.0, 1.0, 0.0, 1.0],
         [0.0, 1.0, 2.0, 1.0],
         [f64::NAN, 1.0, 0.0, 1.0],
+        // Issue 15, item 9: a width that overflows to infinity used to hang the axis code.
+        [-1e308, 1e308, 0.0, 1.0],
+        [0.0, 1.0, -1.7e308, 1.7e308],
     ] {
         let bad = Figure::new(spec, region, Some(w));
         assert!(matches!(bad, Err(PlotError::Window(_))), "{w:?}");

@@ -6,11 +6,12 @@
 //! arguments (the values `Formula::eval`, i.e. `check`, evaluates the formula with).
 //!
 //! Every example is also snapshotted in every export format of `corners region`
-//! (`clients/snapshots/exports/export__<example>__<format>.snap`), each export's promised shape
+//! (`tests/it/clients/snapshots/exports/export__<example>__<format>.snap`), each export's promised shape
 //! asserted first; the CLI must print exactly those snapshots.
 //!
-//! The clients are installed by `.ci/clients.sh`. A missing client fails its test with a
-//! message saying so, unless `CORNERS_SKIP_CLIENTS=1`, which skips it with a printed notice.
+//! The clients are installed by `.ci/clients.sh`. A missing client skips its test with a line
+//! saying so, or fails it under `CORNERS_REQUIRE_CLIENTS=1` (as in CI); `CORNERS_SKIP_CLIENTS=1`
+//! skips every client test (see `tools.rs`).
 //!
 //! Agreement is checked where `eval`'s computation is real-valued (every intermediate value
 //! finite): there NaN, `Indeterminate`, complex results and `zoo` of the different tools do not
@@ -20,13 +21,9 @@
 //! 1e-12 (rounding differs between tools there), and such points are printed and counted, and
 //! must stay under 0.1%.
 
-#[path = "clients/corpus.rs"]
 mod corpus;
-#[path = "clients/examples.rs"]
 mod examples;
-#[path = "clients/exports.rs"]
 mod exports;
-#[path = "clients/points.rs"]
 mod points;
 
 use corners::expr::{print, Formula};
@@ -63,19 +60,16 @@ fn runs(cmd: &str, args: &[&str]) -> bool {
         .is_ok_and(|s| s.success())
 }
 
-/// `Some(())` when the client is usable; else a skip notice (with `CORNERS_SKIP_CLIENTS=1`) or
-/// a failure saying how to install it.
+/// `Some(())` when the client is usable; else a loud skip (or a failure where clients are
+/// required, see [`crate::tools`]). `CORNERS_SKIP_CLIENTS=1` skips every client suite.
 fn require(client: &str, available: bool) -> Option<()> {
-    if available {
-        return Some(());
-    }
-    if std::env::var("CORNERS_SKIP_CLIENTS").is_ok_and(|v| v == "1") {
-        eprintln!("clients: SKIPPED the {client} test: {client} is not installed (CORNERS_SKIP_CLIENTS=1)");
+    if crate::tools::skip_requested() {
+        crate::tools::notice(&format!(
+            "SKIPPED: the {client} test (CORNERS_SKIP_CLIENTS=1)"
+        ));
         return None;
     }
-    panic!(
-        "{client} is not installed: run `.ci/clients.sh` (or set CORNERS_SKIP_CLIENTS=1 to skip)"
-    );
+    crate::tools::available(client, available, ".ci/clients.sh").then_some(())
 }
 
 fn katex_dir() -> PathBuf {
@@ -299,7 +293,7 @@ fn katex_renders_every_latex_export() {
     }
     let input =
         serde_json::to_string(&bodies.iter().map(|(_, b)| b).collect::<Vec<_>>()).expect("json");
-    let script = root().join("tests/clients/katex_check.js");
+    let script = root().join("tests/it/clients/katex_check.js");
     let out = pipe(
         "node",
         &[&script.to_string_lossy(), &katex_dir().to_string_lossy()],
@@ -357,7 +351,7 @@ fn sympy_agrees_with_eval() {
         }));
         all_pts.push(pts);
     }
-    let script = root().join("tests/clients/sympy_check.py");
+    let script = root().join("tests/it/clients/sympy_check.py");
     let out = pipe(
         &python(),
         &[&script.to_string_lossy()],
@@ -461,7 +455,7 @@ fn mathics_agrees_with_eval() {
         all_pts.push(pts);
     }
     let script = root()
-        .join("tests/clients/mathics_check.py")
+        .join("tests/it/clients/mathics_check.py")
         .to_string_lossy()
         .into_owned();
     // Two workers; the jobs of one module stay together (the script reads a module in once for
@@ -698,7 +692,7 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
 #[test]
 fn export_snapshots() {
     let mut settings = insta::Settings::clone_current();
-    settings.set_snapshot_path("clients/snapshots");
+    settings.set_snapshot_path("snapshots");
     settings.set_prepend_module_to_snapshot(false);
     let _guard = settings.bind_to_scope();
     for case in corpus::hand_built().iter().filter(|c| {
@@ -1024,7 +1018,7 @@ fn digest_if_huge(text: &str) -> String {
 }
 
 /// The snapshot directory of the exports and the names of the snapshots it must hold.
-const EXPORTS_DIR: &str = "clients/snapshots/exports";
+const EXPORTS_DIR: &str = "snapshots/exports";
 
 #[test]
 fn every_example_in_every_export_format_is_snapshotted() {
@@ -1059,7 +1053,7 @@ fn every_example_in_every_export_format_is_snapshotted() {
         }
     }
     // No snapshot of an example or format that no longer exists.
-    let dir = root().join("tests").join(EXPORTS_DIR);
+    let dir = root().join("tests/it/clients").join(EXPORTS_DIR);
     let mut found: Vec<String> = std::fs::read_dir(&dir)
         .expect("the snapshot directory")
         .filter_map(Result::ok)

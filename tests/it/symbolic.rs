@@ -2,7 +2,7 @@
 //! parameter points, agrees with the numeric generation at those values and with the
 //! independent brute-force oracle.
 
-mod oracle;
+use corners_oracle as oracle;
 
 use corners::expr::Expr;
 use corners::lang::Spec;

@@ -3,7 +3,7 @@
 //!
 //! Heavier runs (more points per instance, more instances): `CORNERS_ORACLE_HEAVY=1`.
 
-mod oracle;
+use corners_oracle as oracle;
 
 use corners::expr::{Expr, Formula};
 use corners::lang::{Axis, Shape, Spec};

@@ -8,10 +8,10 @@
 //! Every number is an exact dyadic rational, so the spec is exact and its vertices are exactly
 //! representable in `f64`.
 
-use super::build::{bound, piece, q};
-use super::{convex_hull, Pt, Rng};
-use corners::expr::{Expr, Func};
-use corners::lang::{Axis, Piece, Shape, Spec};
+use crate::build::{bound, piece, q};
+use crate::{convex_hull, Pt, Rng};
+use corners_expr::{Expr, Func};
+use corners_lang::{Axis, Piece, Shape, Spec};
 
 /// One random instance.
 #[derive(Clone, Debug)]

@@ -1,0 +1,15 @@
+//! The integration tests of the `corners` package, in one test binary (parry's layout: one
+//! link of the whole tree instead of one per file). Each module is one suite; `cargo test
+//! --test it MODULE::` runs one of them, e.g. `cargo test --test it region_oracle::`.
+
+mod call;
+mod cli;
+mod clients;
+mod plan;
+mod plot;
+mod program;
+mod region_oracle;
+mod region_snapshots;
+mod symbolic;
+mod tools;
+mod verify;
