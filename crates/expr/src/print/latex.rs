@@ -14,7 +14,7 @@
 //! disjunct, and each conjunct of those, on a line of its own, so that long regions do not run
 //! off the page.
 
-use super::{half, split_sign};
+use super::{fraction, half, write_signed, write_terms};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -239,25 +239,8 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
         }
         Expr::Pi => out.push_str("\\pi"),
         Expr::Sym(s) => out.push_str(&symbol(s)),
-        Expr::Add(ts) => {
-            for (i, t) in ts.iter().enumerate() {
-                let (neg, mag) = split_sign(t);
-                match (i, neg) {
-                    (0, true) => out.push('-'),
-                    (0, false) => {}
-                    (_, true) => out.push_str(" - "),
-                    (_, false) => out.push_str(" + "),
-                }
-                write_expr(out, &mag, Prec::Product);
-            }
-        }
-        Expr::Mul(_) => {
-            let (neg, mag) = split_sign(e);
-            if neg {
-                out.push('-');
-            }
-            write_product(out, &mag);
-        }
+        Expr::Add(ts) => write_terms(out, ts, |out, t| write_expr(out, t, Prec::Product)),
+        Expr::Mul(_) => write_signed(out, e, write_product),
         Expr::Pow(b, x) => match x.as_rational() {
             Some(q) if q.is_negative() => write_product(out, e),
             _ => write_power(out, b, x),
@@ -335,25 +318,13 @@ fn join_factors(out: &mut String, fs: &[Expr]) {
 
 /// A product with nonnegative coefficient: `\frac{3}{4} x`, `\frac{x y}{2 z^{2}}`.
 fn write_product(out: &mut String, e: &Expr) {
-    let fs = match e {
-        Expr::Mul(fs) => fs.clone(),
-        e => vec![e.clone()],
-    };
+    let (factors, mut den) = fraction(e);
     let mut coeff = Rational::one();
     let mut num = Vec::new();
-    let mut den = Vec::new();
-    for f in fs {
-        match &f {
+    for f in factors {
+        match f {
             Expr::Num(q) => coeff *= q,
-            Expr::Pow(b, x) if x.as_rational().is_some_and(|q| q.is_negative()) => {
-                let q = -x.as_rational().cloned().unwrap_or_else(Rational::one);
-                den.push(if q.is_one() {
-                    (**b).clone()
-                } else {
-                    Expr::Pow(b.clone(), Box::new(Expr::Num(q)))
-                });
-            }
-            _ => num.push(f),
+            f => num.push(f),
         }
     }
     let p = Expr::Num(Rational::from_integer(coeff.numer().clone()));

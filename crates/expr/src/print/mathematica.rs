@@ -19,11 +19,11 @@
 //! With symbolic parameters the `RegionPlot` call leaves them as symbols: give them values
 //! first (`w = 2; h = 1;`), as the comment above the call says.
 
-use super::{half, positive_constant, split_sign};
+use super::{fraction, write_quotient, write_signed, write_terms, PowerForm, Prec};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
-use num_traits::{One, Signed};
+use num_traits::Signed;
 
 /// A Wolfram Language definition of `unsafe[params..., xo, yo]` followed by
 /// `RegionPlot[unsafe[params..., xo, yo], {xo, xmin, xmax}, {yo, ymin, ymax}]`, where
@@ -130,16 +130,6 @@ fn symbol(name: &str) -> String {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
-    Lowest,
-    Sum,
-    Product,
-    Neg,
-    Power,
-    Atom,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 enum FPrec {
     Or,
     And,
@@ -147,28 +137,7 @@ enum FPrec {
 }
 
 fn prec(e: &Expr) -> Prec {
-    match e {
-        Expr::Num(q) if q.is_negative() => Prec::Neg,
-        Expr::Num(q) if !q.is_integer() => Prec::Product,
-        Expr::Num(_)
-        | Expr::Pi
-        | Expr::Sym(_)
-        | Expr::Func(..)
-        | Expr::Piecewise(_)
-        | Expr::Root { .. } => Prec::Atom,
-        Expr::Add(_) => Prec::Sum,
-        Expr::Mul(fs) => match fs.first() {
-            Some(Expr::Num(q)) if q.is_negative() => Prec::Neg,
-            _ => Prec::Product,
-        },
-        Expr::Pow(b, x) => match x.as_rational() {
-            Some(q) if *q == half() => Prec::Atom,
-            Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => {
-                Prec::Product
-            }
-            _ => Prec::Power,
-        },
-    }
+    Prec::of(e, false)
 }
 
 fn rational(q: &Rational) -> String {
@@ -207,25 +176,8 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
         }
         Expr::Pi => out.push_str("Pi"),
         Expr::Sym(s) => out.push_str(&symbol(s)),
-        Expr::Add(ts) => {
-            for (i, t) in ts.iter().enumerate() {
-                let (neg, mag) = split_sign(t);
-                match (i, neg) {
-                    (0, true) => out.push('-'),
-                    (0, false) => {}
-                    (_, true) => out.push_str(" - "),
-                    (_, false) => out.push_str(" + "),
-                }
-                write_expr(out, &mag, Prec::Product);
-            }
-        }
-        Expr::Mul(_) => {
-            let (neg, mag) = split_sign(e);
-            if neg {
-                out.push('-');
-            }
-            write_product(out, &mag);
-        }
+        Expr::Add(ts) => write_terms(out, ts, |out, t| write_expr(out, t, Prec::Product)),
+        Expr::Mul(_) => write_signed(out, e, write_product),
         Expr::Pow(b, x) => write_power(out, b, x),
         Expr::Func(f, a) => {
             out.push_str(func_name(*f));
@@ -264,81 +216,40 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
     }
 }
 
-/// A product with nonnegative coefficient: `(3/4)*a*b/(c*d^2)`.
+/// A product with nonnegative coefficient, `a*b/(c*d)`; a rational coefficient is
+/// parenthesised: `(3/4)*x`.
 fn write_product(out: &mut String, e: &Expr) {
-    let fs = match e {
-        Expr::Mul(fs) => fs.clone(),
-        e => vec![e.clone()],
-    };
-    let mut num = Vec::new();
-    let mut den = Vec::new();
-    for f in fs {
-        match &f {
-            Expr::Pow(b, x) if x.as_rational().is_some_and(|q| q.is_negative()) => {
-                let q = -x.as_rational().cloned().unwrap_or_else(Rational::one);
-                den.push(if q.is_one() {
-                    (**b).clone()
-                } else {
-                    Expr::Pow(b.clone(), Box::new(Expr::Num(q)))
-                });
-            }
-            _ => num.push(f),
-        }
-    }
-    if num.is_empty() {
-        out.push('1');
-    }
-    for (i, f) in num.iter().enumerate() {
-        if i > 0 {
-            out.push('*');
-        }
-        match f {
-            // A rational coefficient is parenthesised: (3/4)*x.
-            Expr::Num(q) if !q.is_integer() => {
-                out.push('(');
-                out.push_str(&rational(q));
-                out.push(')');
-            }
-            f => write_expr(out, f, Prec::Power),
-        }
-    }
-    if !den.is_empty() {
-        out.push('/');
-        if den.len() > 1 {
+    let (num, den) = fraction(e);
+    write_quotient(out, &num, &den, |out, f| match f {
+        Expr::Num(q) if !q.is_integer() => {
             out.push('(');
-        }
-        for (i, f) in den.iter().enumerate() {
-            if i > 0 {
-                out.push('*');
-            }
-            write_expr(out, f, Prec::Power);
-        }
-        if den.len() > 1 {
-            out.push(')');
-        }
-    }
-}
-
-fn write_power(out: &mut String, b: &Expr, x: &Expr) {
-    match x.as_rational() {
-        Some(q) if *q == half() => {
-            out.push_str("Sqrt[");
-            write_expr(out, b, Prec::Lowest);
-            out.push(']');
-        }
-        Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => {
-            if q.numer().bit(0) {
-                out.push_str("Sign[");
-                write_expr(out, b, Prec::Lowest);
-                out.push_str("]*");
-            }
-            out.push_str("Abs[");
-            write_expr(out, b, Prec::Lowest);
-            out.push_str("]^(");
             out.push_str(&rational(q));
             out.push(')');
         }
-        _ => {
+        f => write_expr(out, f, Prec::Power),
+    });
+}
+
+fn write_power(out: &mut String, b: &Expr, x: &Expr) {
+    let call = |out: &mut String, name: &str, e: &Expr| {
+        out.push_str(name);
+        out.push('[');
+        write_expr(out, e, Prec::Lowest);
+        out.push(']');
+    };
+    match PowerForm::of(b, x) {
+        PowerForm::Sqrt => call(out, "Sqrt", b),
+        PowerForm::OddRoot { q, signed } => {
+            if signed {
+                call(out, "Sign", b);
+                out.push('*');
+            }
+            call(out, "Abs", b);
+            out.push_str("^(");
+            out.push_str(&rational(q));
+            out.push(')');
+        }
+        PowerForm::Power => {
             write_expr(out, b, Prec::Atom);
             out.push('^');
             match x.as_rational() {
@@ -359,12 +270,8 @@ fn write_power(out: &mut String, b: &Expr, x: &Expr) {
 
 fn rel_op(r: Rel) -> &'static str {
     match r {
-        Rel::Lt => "<",
-        Rel::Le => "<=",
         Rel::Eq => "==",
-        Rel::Ne => "!=",
-        Rel::Ge => ">=",
-        Rel::Gt => ">",
+        r => r.symbol(),
     }
 }
 

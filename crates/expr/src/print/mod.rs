@@ -43,3 +43,170 @@ fn split_sign(e: &Expr) -> (bool, Expr) {
         _ => (false, e.clone()),
     }
 }
+
+/// The factors of a product with nonnegative coefficient, as numerator and denominator: a
+/// factor `b^(-q)` (negative rational exponent) goes to the denominator as `b^q` (`b` when
+/// `q = 1`); every other factor, numbers included, stays in the numerator, in order.
+fn fraction(e: &Expr) -> (Vec<Expr>, Vec<Expr>) {
+    let factors: &[Expr] = match e {
+        Expr::Mul(fs) => fs,
+        e => std::slice::from_ref(e),
+    };
+    let mut num = Vec::new();
+    let mut den = Vec::new();
+    for f in factors {
+        match f {
+            Expr::Pow(b, x) if x.as_rational().is_some_and(|q| q.is_negative()) => {
+                let q = -x.as_rational().cloned().unwrap_or_else(Rational::one);
+                den.push(if q.is_one() {
+                    (**b).clone()
+                } else {
+                    Expr::Pow(b.clone(), Box::new(Expr::Num(q)))
+                });
+            }
+            f => num.push(f.clone()),
+        }
+    }
+    (num, den)
+}
+
+/// Write the terms of a sum with their signs as operators (`-a + b - c`); `term` writes a
+/// term's magnitude.
+fn write_terms(out: &mut String, terms: &[Expr], mut term: impl FnMut(&mut String, &Expr)) {
+    for (i, t) in terms.iter().enumerate() {
+        let (neg, mag) = split_sign(t);
+        out.push_str(match (i, neg) {
+            (0, true) => "-",
+            (0, false) => "",
+            (_, true) => " - ",
+            (_, false) => " + ",
+        });
+        term(out, &mag);
+    }
+}
+
+/// Write a product's sign, then its magnitude with `magnitude`.
+fn write_signed(out: &mut String, e: &Expr, magnitude: impl FnOnce(&mut String, &Expr)) {
+    let (neg, mag) = split_sign(e);
+    if neg {
+        out.push('-');
+    }
+    magnitude(out, &mag);
+}
+
+/// Write `items` separated by `sep`, each with `item`.
+fn write_joined(
+    out: &mut String,
+    items: &[Expr],
+    sep: &str,
+    mut item: impl FnMut(&mut String, &Expr),
+) {
+    for (i, e) in items.iter().enumerate() {
+        if i > 0 {
+            out.push_str(sep);
+        }
+        item(out, e);
+    }
+}
+
+/// Write a product `num/den` in a linear syntax: `1` for an empty numerator, factors joined by
+/// `*`, and `/d` or `/(d1*d2)` for a nonempty denominator; `factor` writes one factor.
+fn write_quotient(
+    out: &mut String,
+    num: &[Expr],
+    den: &[Expr],
+    mut factor: impl FnMut(&mut String, &Expr),
+) {
+    if num.is_empty() {
+        out.push('1');
+    }
+    write_joined(out, num, "*", &mut factor);
+    if !den.is_empty() {
+        out.push('/');
+        if den.len() > 1 {
+            out.push('(');
+        }
+        write_joined(out, den, "*", &mut factor);
+        if den.len() > 1 {
+            out.push(')');
+        }
+    }
+}
+
+/// How a power `b^x` is written where roots are real: `b^(1/2)` as a square root, `b^(p/q)`
+/// with odd `q` and a base not known positive as a real odd root (`sign(b)*|b|^(p/q)` for odd
+/// `p`, `|b|^(p/q)` for even `p`, as [`crate::eval`] evaluates it), anything else as a power.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum PowerForm<'a> {
+    /// `sqrt(b)`.
+    Sqrt,
+    /// A real odd root with exponent `q`; `signed` for an odd numerator.
+    OddRoot {
+        /// The exponent.
+        q: &'a Rational,
+        /// Whether `sign(b)` multiplies the root (odd numerator).
+        signed: bool,
+    },
+    /// `b^x`.
+    Power,
+}
+
+impl PowerForm<'_> {
+    /// The form of `b^x`.
+    fn of<'a>(b: &Expr, x: &'a Expr) -> PowerForm<'a> {
+        match x.as_rational() {
+            Some(q) if *q == half() => PowerForm::Sqrt,
+            Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => {
+                PowerForm::OddRoot {
+                    q,
+                    signed: q.numer().bit(0),
+                }
+            }
+            _ => PowerForm::Power,
+        }
+    }
+}
+
+/// Binding strength in the linear syntaxes (SymPy, Mathematica): higher binds tighter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Prec {
+    /// Top level, function arguments.
+    Lowest,
+    /// `a + b`.
+    Sum,
+    /// `a*b`, `a/b`.
+    Product,
+    /// `-a`.
+    Neg,
+    /// `a^b`.
+    Power,
+    /// Numbers, symbols, calls.
+    Atom,
+}
+
+impl Prec {
+    /// The binding strength of `e` as printed; a fraction `p/q` is an atom where the syntax
+    /// writes it as one (`Rational(p, q)`), else a product.
+    fn of(e: &Expr, rational_is_atom: bool) -> Prec {
+        match e {
+            Expr::Num(q) if q.is_negative() => Prec::Neg,
+            Expr::Num(q) if !q.is_integer() && !rational_is_atom => Prec::Product,
+            Expr::Num(_)
+            | Expr::Pi
+            | Expr::Sym(_)
+            | Expr::Func(..)
+            | Expr::Piecewise(_)
+            | Expr::Root { .. } => Prec::Atom,
+            Expr::Add(_) => Prec::Sum,
+            Expr::Mul(fs) => match fs.first() {
+                Some(Expr::Num(q)) if q.is_negative() => Prec::Neg,
+                _ => Prec::Product,
+            },
+            Expr::Pow(b, x) => match PowerForm::of(b, x) {
+                PowerForm::Sqrt => Prec::Atom,
+                PowerForm::OddRoot { .. } => Prec::Product,
+                PowerForm::Power => Prec::Power,
+            },
+        }
+    }
+}

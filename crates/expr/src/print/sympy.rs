@@ -14,11 +14,11 @@
 //! undefined function; [`ROOT_HELPER`] is the Python (NumPy) definition of its value, to pass to
 //! `lambdify` as `modules=[{"corners_root": corners_root}, "numpy"]`.
 
-use super::{half, positive_constant, split_sign};
+use super::{fraction, write_quotient, write_signed, write_terms, PowerForm, Prec};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
-use num_traits::{One, Signed};
+use num_traits::Signed;
 
 /// The formula as one SymPy expression.
 ///
@@ -239,16 +239,6 @@ const RESERVED: &[&str] = &[
     "pprint",
 ];
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum Prec {
-    Lowest,
-    Sum,
-    Product,
-    Neg,
-    Power,
-    Atom,
-}
-
 fn rational(q: &Rational) -> String {
     if q.is_integer() {
         q.numer().to_string()
@@ -268,40 +258,12 @@ fn symbol(name: &str) -> String {
 fn func_name(f: Func) -> &'static str {
     match f {
         Func::Abs => "Abs",
-        Func::Sin => "sin",
-        Func::Cos => "cos",
-        Func::Tan => "tan",
-        Func::Asin => "asin",
-        Func::Acos => "acos",
-        Func::Atan => "atan",
-        Func::Exp => "exp",
-        Func::Log => "log",
+        f => f.name(),
     }
 }
 
 fn prec(e: &Expr) -> Prec {
-    match e {
-        Expr::Num(q) if q.is_negative() => Prec::Neg,
-        Expr::Num(q) if !q.is_integer() => Prec::Atom,
-        Expr::Num(_)
-        | Expr::Pi
-        | Expr::Sym(_)
-        | Expr::Func(..)
-        | Expr::Piecewise(_)
-        | Expr::Root { .. } => Prec::Atom,
-        Expr::Add(_) => Prec::Sum,
-        Expr::Mul(fs) => match fs.first() {
-            Some(Expr::Num(q)) if q.is_negative() => Prec::Neg,
-            _ => Prec::Product,
-        },
-        Expr::Pow(b, x) => match x.as_rational() {
-            Some(q) if *q == half() => Prec::Atom,
-            Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => {
-                Prec::Product
-            }
-            _ => Prec::Power,
-        },
-    }
+    Prec::of(e, true)
 }
 
 fn write_expr(out: &mut String, e: &Expr, min: Prec) {
@@ -317,25 +279,8 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
         }),
         Expr::Pi => out.push_str("pi"),
         Expr::Sym(s) => out.push_str(&symbol(s)),
-        Expr::Add(ts) => {
-            for (i, t) in ts.iter().enumerate() {
-                let (neg, mag) = split_sign(t);
-                match (i, neg) {
-                    (0, true) => out.push('-'),
-                    (0, false) => {}
-                    (_, true) => out.push_str(" - "),
-                    (_, false) => out.push_str(" + "),
-                }
-                write_expr(out, &mag, Prec::Product);
-            }
-        }
-        Expr::Mul(_) => {
-            let (neg, mag) = split_sign(e);
-            if neg {
-                out.push('-');
-            }
-            write_product(out, &mag);
-        }
+        Expr::Add(ts) => write_terms(out, ts, |out, t| write_expr(out, t, Prec::Product)),
+        Expr::Mul(_) => write_signed(out, e, write_product),
         Expr::Pow(b, x) => write_power(out, b, x),
         Expr::Func(f, a) => {
             out.push_str(func_name(*f));
@@ -369,87 +314,32 @@ fn write_expr(out: &mut String, e: &Expr, min: Prec) {
     }
 }
 
-/// A product with nonnegative coefficient, `a*b/(c*d)`.
+/// A product with nonnegative coefficient, `a*b/(c*d)` (a `Rational(p, q)` factor is one atom).
 fn write_product(out: &mut String, e: &Expr) {
-    let fs = match e {
-        Expr::Mul(fs) => fs.clone(),
-        e => vec![e.clone()],
-    };
-    let mut num = Vec::new();
-    let mut den = Vec::new();
-    for f in fs {
-        match &f {
-            Expr::Pow(b, x) if x.as_rational().is_some_and(|q| q.is_negative()) => {
-                let q = x.as_rational().cloned().unwrap_or_else(Rational::one);
-                den.push(Expr::Pow(b.clone(), Box::new(Expr::Num(-q))));
-            }
-            Expr::Num(q) if !q.is_integer() => {
-                // Rational(p, q) is one atom; keep it as a factor.
-                num.push(f.clone());
-            }
-            _ => num.push(f),
-        }
-    }
-    let den: Vec<Expr> = den
-        .into_iter()
-        .map(|d| {
-            if let Expr::Pow(b, x) = &d {
-                if x.is_one() {
-                    (**b).clone()
-                } else {
-                    d
-                }
-            } else {
-                d
-            }
-        })
-        .collect();
-    if num.is_empty() {
-        out.push('1');
-    }
-    for (i, f) in num.iter().enumerate() {
-        if i > 0 {
-            out.push('*');
-        }
-        write_expr(out, f, Prec::Power);
-    }
-    if !den.is_empty() {
-        out.push('/');
-        if den.len() > 1 {
-            out.push('(');
-        }
-        for (i, f) in den.iter().enumerate() {
-            if i > 0 {
-                out.push('*');
-            }
-            write_expr(out, f, Prec::Power);
-        }
-        if den.len() > 1 {
-            out.push(')');
-        }
-    }
+    let (num, den) = fraction(e);
+    write_quotient(out, &num, &den, |out, f| write_expr(out, f, Prec::Power));
 }
 
 fn write_power(out: &mut String, b: &Expr, x: &Expr) {
-    match x.as_rational() {
-        Some(q) if *q == half() => {
-            out.push_str("sqrt(");
-            write_expr(out, b, Prec::Lowest);
-            out.push(')');
-        }
-        Some(q) if !q.is_integer() && q.denom().bit(0) && !positive_constant(b) => {
+    let call = |out: &mut String, name: &str, e: &Expr| {
+        out.push_str(name);
+        out.push('(');
+        write_expr(out, e, Prec::Lowest);
+        out.push(')');
+    };
+    match PowerForm::of(b, x) {
+        PowerForm::Sqrt => call(out, "sqrt", b),
+        PowerForm::OddRoot { q, signed } => {
             // Real odd root, as crate::eval.
-            if q.numer().bit(0) {
-                out.push_str("sign(");
-                write_expr(out, b, Prec::Lowest);
-                out.push_str(")*");
+            if signed {
+                call(out, "sign", b);
+                out.push('*');
             }
-            out.push_str("Abs(");
-            write_expr(out, b, Prec::Lowest);
-            out.push_str(")**");
+            call(out, "Abs", b);
+            out.push_str("**");
             out.push_str(&rational(q));
         }
-        _ => {
+        PowerForm::Power => {
             write_expr(out, b, Prec::Atom);
             out.push_str("**");
             match x.as_rational() {
