@@ -3,4 +3,5 @@
 
 mod api;
 mod corpus;
+mod grammar;
 mod roundtrip;
