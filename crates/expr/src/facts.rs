@@ -15,7 +15,7 @@
 //! thus means that no such point exists (the facts contradict each other, or the expression is
 //! nowhere defined under them); public answers report it as `Unknown`.
 
-use crate::assume::{Sign, ALL, NEG, POS, ZERO};
+use crate::assume::{ALL, NEG, POS, ZERO};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::interval::Interval;
@@ -24,6 +24,16 @@ use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
 use std::collections::{BTreeSet, HashMap};
 use std::sync::{Mutex, MutexGuard, PoisonError};
+
+mod bits;
+mod prep;
+
+use bits::{
+    interval_bits, is_exact, power_bits, quadratic_surd_sign, rational_bits, refine, unit_part,
+};
+pub(crate) use bits::{neg_bits, plus_bits, times_bits};
+pub(crate) use prep::difference;
+use prep::{bounds, relations, Bound};
 
 /// How deep derived sign questions (function arguments shifted by constants) nest.
 pub const DEPTH: u32 = 3;
@@ -35,185 +45,10 @@ const ROUNDS: usize = 8;
 const MEMO: usize = 4096;
 
 /// The enclosure of a symbol without any bound.
-const EVERYTHING: Interval = Interval {
+pub(crate) const EVERYTHING: Interval = Interval {
     lo: f64::NEG_INFINITY,
     hi: f64::INFINITY,
 };
-
-/// The sign set of `-x` for `x` in `b`.
-pub(crate) fn neg_bits(b: u8) -> u8 {
-    (b & ZERO) | ((b & NEG) << 2) | ((b & POS) >> 2)
-}
-
-/// The sign set of `x * y` for `x` in `a`, `y` in `b`.
-pub(crate) fn times_bits(a: u8, b: u8) -> u8 {
-    let mut out = 0;
-    for x in [NEG, ZERO, POS] {
-        for y in [NEG, ZERO, POS] {
-            if a & x != 0 && b & y != 0 {
-                out |= if x == ZERO || y == ZERO {
-                    ZERO
-                } else if x == y {
-                    POS
-                } else {
-                    NEG
-                };
-            }
-        }
-    }
-    out
-}
-
-/// The sign set of `x + y` for `x` in `a`, `y` in `b`.
-pub(crate) fn plus_bits(a: u8, b: u8) -> u8 {
-    let mut out = 0;
-    for x in [NEG, ZERO, POS] {
-        for y in [NEG, ZERO, POS] {
-            if a & x != 0 && b & y != 0 {
-                out |= if x == ZERO {
-                    y
-                } else if y == ZERO || x == y {
-                    x
-                } else {
-                    ALL
-                };
-            }
-        }
-    }
-    out
-}
-
-/// The sign set of a rational.
-fn rational_bits(q: &Rational) -> u8 {
-    if q.is_positive() {
-        POS
-    } else if q.is_negative() {
-        NEG
-    } else {
-        ZERO
-    }
-}
-
-/// The sign set of every point of `iv`.
-fn interval_bits(iv: &Interval) -> u8 {
-    Sign::of_f64_interval(iv).bits()
-}
-
-/// Whether the set is one sign exactly.
-fn is_exact(b: u8) -> bool {
-    matches!(b, POS | NEG | ZERO)
-}
-
-/// `iv` narrowed to the half-lines the sign set allows (an enclosure where the value is
-/// defined); `None` when nothing is known.
-fn refine(iv: Option<Interval>, bits: u8) -> Option<Interval> {
-    if bits == 0 || bits == ALL {
-        return iv;
-    }
-    let mut v = iv.unwrap_or(EVERYTHING);
-    if bits & NEG == 0 {
-        v.lo = v.lo.max(0.0);
-    }
-    if bits & POS == 0 {
-        v.hi = v.hi.min(0.0);
-    }
-    (v.lo <= v.hi).then_some(v)
-}
-
-/// A fact as `d REL 0` with `REL` one of `>`, `>=`, `=`, `!=`.
-fn fact_difference(f: &Formula) -> Option<(Expr, Rel)> {
-    match f {
-        Formula::Rel(a, r, b) => {
-            let d = difference(a, b);
-            Some(match r {
-                Rel::Gt | Rel::Ge | Rel::Eq | Rel::Ne => (d, *r),
-                Rel::Lt => (-d, Rel::Gt),
-                Rel::Le => (-d, Rel::Ge),
-            })
-        }
-        _ => None,
-    }
-}
-
-/// `a - b` (without rebuilding `a` when `b` is 0).
-pub(crate) fn difference(a: &Expr, b: &Expr) -> Expr {
-    if b.is_zero() {
-        a.clone()
-    } else if a.is_zero() {
-        -b.clone()
-    } else {
-        a.clone() - b.clone()
-    }
-}
-
-/// The facts as relations, conjunctions flattened (other formulas are ignored).
-fn relations(facts: &[Formula]) -> Vec<(Expr, Rel)> {
-    fn walk(f: &Formula, out: &mut Vec<(Expr, Rel)>) {
-        match f {
-            Formula::And(ps) => ps.iter().for_each(|p| walk(p, out)),
-            Formula::Not(p) => {
-                if let Formula::Rel(a, r, b) = &**p {
-                    walk(&Formula::Rel(a.clone(), r.negate(), b.clone()), out);
-                }
-            }
-            f => out.extend(fact_difference(f)),
-        }
-    }
-    let mut out = Vec::new();
-    facts.iter().for_each(|f| walk(f, &mut out));
-    out
-}
-
-/// The exact sign of `a + b*sqrt(m)` (rationals `a`, `b`, `m > 0`), decided by comparing
-/// `a^2` with `b^2 m` where `a` and `b` have opposite signs; `None` for other forms.
-fn quadratic_surd_sign(e: &Expr) -> Option<u8> {
-    fn root(p: &Expr) -> Option<&Rational> {
-        match p {
-            Expr::Pow(m, x) => match (&**m, x.as_rational()) {
-                (Expr::Num(m), Some(h))
-                    if h.numer().is_one() && *h.denom() == 2.into() && m.is_positive() =>
-                {
-                    Some(m)
-                }
-                _ => None,
-            },
-            _ => None,
-        }
-    }
-    fn surd(t: &Expr) -> Option<(Rational, &Rational)> {
-        match t {
-            Expr::Mul(fs) if fs.len() == 2 => Some((fs[0].as_rational()?.clone(), root(&fs[1])?)),
-            t => Some((Rational::one(), root(t)?)),
-        }
-    }
-    let (a, (b, m)) = match e {
-        Expr::Add(ts) if ts.len() == 2 => (ts[0].as_rational()?.clone(), surd(&ts[1])?),
-        t => (Rational::zero(), surd(t)?),
-    };
-    let (sa, sb) = (rational_bits(&a), rational_bits(&b));
-    if sa == ZERO || sa == sb {
-        return Some(if sa == ZERO { sb } else { sa });
-    }
-    if sb == ZERO {
-        return Some(sa);
-    }
-    let lhs = &a * &a;
-    let rhs = &b * &b * m;
-    Some(match lhs.cmp(&rhs) {
-        Ordering::Greater => sa,
-        Ordering::Less => sb,
-        Ordering::Equal => ZERO,
-    })
-}
-
-/// A bound on a symbol: `s > value` (strict) or `s >= value`, or the upper analogues.
-#[derive(Debug)]
-struct Bound {
-    /// The bounding expression (free of the symbol).
-    value: Expr,
-    /// Whether the bound excludes `value` itself.
-    strict: bool,
-}
 
 /// What is known of one symbol.
 #[derive(Debug)]
@@ -781,107 +616,4 @@ impl Facts {
         }
         out
     }
-}
-
-/// `x` intersected with `[-1, 1]` (`None` when they do not meet).
-fn unit_part(x: Interval) -> Option<Interval> {
-    Interval::new(x.lo.max(-1.0), x.hi.min(1.0))
-}
-
-/// The possible signs of `x ^ r` for `x` of possible signs `sb`.
-fn power_bits(sb: u8, r: &Rational) -> u8 {
-    if r.is_integer() {
-        if !r.numer().bit(0) {
-            // Even power.
-            if sb & ZERO == 0 {
-                POS
-            } else {
-                ZERO | POS
-            }
-        } else if r.is_negative() {
-            // Odd negative power: the base is nonzero where defined.
-            sb & !ZERO
-        } else {
-            sb
-        }
-    } else if !r.denom().bit(0) {
-        // Even root: nonnegative, positive for a positive base.
-        if sb == POS || r.is_negative() {
-            POS
-        } else {
-            ZERO | POS
-        }
-    } else {
-        // Odd root: the sign of the base, raised to the numerator.
-        let s = if r.numer().bit(0) {
-            sb
-        } else {
-            times_bits(sb, sb)
-        };
-        if r.is_negative() {
-            s & !ZERO
-        } else {
-            s
-        }
-    }
-}
-
-/// Lower and upper bounds of the symbol `s` from relations linear in `s`.
-fn bounds(s: &str, rels: &[(Expr, Rel)]) -> (Vec<Bound>, Vec<Bound>) {
-    let mut lower = Vec::new();
-    let mut upper = Vec::new();
-    for (d, r) in rels {
-        if !matches!(r, Rel::Gt | Rel::Ge | Rel::Eq) || !d.contains_symbol(s) {
-            continue;
-        }
-        // d = c*s + rest, rest free of s, c a nonzero rational.
-        let terms = match d {
-            Expr::Add(ts) => ts.as_slice(),
-            t => std::slice::from_ref(t),
-        };
-        let mut coefficient = None;
-        let mut rest = Vec::new();
-        let mut linear = true;
-        for t in terms {
-            let (c, u) = t.clone().split_coefficient();
-            if matches!(&u, Expr::Sym(n) if n == s) && coefficient.is_none() {
-                coefficient = Some(c);
-            } else if t.contains_symbol(s) {
-                linear = false;
-                break;
-            } else {
-                rest.push(t.clone());
-            }
-        }
-        let Some(c) = coefficient.filter(|_| linear) else {
-            continue;
-        };
-        // c*s + rest REL 0  <=>  s REL' -rest/c.
-        let value = -Expr::add_all(rest) / Expr::Num(c.clone());
-        let positive = c.is_positive();
-        match r {
-            Rel::Gt | Rel::Ge => {
-                let b = Bound {
-                    value,
-                    strict: *r == Rel::Gt,
-                };
-                if positive {
-                    lower.push(b)
-                } else {
-                    upper.push(b)
-                }
-            }
-            _ => {
-                lower.push(Bound {
-                    value: value.clone(),
-                    strict: false,
-                });
-                upper.push(Bound {
-                    value,
-                    strict: false,
-                });
-            }
-        }
-    }
-    (lower, upper)
 }
