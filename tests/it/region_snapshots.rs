@@ -1,36 +1,21 @@
 //! Snapshots of every example's generated formula (text) and statistics, with the invariants
 //! checked first: the formula evaluates, and every notch point is unsafe. The examples are
-//! globbed from `examples/`, so a new example cannot be forgotten, and the snapshot directory
-//! must hold exactly one region snapshot per example.
+//! globbed from `examples/` (and generated once per test binary, shared with the client
+//! suites), so a new example cannot be forgotten, and the snapshot directory must hold exactly
+//! one region snapshot per example.
 
-use std::path::{Path, PathBuf};
-
-/// The `.corners` files of `examples/`, sorted by name.
-pub(crate) fn example_paths() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .expect("examples/ exists")
-        .map(|e| e.expect("a directory entry").path())
-        .filter(|p| p.extension().is_some_and(|e| e == "corners"))
-        .collect();
-    paths.sort();
-    paths
-}
-
-fn name_of(path: &Path) -> String {
-    path.file_stem()
-        .expect("a file name")
-        .to_string_lossy()
-        .into_owned()
-}
+use crate::clients::examples::{self, Example};
+use corners::load::Loaded;
+use std::path::Path;
 
 /// The snapshot text of one example, after its invariants are checked.
-fn render(path: &Path) -> String {
-    let name = name_of(path);
-    let src = std::fs::read_to_string(path).expect("example exists");
-    let spec =
-        corners::lang::parse(&src, &path.display().to_string()).unwrap_or_else(|e| panic!("{e}"));
-    let region = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
+fn render(ex: &Example) -> String {
+    let name = &ex.name;
+    let region = match &ex.loaded {
+        Ok(Loaded::Spec { region, .. }) => region,
+        Ok(Loaded::Formula(_)) => panic!("{name}: a spec, not a formula"),
+        Err(e) => panic!("{name}: {e}"),
+    };
     let no_params: [(&str, f64); 0] = [];
     assert!(region.stats.atoms > 0, "{name}: an empty formula");
     if region.params.is_empty() {
@@ -69,22 +54,10 @@ fn render(path: &Path) -> String {
 
 #[test]
 fn every_example() {
-    let paths = example_paths();
-    assert!(paths.len() >= 16, "examples/ lost its specs");
-    // Generate on two threads (the suite's machine has two cores), snapshot in order.
-    let half = paths.len().div_ceil(2);
-    let texts: Vec<String> = std::thread::scope(|s| {
-        let parts: Vec<_> = paths
-            .chunks(half)
-            .map(|part| s.spawn(move || part.iter().map(|p| render(p)).collect::<Vec<_>>()))
-            .collect();
-        parts
-            .into_iter()
-            .flat_map(|h| h.join().expect("generation panicked"))
-            .collect()
-    });
-    for (path, text) in paths.iter().zip(texts) {
-        insta::assert_snapshot!(name_of(path), text);
+    let all = examples::all();
+    assert!(all.len() >= 16, "examples/ lost its specs");
+    for ex in all {
+        insta::assert_snapshot!(ex.name.clone(), render(ex));
     }
     // No stale snapshot of a removed example.
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/it/snapshots");
@@ -97,6 +70,6 @@ fn every_example() {
         })
         .collect();
     snaps.sort();
-    let names: Vec<String> = paths.iter().map(|p| name_of(p)).collect();
+    let names: Vec<&str> = all.iter().map(|e| e.name.as_str()).collect();
     assert_eq!(snaps, names, "one region snapshot per example");
 }

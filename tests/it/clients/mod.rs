@@ -22,7 +22,7 @@
 //! must stay under 0.1%.
 
 mod corpus;
-mod examples;
+pub(crate) mod examples;
 mod exports;
 mod points;
 
