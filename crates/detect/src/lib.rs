@@ -35,11 +35,12 @@ mod intervals;
 mod polygon;
 pub mod program;
 mod quad;
-pub mod roots;
 mod time_interval;
 mod vect2;
 mod well_formed;
 
+/// Real-root isolation (the `corners-roots` crate), the value of `program`'s `Op::Root`.
+pub use corners_roots as roots;
 pub use detect2d::{detect_diff_2d, detect_same_2d};
 pub use detect3d::{altitude_window, detect_3d, detect_exit_3d, Polygon3d};
 pub use dot_nn::{dot_nn, dot_nn_lin, Sign};

@@ -39,7 +39,7 @@
 //!   applies, and the case that dropped the missing candidate applies; where every case's
 //!   guards are false or NaN, the catch-all makes the point unsafe: never a silent "safe".
 //! - *Evaluation* ([`Expr::eval`], compiled programs, the Rust export) uses one `f64`
-//!   algorithm, [`corners_detect::roots::sign_change_root`]; a coefficient that is not finite
+//!   algorithm, [`corners_roots::sign_change_root`]; a coefficient that is not finite
 //!   gives NaN (every relation on it false).
 //! - *Interval evaluation* ([`Expr::eval_interval`]) is a verified enclosure: boxes around the
 //!   roots of the midpoint polynomial, each proven to hold exactly one simple root of every
@@ -55,10 +55,10 @@
 
 use crate::expr::Expr;
 use crate::interval::{next_up, Interval};
-use corners_detect::roots::sign_change_roots;
+use corners_roots::sign_change_roots;
 
 /// The largest degree of a root's polynomial that evaluation handles (NaN beyond).
-pub const MAX_DEGREE: usize = corners_detect::roots::MAX_DEGREE;
+pub const MAX_DEGREE: usize = corners_roots::MAX_DEGREE;
 
 impl Expr {
     /// The canonical `root_index(c0 + c1 t + ...)` (coefficients lowest degree first, free of
@@ -142,7 +142,7 @@ impl Expr {
 
 /// The `f64` value of `root_index` of the polynomial with coefficients `c`.
 pub(crate) fn eval_root(c: &[f64], index: u32) -> f64 {
-    corners_detect::roots::sign_change_root(c, index)
+    corners_roots::sign_change_root(c, index)
 }
 
 /// A verified enclosure of `root_index` over every polynomial whose coefficients lie in the

@@ -13,7 +13,7 @@
 //! `D`, `E`) is prefixed with `v$`.
 //!
 //! A root [`Expr::Root`] is `cornersRoot[{c0, c1, ..., cn}, k]`; when one occurs, [`module`]
-//! first defines `cornersRoot` ([`ROOT_HELPER`]: the algorithm of `corners_detect::roots` in
+//! first defines `cornersRoot` ([`ROOT_HELPER`]: the algorithm of `corners_roots` in
 //! machine reals, one definition per line).
 //!
 //! With symbolic parameters the `RegionPlot` call leaves them as symbols: give them values
@@ -76,7 +76,7 @@ pub fn module(f: &Formula, params: &[String], window: [f64; 4]) -> String {
 /// Wolfram Language definitions of `cornersRoot[{c0, ..., cn}, k]`: the `k`-th smallest real
 /// root of odd multiplicity of `c0 + c1 t + ... + cn t^n` (machine reals), `-Infinity` when
 /// there are fewer (see [`Expr::Root`]); recursive isolation between the sign changes of the
-/// derivative and bisection, as `corners_detect::roots`; the roots of each coefficient list are
+/// derivative and bisection, as `corners_roots`; the roots of each coefficient list are
 /// memoised (one isolation per parameter point). One definition per line.
 pub const ROOT_HELPER: &str = "\
 (* cornersRoot[{c0, ..., cn}, k]: the k-th smallest real root of odd multiplicity of c0 + c1 t + ... + cn t^n, -Infinity when there are fewer. *)

@@ -95,7 +95,7 @@ pub fn module(formula: &Formula, params: &[String], fn_name: &str) -> String {
     let _ = writeln!(out, "    {body}");
     out.push_str("}\n");
     if formula.has_root() {
-        // The one f64 algorithm of `Expr::Root` (corners-detect's roots.rs, verbatim).
+        // The one f64 algorithm of `Expr::Root` (the corners-roots crate, verbatim).
         out.push_str("\n/// Real roots where a polynomial changes sign (corners' `root_k`).\nmod corners_roots {\n");
         for line in ROOT_HELPER.lines() {
             // Doc comments become plain ones: their examples are no doctests of the host crate.
@@ -118,8 +118,8 @@ pub fn module(formula: &Formula, params: &[String], fn_name: &str) -> String {
     out
 }
 
-/// The source of `corners_detect::roots`, emitted into modules whose formula holds a root.
-const ROOT_HELPER: &str = include_str!("../../../detect/src/roots.rs");
+/// The source of `corners_roots`, emitted into modules whose formula holds a root.
+const ROOT_HELPER: &str = corners_roots::SOURCE;
 
 /// An index into the expression arena (children always have smaller ids than parents).
 type EId = usize;

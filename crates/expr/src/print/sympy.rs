@@ -49,7 +49,7 @@ pub fn expr(e: &Expr) -> String {
 pub const ROOT_FN: &str = "corners_root";
 
 /// Python source defining `corners_root(k, c0, ..., cn)` with the semantics of [`Expr::Root`]
-/// (the algorithm of `corners_detect::roots`, vectorised over NumPy arrays).
+/// (the algorithm of `corners_roots`, vectorised over NumPy arrays).
 pub const ROOT_HELPER: &str = include_str!("sympy_root.py");
 
 /// Names that `parse_expr` would not turn into plain symbols.

@@ -1,7 +1,7 @@
 //! `roots::sign_change_root`: known roots and multiplicities, the "fewer roots" convention,
 //! near-double roots, and a property test against a brute-force sign scan.
 
-use corners_detect::roots::{sign_change_root, sign_change_roots, MAX_DEGREE};
+use corners_roots::{sign_change_root, sign_change_roots, MAX_DEGREE};
 use proptest::prelude::*;
 
 /// Coefficients (lowest degree first) of `lead * prod (t - r)^m`.
