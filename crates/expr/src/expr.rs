@@ -524,3 +524,98 @@ impl From<Rational> for Expr {
         Expr::Num(q)
     }
 }
+
+/// A direct part of an expression or a formula, as [`Expr::children`] and
+/// [`Formula::children`] yield them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Child<'a> {
+    /// A subexpression.
+    Expr(&'a Expr),
+    /// A subformula (a piecewise branch's condition, an operand of `and`/`or`/`not`).
+    Formula(&'a Formula),
+}
+
+/// The iterator of [`Expr::children`].
+#[derive(Clone, Debug)]
+pub struct Children<'a> {
+    expr: &'a Expr,
+    next: usize,
+}
+
+impl<'a> Iterator for Children<'a> {
+    type Item = Child<'a>;
+    fn next(&mut self) -> Option<Child<'a>> {
+        let i = self.next;
+        self.next += 1;
+        match self.expr {
+            Expr::Num(_) | Expr::Pi | Expr::Sym(_) => None,
+            Expr::Add(ts) | Expr::Mul(ts) | Expr::Root { coeffs: ts, .. } => {
+                ts.get(i).map(Child::Expr)
+            }
+            Expr::Pow(b, x) => [&**b, &**x].get(i).map(|e| Child::Expr(e)),
+            Expr::Func(_, a) => (i == 0).then_some(Child::Expr(a)),
+            Expr::Piecewise(bs) => bs.get(i / 2).map(|(v, c)| {
+                if i % 2 == 0 {
+                    Child::Formula(c)
+                } else {
+                    Child::Expr(v)
+                }
+            }),
+        }
+    }
+}
+
+impl Expr {
+    /// The direct parts, in evaluation order: the operands of a sum or product, base then
+    /// exponent, the argument, each piecewise branch's condition then value, a root's
+    /// coefficients. Numbers, `pi` and symbols have none.
+    ///
+    /// ```
+    /// use corners_expr::{Child, Expr, Formula, Rel};
+    /// let x = Expr::sym("x");
+    /// let pw = Expr::piecewise([(x.clone(), Formula::rel(x.clone(), Rel::Gt, Expr::zero()))]);
+    /// let parts: Vec<Child> = pw.children().collect();
+    /// assert!(matches!(parts[..], [Child::Formula(Formula::Rel(..)), Child::Expr(Expr::Sym(_))]));
+    /// // Rebuilding with the identity gives the same node.
+    /// assert_eq!(pw.clone().map_children(&mut |e| e, &mut |f| f), pw);
+    /// ```
+    pub fn children(&self) -> Children<'_> {
+        Children {
+            expr: self,
+            next: 0,
+        }
+    }
+
+    /// The same node with each direct part replaced by `fe` (expressions) or `ff`
+    /// (conditions) of it, in the order of [`Expr::children`], rebuilt as it is: no
+    /// canonicalisation, so a map that can break the invariants of [`Expr`] (say, one that
+    /// substitutes numbers) must rebuild through the constructors instead.
+    pub fn map_children(
+        self,
+        fe: &mut impl FnMut(Expr) -> Expr,
+        ff: &mut impl FnMut(Formula) -> Formula,
+    ) -> Expr {
+        match self {
+            Expr::Num(_) | Expr::Pi | Expr::Sym(_) => self,
+            Expr::Add(ts) => Expr::Add(ts.into_iter().map(fe).collect()),
+            Expr::Mul(fs) => Expr::Mul(fs.into_iter().map(fe).collect()),
+            Expr::Pow(b, x) => {
+                let b = fe(*b);
+                Expr::Pow(Box::new(b), Box::new(fe(*x)))
+            }
+            Expr::Func(f, a) => Expr::Func(f, Box::new(fe(*a))),
+            Expr::Piecewise(bs) => Expr::Piecewise(
+                bs.into_iter()
+                    .map(|(v, c)| {
+                        let c = ff(c);
+                        (fe(v), c)
+                    })
+                    .collect(),
+            ),
+            Expr::Root { coeffs, index } => Expr::Root {
+                coeffs: coeffs.into_iter().map(fe).collect(),
+                index,
+            },
+        }
+    }
+}

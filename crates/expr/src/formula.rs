@@ -1,6 +1,6 @@
 //! Quantifier-free formulas over expressions: relations, `and`, `or`, `not`.
 
-use crate::expr::Expr;
+use crate::expr::{Child, Expr};
 use serde::{Deserialize, Serialize};
 
 /// A comparison operator.
@@ -165,6 +165,43 @@ impl Formula {
             Formula::Rel(..) => 1,
             Formula::And(ps) | Formula::Or(ps) => ps.iter().map(Formula::atom_count).sum(),
             Formula::Not(f) => f.atom_count(),
+        }
+    }
+}
+
+impl Formula {
+    /// The direct parts in order: a relation's two sides, the operands of `and`/`or`, the
+    /// negated formula.
+    pub fn children(&self) -> impl Iterator<Item = Child<'_>> {
+        let (sides, parts): (Option<[&Expr; 2]>, &[Formula]) = match self {
+            Formula::True | Formula::False => (None, &[]),
+            Formula::Rel(a, _, b) => (Some([a, b]), &[]),
+            Formula::And(ps) | Formula::Or(ps) => (None, ps),
+            Formula::Not(p) => (None, std::slice::from_ref(&**p)),
+        };
+        sides
+            .into_iter()
+            .flatten()
+            .map(Child::Expr)
+            .chain(parts.iter().map(Child::Formula))
+    }
+
+    /// The same node with each direct part replaced by `fe` (expressions) or `ff`
+    /// (formulas) of it, rebuilt as it is (no folding or flattening).
+    pub fn map_children(
+        self,
+        fe: &mut impl FnMut(Expr) -> Expr,
+        ff: &mut impl FnMut(Formula) -> Formula,
+    ) -> Formula {
+        match self {
+            Formula::True | Formula::False => self,
+            Formula::Rel(a, r, b) => {
+                let a = fe(a);
+                Formula::Rel(a, r, fe(b))
+            }
+            Formula::And(ps) => Formula::And(ps.into_iter().map(ff).collect()),
+            Formula::Or(ps) => Formula::Or(ps.into_iter().map(ff).collect()),
+            Formula::Not(p) => Formula::Not(Box::new(ff(*p))),
         }
     }
 }

@@ -16,13 +16,15 @@
 //! assert_eq!(facts.sign(&(Expr::sym("p") - Expr::sym("b"))), Sign::Positive);
 //! ```
 //!
-//! Modules: [`expr`] (the tree, `add_all`/`mul_all`/`pow`), [`func`] (function rules),
+//! Modules: [`expr`] (the tree, `add_all`/`mul_all`/`pow`, `children`), [`dag`] (the
+//! hash-consed view code generators lower), [`func`] (function rules),
 //! [`radical`] (exact rational powers), [`root`] (real algebraic roots), [`piecewise`], [`simplify`], [`diff`], [`subs`]
 //! (substitution, free symbols), [`poly`] (expand, coefficients, numerator/denominator),
 //! [`eval`] (f64), [`interval`] (sound enclosures), [`assume`] (sign, implication,
 //! consistency), [`print`] (text and exporters).
 
 pub mod assume;
+pub mod dag;
 pub mod diff;
 pub mod eval;
 pub mod expr;
@@ -41,7 +43,7 @@ pub mod subs;
 
 pub use assume::{Assumptions, Sign};
 pub use eval::{Env, EvalError};
-pub use expr::{Expr, Func};
+pub use expr::{Child, Expr, Func};
 pub use formula::{Formula, Rel};
 pub use interval::Interval;
 pub use number::Rational;

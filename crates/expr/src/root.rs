@@ -53,7 +53,7 @@
 //! - *Derivative*: implicit, `d root / dv = -(sum c_k' r^k) / (sum k c_k r^(k-1))`, defined
 //!   where the root is simple.
 
-use crate::expr::Expr;
+use crate::expr::{Child, Expr};
 use crate::interval::{next_up, Interval};
 use corners_roots::sign_change_roots;
 
@@ -266,26 +266,22 @@ fn horner(c: &[Interval], x: Interval) -> Option<Interval> {
 impl Expr {
     /// Whether a [`Expr::Root`] occurs in the expression.
     pub fn has_root(&self) -> bool {
-        match self {
-            Expr::Num(_) | Expr::Pi | Expr::Sym(_) => false,
-            Expr::Add(ts) | Expr::Mul(ts) => ts.iter().any(Expr::has_root),
-            Expr::Pow(b, e) => b.has_root() || e.has_root(),
-            Expr::Func(_, a) => a.has_root(),
-            Expr::Piecewise(bs) => bs.iter().any(|(v, c)| v.has_root() || c.has_root()),
-            Expr::Root { .. } => true,
-        }
+        matches!(self, Expr::Root { .. }) || self.children().any(Child::has_root)
     }
 }
 
 impl crate::Formula {
     /// Whether a [`Expr::Root`] occurs in the formula.
     pub fn has_root(&self) -> bool {
-        use crate::Formula;
+        self.children().any(Child::has_root)
+    }
+}
+
+impl Child<'_> {
+    fn has_root(self) -> bool {
         match self {
-            Formula::True | Formula::False => false,
-            Formula::Rel(a, _, b) => a.has_root() || b.has_root(),
-            Formula::And(ps) | Formula::Or(ps) => ps.iter().any(Formula::has_root),
-            Formula::Not(p) => p.has_root(),
+            Child::Expr(e) => e.has_root(),
+            Child::Formula(f) => f.has_root(),
         }
     }
 }

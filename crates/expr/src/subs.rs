@@ -1,6 +1,6 @@
 //! Free symbols and substitution, for expressions and formulas.
 
-use crate::expr::Expr;
+use crate::expr::{Child, Expr};
 use crate::formula::Formula;
 use std::collections::BTreeSet;
 
@@ -14,25 +14,10 @@ impl Expr {
 
     /// Add the symbols of `self` to `out`.
     fn collect_symbols(&self, out: &mut BTreeSet<String>) {
-        match self {
-            Expr::Num(_) | Expr::Pi => {}
-            Expr::Sym(s) => {
-                out.insert(s.clone());
-            }
-            Expr::Add(ts) | Expr::Mul(ts) => ts.iter().for_each(|t| t.collect_symbols(out)),
-            Expr::Pow(b, e) => {
-                b.collect_symbols(out);
-                e.collect_symbols(out);
-            }
-            Expr::Func(_, a) => a.collect_symbols(out),
-            Expr::Piecewise(bs) => {
-                for (v, c) in bs {
-                    v.collect_symbols(out);
-                    c.collect_symbols(out);
-                }
-            }
-            Expr::Root { coeffs, .. } => coeffs.iter().for_each(|c| c.collect_symbols(out)),
+        if let Expr::Sym(s) = self {
+            out.insert(s.clone());
         }
+        self.children().for_each(|c| c.collect_symbols(out));
     }
 
     /// Whether the expression has no free symbols.
@@ -100,15 +85,7 @@ impl Formula {
 
     /// Add the symbols of `self` to `out`.
     fn collect_symbols(&self, out: &mut BTreeSet<String>) {
-        match self {
-            Formula::True | Formula::False => {}
-            Formula::Rel(a, _, b) => {
-                a.collect_symbols(out);
-                b.collect_symbols(out);
-            }
-            Formula::And(ps) | Formula::Or(ps) => ps.iter().for_each(|p| p.collect_symbols(out)),
-            Formula::Not(p) => p.collect_symbols(out),
-        }
+        self.children().for_each(|c| c.collect_symbols(out));
     }
 
     /// `self` with every occurrence of the symbol `var` replaced by `value`.
@@ -129,6 +106,15 @@ impl Formula {
             Formula::And(ps) => Formula::and(ps.iter().map(|p| p.map_symbols(f))),
             Formula::Or(ps) => Formula::or(ps.iter().map(|p| p.map_symbols(f))),
             Formula::Not(p) => p.map_symbols(f).not(),
+        }
+    }
+}
+
+impl Child<'_> {
+    fn collect_symbols(self, out: &mut BTreeSet<String>) {
+        match self {
+            Child::Expr(e) => e.collect_symbols(out),
+            Child::Formula(f) => f.collect_symbols(out),
         }
     }
 }

@@ -25,6 +25,7 @@
 //! `compile_error!` naming it.
 
 use super::half;
+use crate::dag::{Dag, ENode, ExprId, FNode, FormulaId};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -53,8 +54,8 @@ pub fn module(formula: &Formula, params: &[String], fn_name: &str) -> String {
             names.push(c.to_string());
         }
     }
-    let mut g = Gen::new(&names);
-    let root = g.intern_formula(&ordered);
+    let mut g = Gen::new(Dag::new(&ordered), &names);
+    let root = g.dag.root();
     g.count_root(root);
     g.build_scopes(root);
     g.place_bindings();
@@ -122,36 +123,11 @@ pub fn module(formula: &Formula, params: &[String], fn_name: &str) -> String {
 const ROOT_HELPER: &str = corners_roots::SOURCE;
 
 /// An index into the expression arena (children always have smaller ids than parents).
-type EId = usize;
+type EId = ExprId;
 /// An index into the formula arena.
-type FId = usize;
+type FId = FormulaId;
 /// An index into the scope tree.
 type SId = usize;
-
-/// An interned expression node.
-#[derive(Clone, Debug)]
-enum ENode {
-    Num(Rational),
-    Pi,
-    Sym(String),
-    Add(Vec<EId>),
-    Mul(Vec<EId>),
-    Pow(EId, EId),
-    Func(Func, EId),
-    Piecewise(Vec<(EId, FId)>),
-    Root(Vec<EId>, u32),
-}
-
-/// A formula node (not hash-consed: each occurrence is its own node).
-#[derive(Clone, Debug)]
-enum FNode {
-    True,
-    False,
-    Rel(EId, Rel, EId),
-    And(Vec<FId>),
-    Or(Vec<FId>),
-    Not(FId),
-}
 
 /// Where a scope's bindings may go: before the first child needing them (`Seq`: children are
 /// evaluated conditionally, in order) or at the start of the block (`Strict`).
@@ -172,9 +148,7 @@ struct Scope {
 
 /// The code generator's state.
 struct Gen {
-    exprs: Vec<ENode>,
-    index: HashMap<Expr, EId>,
-    forms: Vec<FNode>,
+    dag: Dag,
     /// Syntactic parents of each expression in the DAG.
     count: Vec<usize>,
     /// Whether the expression is bound to a `let`.
@@ -199,15 +173,13 @@ struct Gen {
 }
 
 impl Gen {
-    fn new(names: &[String]) -> Gen {
+    fn new(dag: Dag, names: &[String]) -> Gen {
         let mut prefix = String::from("t");
         while names.iter().any(|n| n.starts_with(&prefix)) {
             prefix.push('_');
         }
         Gen {
-            exprs: Vec::new(),
-            index: HashMap::new(),
-            forms: Vec::new(),
+            dag,
             count: Vec::new(),
             shared: Vec::new(),
             zero_sign: Vec::new(),
@@ -229,77 +201,23 @@ impl Gen {
         rust_ident(name)
     }
 
-    // ---- interning ------------------------------------------------------------------------
-
-    fn intern_expr(&mut self, e: &Expr) -> EId {
-        if let Some(&id) = self.index.get(e) {
-            return id;
-        }
-        let node = match e {
-            Expr::Num(q) => ENode::Num(q.clone()),
-            Expr::Pi => ENode::Pi,
-            Expr::Sym(s) => ENode::Sym(s.clone()),
-            Expr::Add(ts) => ENode::Add(ts.iter().map(|t| self.intern_expr(t)).collect()),
-            Expr::Mul(fs) => ENode::Mul(fs.iter().map(|f| self.intern_expr(f)).collect()),
-            Expr::Pow(b, x) => {
-                let b = self.intern_expr(b);
-                let x = self.intern_expr(x);
-                ENode::Pow(b, x)
-            }
-            Expr::Func(f, a) => ENode::Func(*f, self.intern_expr(a)),
-            Expr::Piecewise(bs) => ENode::Piecewise(
-                bs.iter()
-                    .map(|(v, c)| {
-                        let v = self.intern_expr(v);
-                        let c = self.intern_formula(c);
-                        (v, c)
-                    })
-                    .collect(),
-            ),
-            Expr::Root { coeffs, index } => {
-                ENode::Root(coeffs.iter().map(|c| self.intern_expr(c)).collect(), *index)
-            }
-        };
-        let id = self.exprs.len();
-        self.exprs.push(node);
-        self.index.insert(e.clone(), id);
-        id
-    }
-
-    fn intern_formula(&mut self, f: &Formula) -> FId {
-        let node = match f {
-            Formula::True => FNode::True,
-            Formula::False => FNode::False,
-            Formula::Rel(a, r, b) => {
-                let a = self.intern_expr(a);
-                let b = self.intern_expr(b);
-                FNode::Rel(a, *r, b)
-            }
-            Formula::And(ps) => FNode::And(ps.iter().map(|p| self.intern_formula(p)).collect()),
-            Formula::Or(ps) => FNode::Or(ps.iter().map(|p| self.intern_formula(p)).collect()),
-            Formula::Not(p) => FNode::Not(self.intern_formula(p)),
-        };
-        self.forms.push(node);
-        self.forms.len() - 1
-    }
-
     // ---- sharing --------------------------------------------------------------------------
 
     fn count_root(&mut self, root: FId) {
-        self.count = vec![0; self.exprs.len()];
-        self.zero_sign = vec![false; self.exprs.len()];
+        self.count = vec![0; self.dag.exprs().len()];
+        self.zero_sign = vec![false; self.dag.exprs().len()];
         self.count_formula(root);
-        self.shared = (0..self.exprs.len())
+        self.shared = (0..self.dag.exprs().len())
             .map(|i| {
                 self.count[i] >= 2
-                    && !matches!(self.exprs[i], ENode::Num(_) | ENode::Pi | ENode::Sym(_))
+                    && !matches!(self.dag.expr(i), ENode::Num(_) | ENode::Pi | ENode::Sym(_))
             })
             .collect();
         // Sign-of-zero sensitivity flows from bases of odd negative powers (and of powers with a
         // symbolic exponent) down through the operations that preserve a zero's sign. Parents
         // have larger ids than children, so one descending pass propagates it.
-        for id in (0..self.exprs.len()).rev() {
-            match self.exprs[id].clone() {
+        for id in (0..self.dag.exprs().len()).rev() {
+            match self.dag.expr(id).clone() {
                 ENode::Pow(b, x) => match self.rational(x) {
                     Some(q) if q.is_integer() => {
                         let odd = q.numer().bit(0);
@@ -342,7 +260,7 @@ impl Gen {
     }
 
     fn count_formula(&mut self, f: FId) {
-        match self.forms[f].clone() {
+        match self.dag.formula(f).clone() {
             FNode::True | FNode::False => {}
             FNode::Rel(a, _, b) => {
                 self.count_expr(a);
@@ -362,7 +280,7 @@ impl Gen {
         if self.count[e] > 1 {
             return;
         }
-        match self.exprs[e].clone() {
+        match self.dag.expr(e).clone() {
             ENode::Num(_) | ENode::Pi => {}
             ENode::Sym(s) => {
                 if self.names.contains(&s) {
@@ -396,10 +314,7 @@ impl Gen {
     }
 
     fn rational(&self, e: EId) -> Option<&Rational> {
-        match &self.exprs[e] {
-            ENode::Num(q) => Some(q),
-            _ => None,
-        }
+        self.dag.rational(e)
     }
 
     // ---- scopes and binding placement -----------------------------------------------------
@@ -424,7 +339,7 @@ impl Gen {
     }
 
     fn walk_formula(&mut self, f: FId, parent: Option<SId>) {
-        let node = self.forms[f].clone();
+        let node = self.dag.formula(f).clone();
         let kind = match node {
             FNode::And(_) | FNode::Or(_) => Kind::Seq,
             _ => Kind::Strict,
@@ -451,7 +366,7 @@ impl Gen {
             self.direct.entry(e).or_default().push(scope);
             return;
         }
-        match self.exprs[e].clone() {
+        match self.dag.expr(e).clone() {
             ENode::Num(_) | ENode::Pi | ENode::Sym(_) => {}
             ENode::Add(cs) | ENode::Mul(cs) | ENode::Root(cs, _) => {
                 for c in cs {
@@ -483,7 +398,7 @@ impl Gen {
             out.insert(e);
             return;
         }
-        match &self.exprs[e] {
+        match &self.dag.expr(e) {
             ENode::Num(_) | ENode::Pi | ENode::Sym(_) => {}
             ENode::Add(cs) | ENode::Mul(cs) | ENode::Root(cs, _) => {
                 for &c in cs {
@@ -505,7 +420,7 @@ impl Gen {
     }
 
     fn def_refs_formula(&self, f: FId, out: &mut BTreeSet<EId>) {
-        match &self.forms[f] {
+        match &self.dag.formula(f) {
             FNode::True | FNode::False => {}
             FNode::Rel(a, _, b) => {
                 self.def_refs(*a, out, false);
@@ -557,7 +472,7 @@ impl Gen {
     fn place_bindings(&mut self) {
         // Users of each shared expression among shared definitions.
         let mut users: BTreeMap<EId, Vec<EId>> = BTreeMap::new();
-        for id in 0..self.exprs.len() {
+        for id in 0..self.dag.exprs().len() {
             if self.shared[id] {
                 let mut refs = BTreeSet::new();
                 self.def_refs(id, &mut refs, true);
@@ -566,7 +481,7 @@ impl Gen {
                 }
             }
         }
-        for id in (0..self.exprs.len()).rev() {
+        for id in (0..self.dag.exprs().len()).rev() {
             if !self.shared[id] {
                 continue;
             }
@@ -654,7 +569,7 @@ impl Gen {
 
     fn emit_formula(&self, f: FId, indent: usize) -> String {
         let s = self.f_scope.get(&f).copied();
-        match &self.forms[f] {
+        match &self.dag.formula(f) {
             FNode::True => "true".to_string(),
             FNode::False => "false".to_string(),
             FNode::Rel(a, r, b) => {
@@ -677,7 +592,7 @@ impl Gen {
                 self.block(&self.bindings(s, 0), body, indent)
             }
             FNode::And(ps) | FNode::Or(ps) => {
-                let op = if matches!(self.forms[f], FNode::And(_)) {
+                let op = if matches!(self.dag.formula(f), FNode::And(_)) {
                     "&&"
                 } else {
                     "||"
@@ -698,8 +613,8 @@ impl Gen {
                 break;
             }
             let child = self.emit_formula(ps[i], inner);
-            let needs_parens =
-                matches!(self.forms[ps[i]], FNode::And(_) | FNode::Or(_)) && !is_wrapped(&child);
+            let needs_parens = matches!(self.dag.formula(ps[i]), FNode::And(_) | FNode::Or(_))
+                && !is_wrapped(&child);
             parts.push(if needs_parens {
                 format!("({child})")
             } else {
@@ -734,7 +649,7 @@ impl Gen {
 
     /// `e` as a Rust expression, parenthesised when it binds looser than `min`.
     fn emit_node(&self, e: EId, indent: usize, min: P) -> String {
-        let (text, prec) = match &self.exprs[e] {
+        let (text, prec) = match &self.dag.expr(e) {
             ENode::Num(q) => {
                 let v = q.to_f64().unwrap_or(f64::NAN);
                 let t = f64_lit(v, min == P::Method);
@@ -746,7 +661,7 @@ impl Gen {
             ENode::Add(ts) => {
                 let mut out = String::new();
                 let first_is_nonzero_num =
-                    matches!(&self.exprs[ts[0]], ENode::Num(q) if !q.is_zero());
+                    matches!(&self.dag.expr(ts[0]), ENode::Num(q) if !q.is_zero());
                 if self.zero_sign[e] && !first_is_nonzero_num {
                     out.push_str("0.0");
                 }
@@ -813,11 +728,11 @@ impl Gen {
     /// A term of a sum as (negated?, magnitude): `-k * r` is printed `- k * r` (exact in IEEE).
     fn term(&self, t: EId, indent: usize) -> (bool, String) {
         if !self.shared[t] {
-            if let ENode::Mul(fs) = &self.exprs[t] {
+            if let ENode::Mul(fs) = &self.dag.expr(t) {
                 let (neg, body) = self.product(fs, indent);
                 return (neg, body);
             }
-            if let ENode::Num(q) = &self.exprs[t] {
+            if let ENode::Num(q) = &self.dag.expr(t) {
                 if q.is_negative() {
                     return (true, f64_lit((-q).to_f64().unwrap_or(f64::NAN), false));
                 }
@@ -832,7 +747,7 @@ impl Gen {
         let mut neg = false;
         for (i, &f) in fs.iter().enumerate() {
             if i == 0 {
-                if let ENode::Num(q) = &self.exprs[f] {
+                if let ENode::Num(q) = &self.dag.expr(f) {
                     if q.is_negative() {
                         neg = true;
                         let m = -q;
@@ -873,7 +788,7 @@ impl Gen {
                 // A real odd root, as `eval`: |b|^q, negated for a negative base and odd numerator.
                 let e = f64_lit(q.to_f64().unwrap_or(f64::NAN), false);
                 let operand = self.emit_at(b, indent, P::Cmp);
-                let simple = self.shared[b] || matches!(self.exprs[b], ENode::Sym(_));
+                let simple = self.shared[b] || matches!(self.dag.expr(b), ENode::Sym(_));
                 if q.numer().bit(0) {
                     if simple {
                         format!("(if {operand} < 0.0 {{ -{base}.abs().powf({e}) }} else {{ {base}.abs().powf({e}) }})")
@@ -938,7 +853,7 @@ impl Gen {
                 }
                 None => self.emit_at(*v, ind + 1, P::Lowest),
             };
-            if matches!(self.forms[*c], FNode::True) {
+            if matches!(self.dag.formula(*c), FNode::True) {
                 // A catch-all branch: no test, and no NaN fallback after it.
                 match (i, lets.is_empty()) {
                     (0, true) => out.push_str(&value),
@@ -1130,22 +1045,8 @@ fn order_by_cost(f: &Formula) -> Formula {
 }
 
 fn order_expr(e: &Expr) -> Expr {
-    match e {
-        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => e.clone(),
-        Expr::Add(ts) => Expr::Add(ts.iter().map(order_expr).collect()),
-        Expr::Mul(fs) => Expr::Mul(fs.iter().map(order_expr).collect()),
-        Expr::Pow(b, x) => Expr::Pow(Box::new(order_expr(b)), Box::new(order_expr(x))),
-        Expr::Func(f, a) => Expr::Func(*f, Box::new(order_expr(a))),
-        Expr::Piecewise(bs) => Expr::Piecewise(
-            bs.iter()
-                .map(|(v, c)| (order_expr(v), order_by_cost(c)))
-                .collect(),
-        ),
-        Expr::Root { coeffs, index } => Expr::Root {
-            coeffs: coeffs.iter().map(order_expr).collect(),
-            index: *index,
-        },
-    }
+    e.clone()
+        .map_children(&mut |e| order_expr(&e), &mut |c| order_by_cost(&c))
 }
 
 #[cfg(test)]
