@@ -224,7 +224,7 @@ fn region(
             corners::expr::print::mathematica::module(formula, loaded.params(), window)
         }
         Format::Sympy => corners::expr::print::sympy::formula(formula) + "\n",
-        Format::Rust => corners::expr::print::rust::module(formula, loaded.params(), "is_unsafe"),
+        Format::Rust => corners::codegen::rust::module(formula, loaded.params(), "is_unsafe"),
         Format::Program => {
             corners::compile::compile(formula, loaded.params())
                 .map_err(|e| e.to_string())?

@@ -569,7 +569,7 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
         let k = distinct.len();
         module_of.push(k);
         distinct.push(c);
-        let module = print::rust::module(&case.formula, &case.names(), "is_unsafe");
+        let module = corners::codegen::rust::module(&case.formula, &case.names(), "is_unsafe");
         let file = dir.join(format!("f{k}.rs"));
         std::fs::write(&file, &module).expect("write the module");
         libs.push(
@@ -718,7 +718,7 @@ fn export_snapshots() {
             print::latex::standalone(&case.formula, &case.name),
             print::mathematica::module(&case.formula, &names, case.window),
             print::sympy::formula(&case.formula),
-            print::rust::module(&case.formula, &names, "is_unsafe"),
+            corners::codegen::rust::module(&case.formula, &names, "is_unsafe"),
             serde_json::to_string(&case.formula).expect("json"),
         );
         insta::assert_snapshot!(case.name.clone(), text);

@@ -56,7 +56,7 @@ pub fn render(ex: &Example, loaded: &Loaded, format: &str) -> String {
             corners::load::window(loaded),
         ),
         "sympy" => corners::expr::print::sympy::formula(formula) + "\n",
-        "rust" => corners::expr::print::rust::module(formula, params, "is_unsafe"),
+        "rust" => corners::codegen::rust::module(formula, params, "is_unsafe"),
         "json" => {
             let file = FormulaFile {
                 params: params.to_vec(),

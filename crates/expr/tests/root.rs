@@ -147,15 +147,8 @@ fn printers() {
     let f = Formula::rel(cubic(3), Rel::Le, Expr::sym("xo"));
     let m = print::mathematica::module(&f, &["a".to_string()], [-1.0, 1.0, -1.0, 1.0]);
     assert!(m.contains("cornersRoot[c_List, k_Integer] :="), "{m}");
-    let r = print::rust::module(&f, &["a".to_string()], "is_unsafe");
-    assert!(
-        r.contains("corners_roots::sign_change_root(&[0e0, -1e0, 0e0, a], 3)"),
-        "{r}"
-    );
-    assert!(r.contains("mod corners_roots {"), "{r}");
-    // No root, no helper.
+    // No root, no helper (the Rust export's helper is tested in corners-codegen).
     let plain = Formula::rel(a(), Rel::Le, Expr::sym("xo"));
-    assert!(!print::rust::module(&plain, &["a".to_string()], "f").contains("corners_roots"));
     assert!(
         !print::mathematica::module(&plain, &["a".to_string()], [0.0, 1.0, 0.0, 1.0])
             .contains("cornersRoot")

@@ -8,18 +8,27 @@
 //! assert!(!corners_codegen_example::is_unsafe(-100.0, 100.0));
 //! ```
 
-// Generated code: correct and warning-free under rustc, but written for exactness (one
-// comparison per bound, in the formula's order), not for clippy's style lints.
-#[allow(clippy::all)]
+// Generated code, warning-free under rustc and (its items allow clippy's lints) clippy.
 mod acasx {
     include!(concat!(env!("OUT_DIR"), "/acasx.rs"));
 }
 pub use acasx::is_unsafe;
 
 /// Figure 1 of the active-corners paper (`examples/figure1.corners`), generated the same way.
-#[allow(clippy::all)]
 pub mod figure1 {
     include!(concat!(env!("OUT_DIR"), "/figure1.rs"));
+}
+
+/// The symbolic ACAS X advisory (`examples/acasx_symbolic.corners`): parameters first, as its
+/// doc comment says. Compiled here so that clippy checks generated code with parameters.
+pub mod acasx_symbolic {
+    include!(concat!(env!("OUT_DIR"), "/acasx_symbolic.rs"));
+}
+
+/// A region with real algebraic roots (`examples/quartic_symbolic.corners`): the generated
+/// module embeds `corners-roots`' algorithm.
+pub mod quartic_symbolic {
+    include!(concat!(env!("OUT_DIR"), "/quartic_symbolic.rs"));
 }
 
 /// The paper's own Appendix A, Eq. 15, for Figure 1 (w = 2, h = 1), written by hand: the

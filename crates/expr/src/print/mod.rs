@@ -2,7 +2,6 @@
 
 pub mod latex;
 pub mod mathematica;
-pub mod rust;
 pub mod sympy;
 pub mod text;
 

@@ -1,19 +1,8 @@
-//! Rust code generation for build scripts: a `.corners` spec in, a dependency-free Rust module
-//! with `pub fn is_unsafe(params..., xo: f64, yo: f64) -> bool` out.
-//!
-//! ```no_run
-//! // build.rs
-//! use std::path::Path;
-//! let out = Path::new(&std::env::var("OUT_DIR").unwrap()).join("region.rs");
-//! corners::codegen::generate_rust(Path::new("acasx.corners"), &out).unwrap();
-//! println!("cargo:rerun-if-changed=acasx.corners");
-//! // and in the crate: include!(concat!(env!("OUT_DIR"), "/region.rs"));
-//! ```
-//!
-//! This file names only the workspace crates (`corners_lang`, `corners_region`,
-//! `corners_expr`), never `crate::`, so a build script may also `#[path]`-include it without
-//! depending on the whole `corners` package.
+//! The build-script API: a `.corners` spec in, a dependency-free Rust module with
+//! `pub fn is_unsafe(params..., xo: f64, yo: f64) -> bool` out (see the crate docs for a
+//! `build.rs`).
 
+use crate::rust::Options;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -81,7 +70,8 @@ impl std::error::Error for CodegenError {
 }
 
 /// The Rust module of the spec text `src` (named `file` in errors), with the predicate
-/// `fn_name`.
+/// `fn_name`: [`crate::rust::module`] of its unsafe region, its doc comment stating the
+/// arguments' order and the parameters' assumptions, its items allowing clippy's lints.
 pub fn rust_source(src: &str, file: &Path, fn_name: &str) -> Result<String, CodegenError> {
     let name = file.display().to_string();
     let spec = corners_lang::parse(src, &name).map_err(|e| CodegenError::Spec {
@@ -97,18 +87,58 @@ pub fn rust_source(src: &str, file: &Path, fn_name: &str) -> Result<String, Code
         file.file_name()
             .map_or(name.clone(), |n| n.to_string_lossy().into_owned())
     );
-    out.push_str(&corners_expr::print::rust::module(
+    let options = Options {
+        doc: arguments_doc(&spec),
+        allow_clippy: true,
+    };
+    out.push_str(&crate::rust::module_with(
         &region.formula,
         &region.params,
         fn_name,
+        &options,
     ));
     Ok(out)
 }
 
-/// Read the spec at `spec_path`, generate its unsafe region and write
-/// `print::rust::module(&region.formula, &region.params, "is_unsafe")` to `out_path`
-/// (only when the content changed, so that dependents are not rebuilt needlessly).
-pub fn generate_rust(spec_path: &Path, out_path: &Path) -> Result<(), CodegenError> {
+/// The doc lines on the arguments: their order, and what each parameter is assumed to satisfy.
+fn arguments_doc(spec: &corners_lang::Spec) -> Vec<String> {
+    let mut doc = vec![String::new()];
+    let names: Vec<String> = spec
+        .params
+        .iter()
+        .map(|p| format!("`{}`", p.name))
+        .collect();
+    doc.push(if names.is_empty() {
+        "Arguments: `xo`, `yo`, the obstacle's position (the spec has no parameters).".to_string()
+    } else {
+        format!(
+            "Arguments, in this order: the parameters {}, then `xo`, `yo`, the obstacle's position.",
+            names.join(", ")
+        )
+    });
+    let assumed: Vec<String> = spec
+        .params
+        .iter()
+        .flat_map(|p| p.assumptions.iter().map(|a| format!("`{a}`")))
+        .collect();
+    if !assumed.is_empty() {
+        doc.push(String::new());
+        doc.push(format!(
+            "Assumes {}: the verdict is the region's only where these hold.",
+            assumed.join(", ")
+        ));
+    }
+    doc
+}
+
+/// Read the spec at `spec_path`, generate its unsafe region and write [`rust_source`] of it,
+/// with the predicate `is_unsafe`, to `out_path` (only when the content changed, so that
+/// dependents are not rebuilt needlessly).
+pub fn generate_rust(
+    spec_path: impl AsRef<Path>,
+    out_path: impl AsRef<Path>,
+) -> Result<(), CodegenError> {
+    let (spec_path, out_path) = (spec_path.as_ref(), out_path.as_ref());
     let src = std::fs::read_to_string(spec_path).map_err(|source| CodegenError::Read {
         path: spec_path.to_path_buf(),
         source,

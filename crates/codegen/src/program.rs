@@ -1,16 +1,17 @@
-//! Compiling an unsafe-region formula (Eq. 6) to a register program for the `no_std` runtime
-//! ([`crate::detect::program`]).
+//! The register back end: an unsafe-region formula (Eq. 6) compiled to a program for the
+//! `no_std` runtime ([`corners_detect::program`]).
 //!
-//! The compiler walks the formula once, in the order of the tree walk `Formula::eval`, and
-//! emits flat instructions:
+//! The compiler walks the formula's [`Dag`] once, its `and`/`or` operands ordered by the
+//! [`PROGRAM`] cost model, in the order of the tree walk `Formula::eval`, and emits flat
+//! instructions:
 //!
-//! - **Common subexpressions once** (hash-consing, as egg's `RecExpr`): every instruction is
-//!   looked up by its operation and operand registers before it is emitted, so equal
-//!   subexpressions share a register. The table is scoped by dominance: a value computed under
+//! - **Common subexpressions once**: equal subexpressions are one node of the DAG, and every
+//!   instruction is looked up by its operation and operand registers before it is emitted (value
+//!   numbering, which also finds `c*x` inside `-c*x`), so they share a register. The table is scoped by dominance: a value computed under
 //!   a condition (a later conjunct, a `piecewise` branch) is forgotten when the condition's
 //!   scope closes, so no register is read before the path that writes it has run.
 //! - **Short-circuit `and`/`or`** through forward jumps (back-patched), with the operands
-//!   ordered by estimated cost (linear bounds before products and radicals). Reordering never
+//!   ordered by estimated cost ([`crate::cost`]: linear bounds before products and radicals). Reordering never
 //!   changes the verdict or whether an error occurs: an operand that may fail (a `piecewise`
 //!   without a final `true` branch) stays in place and cheaper operands move only between such
 //!   barriers.
@@ -24,8 +25,8 @@
 //! included, and fails exactly where it fails.
 //!
 //! ```
-//! use corners::compile::compile;
-//! use corners::expr::{Expr, Formula, Rel};
+//! use corners_codegen::program::compile;
+//! use corners_expr::{Expr, Formula, Rel};
 //! let (x, y) = (Expr::sym("xo"), Expr::sym("yo"));
 //! // xo^2 + yo^2 <= r^2
 //! let disc = Formula::rel(x.powi(2) + y.powi(2), Rel::Le, Expr::sym("r").powi(2));
@@ -36,8 +37,10 @@
 //! assert_eq!(program.eval(&[2.0], 2.0, 1.0, &mut scratch), Ok(false));
 //! ```
 
-use crate::detect::program::{Cmp, Op, Program, ProgramError, Reg};
-use crate::expr::{Expr, Formula, Func, Rational, Rel};
+use crate::cost::{half, order_by_cost, PROGRAM};
+use corners_detect::program::{Cmp, Op, Program, ProgramError, Reg};
+use corners_expr::dag::{Dag, ENode, ExprId, FNode, FormulaId};
+use corners_expr::{Expr, Formula, Func, Rel};
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 
@@ -102,7 +105,9 @@ fn json<T: Serialize>(v: &T) -> String {
 /// Errors: [`CompileError::UnknownSymbol`] for any other free symbol.
 pub fn compile(formula: &Formula, params: &[String]) -> Result<CompiledRegion, CompileError> {
     let n_regs = u32::try_from(params.len() + 2).map_err(|_| CompileError::TooLarge)?;
+    let dag = Dag::new(&order_by_cost(formula, &PROGRAM));
     let mut c = Compiler {
+        dag: &dag,
         params,
         code: Vec::new(),
         consts: Vec::new(),
@@ -111,7 +116,7 @@ pub fn compile(formula: &Formula, params: &[String]) -> Result<CompiledRegion, C
         memo: HashMap::new(),
         undo: Vec::new(),
     };
-    let (t, f) = c.cond(formula)?;
+    let (t, f) = c.cond(dag.root())?;
     if !t.is_empty() {
         c.patch(&t)?;
         c.code.push(Op::Ret { value: true });
@@ -146,14 +151,15 @@ enum Slot {
 /// A hash-consing key: an instruction with its destination blanked, or a `piecewise`
 /// expression (whose instructions are spread over branches).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
-enum Key<'f> {
+enum Key {
     Op(Op),
-    Piecewise(&'f Expr),
+    Piecewise(ExprId),
     /// A root by its coefficients' registers and index.
     Root(Vec<Reg>, u32),
 }
 
 struct Compiler<'f> {
+    dag: &'f Dag,
     params: &'f [String],
     code: Vec<Op>,
     consts: Vec<f64>,
@@ -161,9 +167,9 @@ struct Compiler<'f> {
     const_index: HashMap<u64, u32>,
     n_regs: u32,
     /// The values available at the current point of the code, by key.
-    memo: HashMap<Key<'f>, Reg>,
+    memo: HashMap<Key, Reg>,
     /// Keys in insertion order, to close scopes.
-    undo: Vec<Key<'f>>,
+    undo: Vec<Key>,
 }
 
 type Exits = (Vec<Patch>, Vec<Patch>);
@@ -182,7 +188,7 @@ impl<'f> Compiler<'f> {
         }
     }
 
-    fn remember(&mut self, key: Key<'f>, reg: Reg) {
+    fn remember(&mut self, key: Key, reg: Reg) {
         if self.memo.insert(key.clone(), reg).is_none() {
             self.undo.push(key);
         }
@@ -255,33 +261,30 @@ impl<'f> Compiler<'f> {
         Ok(())
     }
 
+    /// A constant condition: one jump, taken when it holds (`value`) or when it does not.
+    fn constant_exits(&mut self, value: bool) -> Exits {
+        let pc = self.emit_jump(Op::Jump { to: 0 });
+        let jump = vec![Patch {
+            pc,
+            slot: Slot::Jump,
+        }];
+        if value {
+            (jump, vec![])
+        } else {
+            (vec![], jump)
+        }
+    }
+
     /// Compile a condition; returns the jumps taken when it holds and when it does not.
     /// On return, the memo holds only values computed on every path through it.
-    fn cond(&mut self, f: &'f Formula) -> Result<Exits, CompileError> {
-        Ok(match f {
-            Formula::True => {
-                let pc = self.emit_jump(Op::Jump { to: 0 });
-                (
-                    vec![Patch {
-                        pc,
-                        slot: Slot::Jump,
-                    }],
-                    vec![],
-                )
-            }
-            Formula::False => {
-                let pc = self.emit_jump(Op::Jump { to: 0 });
-                (
-                    vec![],
-                    vec![Patch {
-                        pc,
-                        slot: Slot::Jump,
-                    }],
-                )
-            }
-            Formula::Rel(a, rel, b) => {
-                let a = self.expr(a)?;
-                let b = self.expr(b)?;
+    fn cond(&mut self, f: FormulaId) -> Result<Exits, CompileError> {
+        let dag = self.dag;
+        Ok(match dag.formula(f) {
+            FNode::True => self.constant_exits(true),
+            FNode::False => self.constant_exits(false),
+            FNode::Rel(a, rel, b) => {
+                let a = self.expr(*a)?;
+                let b = self.expr(*b)?;
                 let cmp = match rel {
                     Rel::Lt => Cmp::Lt,
                     Rel::Le => Cmp::Le,
@@ -309,40 +312,43 @@ impl<'f> Compiler<'f> {
                 )
             }
             // `not` swaps the exits (not the relation: `not (NaN < 0)` is true).
-            Formula::Not(g) => {
-                let (t, f) = self.cond(g)?;
+            FNode::Not(g) => {
+                let (t, f) = self.cond(*g)?;
                 (f, t)
             }
-            Formula::And(ps) => {
-                let (last, other) = self.junction(ps, Formula::True)?;
+            FNode::And(ps) => {
+                let (last, other) = self.junction(ps, true)?;
                 (last, other)
             }
-            Formula::Or(ps) => {
-                let (last, other) = self.junction(ps, Formula::False)?;
+            FNode::Or(ps) => {
+                let (last, other) = self.junction(ps, false)?;
                 (other, last)
             }
         })
     }
 
-    /// `and` (`neutral` = true) or `or` (`neutral` = false): each operand but the last
-    /// continues to the next on `neutral`; returns (exits on `neutral` from the last
-    /// operand, exits on `!neutral` from any operand).
-    fn junction(&mut self, ps: &'f [Formula], neutral: Formula) -> Result<Exits, CompileError> {
-        let is_and = neutral == Formula::True;
-        let ops: Vec<&'f Formula> = order_by_cost(ps.iter().filter(|p| **p != neutral).collect());
+    /// `and` (`is_and`: neutral `true`) or `or` (neutral `false`), operands already ordered by
+    /// cost: each operand but the last continues to the next on the neutral value; returns
+    /// (exits on neutral from the last operand, exits on the other value from any operand).
+    fn junction(&mut self, ps: &'f [FormulaId], is_and: bool) -> Result<Exits, CompileError> {
+        let dag = self.dag;
+        let ops: Vec<FormulaId> = ps
+            .iter()
+            .copied()
+            .filter(|&p| match dag.formula(p) {
+                FNode::True => !is_and,
+                FNode::False => is_and,
+                _ => true,
+            })
+            .collect();
         if ops.is_empty() {
-            return self
-                .cond(if is_and {
-                    &Formula::True
-                } else {
-                    &Formula::False
-                })
-                .map(|(t, f)| if is_and { (t, f) } else { (f, t) });
+            let (t, f) = self.constant_exits(is_and);
+            return Ok(if is_and { (t, f) } else { (f, t) });
         }
         let mut decided = Vec::new();
         let mut mark = None;
         let mut cont = Vec::new();
-        for (i, p) in ops.iter().enumerate() {
+        for (i, &p) in ops.iter().enumerate() {
             if i > 0 {
                 self.patch(&cont)?;
             }
@@ -361,10 +367,11 @@ impl<'f> Compiler<'f> {
         Ok((cont, decided))
     }
 
-    fn expr(&mut self, e: &'f Expr) -> Result<Reg, CompileError> {
-        match e {
-            Expr::Num(_) | Expr::Pi => self.constant(const_value(e)),
-            Expr::Sym(s) => match s.as_str() {
+    fn expr(&mut self, e: ExprId) -> Result<Reg, CompileError> {
+        let dag = self.dag;
+        match dag.expr(e) {
+            node @ (ENode::Num(_) | ENode::Pi) => self.constant(const_value(node)),
+            ENode::Sym(s) => match s.as_str() {
                 "xo" => Ok(0),
                 "yo" => Ok(1),
                 _ => match self.params.iter().position(|p| p == s) {
@@ -372,11 +379,11 @@ impl<'f> Compiler<'f> {
                     None => Err(CompileError::UnknownSymbol(s.clone())),
                 },
             },
-            Expr::Add(ts) => self.sum(ts),
-            Expr::Mul(fs) => self.product(fs),
-            Expr::Pow(b, x) => self.power(b, x),
-            Expr::Func(f, a) => {
-                let a = self.expr(a)?;
+            ENode::Add(ts) => self.sum(ts),
+            ENode::Mul(fs) => self.product(fs),
+            ENode::Pow(b, x) => self.power(*b, *x),
+            ENode::Func(f, a) => {
+                let a = self.expr(*a)?;
                 let make: fn(Reg, Reg) -> Op = match f {
                     Func::Abs => |dst, a| Op::Abs { dst, a },
                     Func::Sin => |dst, a| Op::Sin { dst, a },
@@ -390,17 +397,17 @@ impl<'f> Compiler<'f> {
                 };
                 self.value(|dst| make(dst, a))
             }
-            Expr::Piecewise(branches) => self.piecewise(e, branches),
-            Expr::Root { coeffs, index } => self.root(coeffs, *index),
+            ENode::Piecewise(branches) => self.piecewise(e, branches),
+            ENode::Root(coeffs, index) => self.root(coeffs, *index),
         }
     }
 
     /// `root_index(coeffs)`: the coefficients copied into consecutive registers, then
     /// [`Op::Root`] (the tree walk's `sign_change_root` on the same values).
-    fn root(&mut self, coeffs: &'f [Expr], index: u32) -> Result<Reg, CompileError> {
+    fn root(&mut self, coeffs: &'f [ExprId], index: u32) -> Result<Reg, CompileError> {
         let regs = coeffs
             .iter()
-            .map(|c| self.expr(c))
+            .map(|&c| self.expr(c))
             .collect::<Result<Vec<Reg>, _>>()?;
         let key = Key::Root(regs.clone(), index);
         if let Some(&r) = self.memo.get(&key) {
@@ -426,9 +433,9 @@ impl<'f> Compiler<'f> {
     }
 
     /// `Formula::eval`'s product: `1.0 * f1 * f2 * ...`, left to right (`1.0 * f1 == f1`).
-    fn product(&mut self, fs: &'f [Expr]) -> Result<Reg, CompileError> {
-        let mut acc = self.expr(&fs[0])?;
-        for f in &fs[1..] {
+    fn product(&mut self, fs: &'f [ExprId]) -> Result<Reg, CompileError> {
+        let mut acc = self.expr(fs[0])?;
+        for &f in &fs[1..] {
             let r = self.expr(f)?;
             acc = self.value(|dst| Op::Mul { dst, a: acc, b: r })?;
         }
@@ -437,20 +444,21 @@ impl<'f> Compiler<'f> {
 
     /// A term of a sum as `(register, negated)`: `-c*x*y` (a negative leading coefficient) is
     /// `(c*x*y, true)`, exactly, since `(-c)*x == -(c*x)` in IEEE arithmetic.
-    fn term(&mut self, t: &'f Expr) -> Result<(Reg, bool), CompileError> {
-        if let Expr::Mul(fs) = t {
-            if let Some(q) = fs[0].as_rational() {
-                let c = const_value(&fs[0]);
-                let m = const_value(&Expr::Num(-q.clone()));
+    fn term(&mut self, t: ExprId) -> Result<(Reg, bool), CompileError> {
+        let dag = self.dag;
+        if let ENode::Mul(fs) = dag.expr(t) {
+            if let Some(q) = dag.rational(fs[0]) {
+                let c = const_value(dag.expr(fs[0]));
+                let m = const_value(&ENode::Num(-q.clone()));
                 if c < 0.0 && (-m).to_bits() == c.to_bits() {
                     let mut acc = if m == 1.0 {
-                        self.expr(&fs[1])?
+                        self.expr(fs[1])?
                     } else {
                         let k = self.constant(m)?;
-                        let r = self.expr(&fs[1])?;
+                        let r = self.expr(fs[1])?;
                         self.value(|dst| Op::Mul { dst, a: k, b: r })?
                     };
-                    for f in &fs[2..] {
+                    for &f in &fs[2..] {
                         let r = self.expr(f)?;
                         acc = self.value(|dst| Op::Mul { dst, a: acc, b: r })?;
                     }
@@ -464,13 +472,14 @@ impl<'f> Compiler<'f> {
     /// `Formula::eval`'s sum `0.0 + t1 + t2 + ...`. Starting from `t1` instead changes the
     /// result only when every term is `-0.0` (to `-0.0` instead of `+0.0`), which a final
     /// `+ 0.0` undoes ([`Op::AddZ`]); it is not needed when `t1` is a constant other than `-0.0`.
-    fn sum(&mut self, ts: &'f [Expr]) -> Result<Reg, CompileError> {
+    fn sum(&mut self, ts: &'f [ExprId]) -> Result<Reg, CompileError> {
         let mut terms = Vec::with_capacity(ts.len());
-        for t in ts {
+        for &t in ts {
             terms.push(self.term(t)?);
         }
-        let first_is_const = matches!(ts[0], Expr::Num(_) | Expr::Pi)
-            && const_value(&ts[0]).to_bits() != (-0.0f64).to_bits();
+        let first = self.dag.expr(ts[0]);
+        let first_is_const = matches!(first, ENode::Num(_) | ENode::Pi)
+            && const_value(first).to_bits() != (-0.0f64).to_bits();
         // `-u + b` is `b - u`: swap the first two terms rather than negate.
         if terms[0].1 && terms.len() > 1 && !terms[1].1 {
             terms.swap(0, 1);
@@ -493,13 +502,14 @@ impl<'f> Compiler<'f> {
     }
 
     /// `Formula::eval`'s power, dispatched on the exponent in the same way.
-    fn power(&mut self, base: &'f Expr, exponent: &'f Expr) -> Result<Reg, CompileError> {
+    fn power(&mut self, base: ExprId, exponent: ExprId) -> Result<Reg, CompileError> {
+        let dag = self.dag;
         let a = self.expr(base)?;
-        let Some(q) = exponent.as_rational() else {
+        let Some(q) = dag.rational(exponent) else {
             let b = self.expr(exponent)?;
             return self.value(|dst| Op::Powf { dst, a, b });
         };
-        let qf = const_value(exponent);
+        let qf = const_value(dag.expr(exponent));
         if q.is_integer() {
             return match i32::try_from(q.numer()) {
                 // `powi(1)` is `1.0 * a` and `powi(2)` is `1.0 * (a * a)`: exactly `a`, `a * a`.
@@ -512,7 +522,7 @@ impl<'f> Compiler<'f> {
                 }
             };
         }
-        if *q == Rational::new(1.into(), 2.into()) {
+        if *q == half() {
             return self.value(|dst| Op::Sqrt { dst, a });
         }
         if !q.denom().bit(0) {
@@ -527,8 +537,8 @@ impl<'f> Compiler<'f> {
     /// First branch whose condition holds; [`Op::Fail`] if none does.
     fn piecewise(
         &mut self,
-        e: &'f Expr,
-        branches: &'f [(Expr, Formula)],
+        e: ExprId,
+        branches: &'f [(ExprId, FormulaId)],
     ) -> Result<Reg, CompileError> {
         let key = Key::Piecewise(e);
         if let Some(&r) = self.memo.get(&key) {
@@ -539,8 +549,8 @@ impl<'f> Compiler<'f> {
         let dst = self.fresh()?;
         let mut joins = Vec::new();
         let mut total = false;
-        for (value, cond) in branches {
-            let taken = if *cond == Formula::True {
+        for &(value, cond) in branches {
+            let taken = if *self.dag.formula(cond) == FNode::True {
                 total = true;
                 None
             } else {
@@ -577,84 +587,20 @@ impl<'f> Compiler<'f> {
 }
 
 /// The `f64` value `Formula::eval` gives a number or `pi`.
-fn const_value(e: &Expr) -> f64 {
+fn const_value(node: &ENode) -> f64 {
     let none: [(&str, f64); 0] = [];
+    let e = match node {
+        ENode::Num(q) => Expr::Num(q.clone()),
+        ENode::Pi => Expr::Pi,
+        _ => return f64::NAN,
+    };
     e.eval(&none).unwrap_or(f64::NAN)
-}
-
-/// Stable sort of `and`/`or` operands by estimated cost, within runs of operands that cannot
-/// fail; an operand that may fail (see [`may_fail`]) keeps its place, so the first failure or
-/// decisive operand of the tree walk is still met first.
-fn order_by_cost(mut ops: Vec<&Formula>) -> Vec<&Formula> {
-    let mut start = 0;
-    for i in 0..=ops.len() {
-        if i == ops.len() || may_fail(ops[i]) {
-            ops[start..i].sort_by_cached_key(|f| cost(f));
-            start = i + 1;
-        }
-    }
-    ops
-}
-
-/// Whether evaluating `f` may fail: it holds a `piecewise` without a final `true` branch.
-fn may_fail(f: &Formula) -> bool {
-    match f {
-        Formula::True | Formula::False => false,
-        Formula::Rel(a, _, b) => expr_may_fail(a) || expr_may_fail(b),
-        Formula::And(ps) | Formula::Or(ps) => ps.iter().any(may_fail),
-        Formula::Not(g) => may_fail(g),
-    }
-}
-
-fn expr_may_fail(e: &Expr) -> bool {
-    match e {
-        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => false,
-        Expr::Add(ts) | Expr::Mul(ts) => ts.iter().any(expr_may_fail),
-        Expr::Pow(b, x) => expr_may_fail(b) || expr_may_fail(x),
-        Expr::Func(_, a) => expr_may_fail(a),
-        Expr::Piecewise(bs) => {
-            bs.last().is_none_or(|(_, c)| *c != Formula::True)
-                || bs.iter().any(|(v, c)| expr_may_fail(v) || may_fail(c))
-        }
-        Expr::Root { coeffs, .. } => coeffs.iter().any(expr_may_fail),
-    }
-}
-
-/// Estimated cost in additions: what ordering `and`/`or` operands needs (linear bounds first).
-fn cost(f: &Formula) -> u64 {
-    match f {
-        Formula::True | Formula::False => 0,
-        Formula::Rel(a, _, b) => 1 + expr_cost(a) + expr_cost(b),
-        Formula::And(ps) | Formula::Or(ps) => ps.iter().map(cost).sum(),
-        Formula::Not(g) => cost(g),
-    }
-}
-
-fn expr_cost(e: &Expr) -> u64 {
-    match e {
-        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => 0,
-        Expr::Add(ts) | Expr::Mul(ts) => ts.iter().map(|t| 1 + expr_cost(t)).sum(),
-        Expr::Pow(b, x) => {
-            let op = match x.as_rational() {
-                Some(q) if q.is_integer() => 3,
-                Some(q) if *q == Rational::new(1.into(), 2.into()) => 8,
-                _ => 40,
-            };
-            op + expr_cost(b) + expr_cost(x)
-        }
-        Expr::Func(Func::Abs, a) => 1 + expr_cost(a),
-        Expr::Func(_, a) => 30 + expr_cost(a),
-        // Conditions run until one holds; then one value: count them all, once.
-        Expr::Piecewise(bs) => bs.iter().map(|(v, c)| cost(c) + expr_cost(v) + 1).sum(),
-        // Recursive isolation: hundreds of polynomial evaluations.
-        Expr::Root { coeffs, .. } => 2000 + coeffs.iter().map(expr_cost).sum::<u64>(),
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::expr::Env;
+    use corners_expr::Env;
 
     fn env(xo: f64, yo: f64) -> impl Env {
         let mut m = HashMap::new();

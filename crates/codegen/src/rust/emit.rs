@@ -1,0 +1,464 @@
+//! Emitting the Rust text: formulas as `&&`/`||` chains with their `let` blocks, expressions
+//! with the fewest parentheses Rust needs, `f64` literals that round-trip.
+
+use super::{EId, FId, Gen, SId};
+use crate::cost::half;
+use corners_expr::dag::{ENode, FNode};
+use corners_expr::{Func, Rel};
+use num_traits::{One, Signed, ToPrimitive, Zero};
+use std::fmt::Write;
+
+impl Gen {
+    // ---- emission -------------------------------------------------------------------------
+
+    fn lets(&self, ids: &[EId], indent: usize) -> String {
+        let mut out = String::new();
+        for &id in ids {
+            let _ = write!(
+                out,
+                "let {}{} = {};\n{}",
+                self.prefix,
+                id,
+                self.emit_def(id, indent),
+                pad(indent)
+            );
+        }
+        out
+    }
+
+    /// Wrap `body` in a block with the bindings `ids`, or return it as is.
+    fn block(&self, ids: &[EId], body: String, indent: usize) -> String {
+        if ids.is_empty() {
+            return body;
+        }
+        format!(
+            "({{\n{}{}{}\n{}}})",
+            pad(indent + 1),
+            self.lets(ids, indent + 1),
+            body,
+            pad(indent)
+        )
+    }
+
+    fn bindings(&self, s: Option<SId>, index: usize) -> Vec<EId> {
+        s.and_then(|s| self.at.get(&s))
+            .and_then(|g| g.get(&index))
+            .cloned()
+            .unwrap_or_default()
+    }
+
+    pub(super) fn emit_formula(&self, f: FId, indent: usize) -> String {
+        let s = self.f_scope.get(&f).copied();
+        match &self.dag.formula(f) {
+            FNode::True => "true".to_string(),
+            FNode::False => "false".to_string(),
+            FNode::Rel(a, r, b) => {
+                let inner = indent + usize::from(!self.bindings(s, 0).is_empty());
+                let body = format!(
+                    "{} {} {}",
+                    self.emit_at(*a, inner, P::Cmp),
+                    rel_op(*r),
+                    self.emit_at(*b, inner, P::Cmp)
+                );
+                self.block(&self.bindings(s, 0), body, indent)
+            }
+            FNode::Not(p) => {
+                let inner = self.emit_formula(*p, indent);
+                let body = if inner.starts_with('(') && is_wrapped(&inner) {
+                    format!("!{inner}")
+                } else {
+                    format!("!({inner})")
+                };
+                self.block(&self.bindings(s, 0), body, indent)
+            }
+            FNode::And(ps) | FNode::Or(ps) => {
+                let op = if matches!(self.dag.formula(f), FNode::And(_)) {
+                    "&&"
+                } else {
+                    "||"
+                };
+                self.emit_seq(s, ps, op, 0, indent)
+            }
+        }
+    }
+
+    fn emit_seq(&self, s: Option<SId>, ps: &[FId], op: &str, from: usize, indent: usize) -> String {
+        let lets = self.bindings(s, from);
+        let inner = indent + usize::from(!lets.is_empty());
+        let mut parts = Vec::new();
+        let mut i = from;
+        while i < ps.len() {
+            if i > from && !self.bindings(s, i).is_empty() {
+                parts.push(self.emit_seq(s, ps, op, i, inner));
+                break;
+            }
+            let child = self.emit_formula(ps[i], inner);
+            let needs_parens = matches!(self.dag.formula(ps[i]), FNode::And(_) | FNode::Or(_))
+                && !is_wrapped(&child);
+            parts.push(if needs_parens {
+                format!("({child})")
+            } else {
+                child
+            });
+            i += 1;
+        }
+        let sep = format!("\n{}{} ", pad(inner), op);
+        let body = parts.join(&sep);
+        if lets.is_empty() {
+            if from > 0 {
+                format!("({body})")
+            } else {
+                body
+            }
+        } else {
+            self.block(&lets, body, indent)
+        }
+    }
+
+    /// The definition of the shared expression `id` (its children may be shared references).
+    fn emit_def(&self, id: EId, indent: usize) -> String {
+        bare(self.emit_node(id, indent, P::Lowest))
+    }
+
+    fn emit_at(&self, e: EId, indent: usize, min: P) -> String {
+        if self.shared[e] {
+            return format!("{}{}", self.prefix, e);
+        }
+        self.emit_node(e, indent, min)
+    }
+
+    /// `e` as a Rust expression, parenthesised when it binds looser than `min`.
+    fn emit_node(&self, e: EId, indent: usize, min: P) -> String {
+        let (text, prec) = match &self.dag.expr(e) {
+            ENode::Num(q) => {
+                let v = q.to_f64().unwrap_or(f64::NAN);
+                let t = f64_lit(v, min == P::Method);
+                let p = if t.starts_with('-') { P::Neg } else { P::Atom };
+                (t, p)
+            }
+            ENode::Pi => ("core::f64::consts::PI".to_string(), P::Atom),
+            ENode::Sym(s) => (self.ident(s), P::Atom),
+            ENode::Add(ts) => {
+                let mut out = String::new();
+                let first_is_nonzero_num =
+                    matches!(&self.dag.expr(ts[0]), ENode::Num(q) if !q.is_zero());
+                if self.zero_sign[e] && !first_is_nonzero_num {
+                    out.push_str("0.0");
+                }
+                for &t in ts {
+                    let (neg, body) = self.term(t, indent);
+                    if out.is_empty() {
+                        if neg {
+                            out.push('-');
+                        }
+                        out.push_str(&body);
+                    } else {
+                        out.push_str(if neg { " - " } else { " + " });
+                        out.push_str(&body);
+                    }
+                }
+                (out, P::Sum)
+            }
+            ENode::Mul(fs) => {
+                let (neg, body) = self.product(fs, indent);
+                if neg {
+                    (format!("-{body}"), P::Product)
+                } else {
+                    (body, P::Product)
+                }
+            }
+            ENode::Pow(b, x) => (self.power(*b, *x, indent), P::Atom),
+            ENode::Func(f, a) => {
+                let arg = self.emit_at(*a, indent, P::Method);
+                let m = match f {
+                    Func::Abs => "abs",
+                    Func::Sin => "sin",
+                    Func::Cos => "cos",
+                    Func::Tan => "tan",
+                    Func::Asin => "asin",
+                    Func::Acos => "acos",
+                    Func::Atan => "atan",
+                    Func::Exp => "exp",
+                    Func::Log => "ln",
+                };
+                (format!("{arg}.{m}()"), P::Atom)
+            }
+            ENode::Piecewise(bs) => (self.piecewise(e, bs, indent), P::Atom),
+            ENode::Root(cs, index) => {
+                let cs: Vec<String> = cs
+                    .iter()
+                    .map(|&c| self.emit_at(c, indent, P::Lowest))
+                    .collect();
+                (
+                    format!(
+                        "corners_roots::sign_change_root(&[{}], {index})",
+                        cs.join(", ")
+                    ),
+                    P::Atom,
+                )
+            }
+        };
+        if prec < min {
+            format!("({text})")
+        } else {
+            text
+        }
+    }
+
+    /// A term of a sum as (negated?, magnitude): `-k * r` is printed `- k * r` (exact in IEEE).
+    fn term(&self, t: EId, indent: usize) -> (bool, String) {
+        if !self.shared[t] {
+            if let ENode::Mul(fs) = &self.dag.expr(t) {
+                let (neg, body) = self.product(fs, indent);
+                return (neg, body);
+            }
+            if let ENode::Num(q) = &self.dag.expr(t) {
+                if q.is_negative() {
+                    return (true, f64_lit((-q).to_f64().unwrap_or(f64::NAN), false));
+                }
+            }
+        }
+        (false, self.emit_at(t, indent, P::Product))
+    }
+
+    /// A product as (negated?, magnitude), factors left to right as `eval` multiplies them.
+    fn product(&self, fs: &[EId], indent: usize) -> (bool, String) {
+        let mut parts = Vec::new();
+        let mut neg = false;
+        for (i, &f) in fs.iter().enumerate() {
+            if i == 0 {
+                if let ENode::Num(q) = &self.dag.expr(f) {
+                    if q.is_negative() {
+                        neg = true;
+                        let m = -q;
+                        if !m.is_one() {
+                            parts.push(f64_lit(m.to_f64().unwrap_or(f64::NAN), false));
+                        }
+                        continue;
+                    }
+                }
+            }
+            // Left-associative `*`: a later factor that is itself a product needs parentheses.
+            parts.push(self.emit_at(f, indent, if i == 0 { P::Product } else { P::Neg }));
+        }
+        if parts.is_empty() {
+            parts.push("1e0".to_string());
+        }
+        (neg, parts.join(" * "))
+    }
+
+    fn power(&self, b: EId, x: EId, indent: usize) -> String {
+        let base = self.emit_at(b, indent, P::Method);
+        match self.rational(x) {
+            Some(q) if q.is_integer() => match q.to_integer().to_i32() {
+                Some(n) => format!("{base}.powi({n})"),
+                None => format!(
+                    "{base}.powf({})",
+                    f64_lit(q.to_f64().unwrap_or(f64::NAN), false)
+                ),
+            },
+            Some(q) if *q == half() => format!("{base}.sqrt()"),
+            Some(q) if !q.denom().bit(0) => {
+                format!(
+                    "{base}.powf({})",
+                    f64_lit(q.to_f64().unwrap_or(f64::NAN), false)
+                )
+            }
+            Some(q) => {
+                // A real odd root, as `eval`: |b|^q, negated for a negative base and odd numerator.
+                let e = f64_lit(q.to_f64().unwrap_or(f64::NAN), false);
+                let operand = self.emit_at(b, indent, P::Cmp);
+                let simple = self.shared[b] || matches!(self.dag.expr(b), ENode::Sym(_));
+                if q.numer().bit(0) {
+                    if simple {
+                        format!("(if {operand} < 0.0 {{ -{base}.abs().powf({e}) }} else {{ {base}.abs().powf({e}) }})")
+                    } else {
+                        format!(
+                            "({{ let b: f64 = {}; let v = b.abs().powf({e}); if b < 0.0 {{ -v }} else {{ v }} }})",
+                            bare(operand.clone())
+                        )
+                    }
+                } else {
+                    format!("{base}.abs().powf({e})")
+                }
+            }
+            None => format!("{base}.powf({})", bare(self.emit_at(x, indent, P::Lowest))),
+        }
+    }
+
+    fn piecewise(&self, e: EId, bs: &[(EId, FId)], indent: usize) -> String {
+        // Bindings placed at this piecewise's scope go before the `if` of their first branch.
+        let p = self.p_scope.get(&e).copied();
+        let mut out = String::new();
+        let mut closes = 0;
+        let mut total = false;
+        for (i, (v, c)) in bs.iter().enumerate() {
+            let lets = p.map(|p| {
+                let mut ids = self.bindings(Some(p), 2 * i);
+                ids.extend(self.bindings(Some(p), 2 * i + 1));
+                ids.sort_unstable();
+                ids
+            });
+            let lets = lets.unwrap_or_default();
+            let ind = indent + closes + usize::from(i > 0);
+            if i > 0 {
+                out.push_str(" else ");
+                if !lets.is_empty() {
+                    let _ = write!(out, "{{\n{}", pad(ind));
+                    closes += 1;
+                }
+            } else if !lets.is_empty() {
+                let _ = write!(out, "{{\n{}", pad(ind));
+                closes += 1;
+            }
+            if !lets.is_empty() {
+                out.push_str(&self.lets(&lets, ind));
+            }
+            let cond = bare(self.emit_formula(*c, ind + 1));
+            let value = match p.and_then(|_| self.v_scope.get(&(e, i))) {
+                Some(&vs) => {
+                    let ids = self.bindings(Some(vs), 0);
+                    if ids.is_empty() {
+                        self.emit_at(*v, ind + 1, P::Lowest)
+                    } else {
+                        let inner = self.emit_at(*v, ind + 2, P::Lowest);
+                        format!(
+                            "{{\n{}{}{}\n{}}}",
+                            pad(ind + 2),
+                            self.lets(&ids, ind + 2),
+                            inner,
+                            pad(ind + 1)
+                        )
+                    }
+                }
+                None => self.emit_at(*v, ind + 1, P::Lowest),
+            };
+            if matches!(self.dag.formula(*c), FNode::True) {
+                // A catch-all branch: no test, and no NaN fallback after it.
+                match (i, lets.is_empty()) {
+                    (0, true) => out.push_str(&value),
+                    (_, true) => {
+                        let _ = write!(out, "{{ {} }}", bare(value));
+                    }
+                    (_, false) => out.push_str(&bare(value)),
+                }
+                total = true;
+                break;
+            }
+            let _ = write!(out, "if {cond} {{ {} }}", bare(value));
+        }
+        if !total {
+            out.push_str(" else { f64::NAN }");
+        }
+        for k in (0..closes).rev() {
+            let _ = write!(out, "\n{}}}", pad(indent + k));
+        }
+        format!("({out})")
+    }
+}
+
+/// Binding strengths of Rust expressions (higher binds tighter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum P {
+    Lowest,
+    Cmp,
+    Sum,
+    Product,
+    Neg,
+    /// A method receiver: `x.sqrt()` (literals need a type suffix here).
+    Method,
+    Atom,
+}
+
+pub(super) fn pad(indent: usize) -> String {
+    "    ".repeat(indent)
+}
+
+/// Whether `s` is one parenthesised group `( ... )`.
+pub(super) fn is_wrapped(s: &str) -> bool {
+    if !s.starts_with('(') || !s.ends_with(')') {
+        return false;
+    }
+    let mut depth = 0i32;
+    for (i, c) in s.char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => {
+                depth -= 1;
+                if depth == 0 && i + 1 < s.len() {
+                    return false;
+                }
+            }
+            _ => {}
+        }
+    }
+    true
+}
+
+/// `s` without one pair of enclosing parentheses (where Rust would call them unnecessary).
+pub(super) fn bare(s: String) -> String {
+    if is_wrapped(&s) {
+        s[1..s.len() - 1].to_string()
+    } else {
+        s
+    }
+}
+
+fn rel_op(r: Rel) -> &'static str {
+    match r {
+        Rel::Lt => "<",
+        Rel::Le => "<=",
+        Rel::Eq => "==",
+        Rel::Ne => "!=",
+        Rel::Ge => ">=",
+        Rel::Gt => ">",
+    }
+}
+
+/// An `f64` literal that round-trips (`{:e}`), with `_f64` where it is a method receiver.
+pub(super) fn f64_lit(v: f64, receiver: bool) -> String {
+    if v.is_nan() {
+        return "f64::NAN".to_string();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 {
+            "f64::INFINITY".to_string()
+        } else {
+            "f64::NEG_INFINITY".to_string()
+        };
+    }
+    let t = format!("{v:e}");
+    match (receiver, t.starts_with('-')) {
+        (true, true) => format!("({t}_f64)"),
+        (true, false) => format!("{t}_f64"),
+        _ => t,
+    }
+}
+
+const KEYWORDS: [&str; 39] = [
+    "as", "break", "const", "continue", "else", "enum", "extern", "false", "fn", "for", "if",
+    "impl", "in", "let", "loop", "match", "mod", "move", "mut", "pub", "ref", "return", "static",
+    "struct", "trait", "true", "type", "unsafe", "use", "where", "while", "async", "await", "dyn",
+    "abstract", "become", "box", "do", "gen",
+];
+
+/// `name` as a Rust identifier: raw for keywords, suffixed for the few that cannot be raw.
+pub(super) fn rust_ident(name: &str) -> String {
+    match name {
+        "self" | "Self" | "super" | "crate" | "_" => format!("{name}_"),
+        n if KEYWORDS.contains(&n)
+            || [
+                "final", "macro", "override", "priv", "try", "typeof", "unsized", "virtual",
+                "yield",
+            ]
+            .contains(&n) =>
+        {
+            format!("r#{n}")
+        }
+        n => n.to_string(),
+    }
+}
+
+pub(super) fn is_snake_case(name: &str) -> bool {
+    !name.chars().any(|c| c.is_uppercase())
+}
