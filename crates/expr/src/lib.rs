@@ -21,7 +21,7 @@
 //! [`radical`] (exact rational powers), [`root`] (real algebraic roots), [`piecewise`], [`simplify`], [`diff`], [`subs`]
 //! (substitution, free symbols), [`poly`] (expand, coefficients, numerator/denominator),
 //! [`eval`] (f64), [`interval`] (sound enclosures), [`assume`] (sign, implication,
-//! consistency), [`print`] (text and exporters).
+//! consistency), [`print`](mod@print) (text and exporters).
 
 pub mod assume;
 pub mod dag;
