@@ -39,7 +39,7 @@
 //!   applies, and the case that dropped the missing candidate applies; where every case's
 //!   guards are false or NaN, the catch-all makes the point unsafe: never a silent "safe".
 //! - *Evaluation* ([`Expr::eval`], compiled programs, the Rust export) uses one `f64`
-//!   algorithm, [`corners_detect::roots::sign_change_root`]; a coefficient that is not finite
+//!   algorithm, [`corners_roots::sign_change_root`]; a coefficient that is not finite
 //!   gives NaN (every relation on it false).
 //! - *Interval evaluation* ([`Expr::eval_interval`]) is a verified enclosure: boxes around the
 //!   roots of the midpoint polynomial, each proven to hold exactly one simple root of every
@@ -53,12 +53,12 @@
 //! - *Derivative*: implicit, `d root / dv = -(sum c_k' r^k) / (sum k c_k r^(k-1))`, defined
 //!   where the root is simple.
 
-use crate::expr::Expr;
+use crate::expr::{Child, Expr};
 use crate::interval::{next_up, Interval};
-use corners_detect::roots::sign_change_roots;
+use corners_roots::sign_change_roots;
 
 /// The largest degree of a root's polynomial that evaluation handles (NaN beyond).
-pub const MAX_DEGREE: usize = corners_detect::roots::MAX_DEGREE;
+pub const MAX_DEGREE: usize = corners_roots::MAX_DEGREE;
 
 impl Expr {
     /// The canonical `root_index(c0 + c1 t + ...)` (coefficients lowest degree first, free of
@@ -142,7 +142,7 @@ impl Expr {
 
 /// The `f64` value of `root_index` of the polynomial with coefficients `c`.
 pub(crate) fn eval_root(c: &[f64], index: u32) -> f64 {
-    corners_detect::roots::sign_change_root(c, index)
+    corners_roots::sign_change_root(c, index)
 }
 
 /// A verified enclosure of `root_index` over every polynomial whose coefficients lie in the
@@ -266,26 +266,22 @@ fn horner(c: &[Interval], x: Interval) -> Option<Interval> {
 impl Expr {
     /// Whether a [`Expr::Root`] occurs in the expression.
     pub fn has_root(&self) -> bool {
-        match self {
-            Expr::Num(_) | Expr::Pi | Expr::Sym(_) => false,
-            Expr::Add(ts) | Expr::Mul(ts) => ts.iter().any(Expr::has_root),
-            Expr::Pow(b, e) => b.has_root() || e.has_root(),
-            Expr::Func(_, a) => a.has_root(),
-            Expr::Piecewise(bs) => bs.iter().any(|(v, c)| v.has_root() || c.has_root()),
-            Expr::Root { .. } => true,
-        }
+        matches!(self, Expr::Root { .. }) || self.children().any(Child::has_root)
     }
 }
 
 impl crate::Formula {
     /// Whether a [`Expr::Root`] occurs in the formula.
     pub fn has_root(&self) -> bool {
-        use crate::Formula;
+        self.children().any(Child::has_root)
+    }
+}
+
+impl Child<'_> {
+    fn has_root(self) -> bool {
         match self {
-            Formula::True | Formula::False => false,
-            Formula::Rel(a, _, b) => a.has_root() || b.has_root(),
-            Formula::And(ps) | Formula::Or(ps) => ps.iter().any(Formula::has_root),
-            Formula::Not(p) => p.has_root(),
+            Child::Expr(e) => e.has_root(),
+            Child::Formula(f) => f.has_root(),
         }
     }
 }
