@@ -94,7 +94,7 @@ pub fn load(path: &Path, sets: &[(String, Expr)]) -> Result<Loaded, String> {
         return Ok(Loaded::Formula(file));
     }
     let spec = read_spec(path, sets)?;
-    let region = crate::region::generate(&spec).map_err(|e| region_error(&spec, path, &e))?;
+    let region = crate::region::generate(&spec).map_err(|e| region_error(&spec, path, &e, sets))?;
     Ok(Loaded::Spec {
         spec: Box::new(spec),
         region: Box::new(region),
@@ -139,14 +139,29 @@ pub fn window(loaded: &Loaded) -> [f64; 4] {
     [w[0] - margin, w[1] + margin, w[2] - margin, w[3] + margin]
 }
 
-/// A generation error, located at the piece it is about (`file:line:col`, the line, a caret).
-fn region_error(spec: &Spec, path: &Path, e: &crate::region::RegionError) -> String {
-    let piece = match e {
-        crate::region::RegionError::Undefined { piece, .. } => Some(*piece),
+/// A generation error, located at what it is about (`file:line:col`, the line, a caret): the
+/// piece, or the `vehicle` statement for a degenerate polygon (with the `--set` values used).
+fn region_error(
+    spec: &Spec,
+    path: &Path,
+    e: &crate::region::RegionError,
+    sets: &[(String, Expr)],
+) -> String {
+    use crate::region::RegionError;
+    let span = match e {
+        RegionError::Undefined { piece, .. } => spec.pieces.get(*piece).map(|p| p.span),
+        RegionError::Polygon(_) => Some(spec.origin.vehicle),
         _ => None,
     };
-    let Some(span) = piece.and_then(|i| spec.pieces.get(i)).map(|p| p.span) else {
-        return format!("error: {e}\n --> {}", path.display());
+    let note = match e {
+        RegionError::Polygon(_) if !sets.is_empty() => {
+            let values: Vec<String> = sets.iter().map(|(n, v)| format!("{n}={v}")).collect();
+            format!("\n  = note: with --set {}", values.join(" --set "))
+        }
+        _ => String::new(),
+    };
+    let Some(span) = span else {
+        return format!("error: {e}\n --> {}{note}", path.display());
     };
     let line = spec
         .origin
@@ -160,7 +175,7 @@ fn region_error(spec: &Spec, path: &Path, e: &crate::region::RegionError) -> Str
     let pad = " ".repeat(span.col.saturating_sub(1) as usize);
     let gutter = " ".repeat(span.line.to_string().len());
     format!(
-        "error: {e}\n{gutter}--> {}:{}:{}\n{gutter} |\n{} | {line}\n{gutter} | {pad}{}",
+        "error: {e}\n{gutter}--> {}:{}:{}\n{gutter} |\n{} | {line}\n{gutter} | {pad}{}{note}",
         path.display(),
         span.line,
         span.col,

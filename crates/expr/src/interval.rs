@@ -137,17 +137,22 @@ impl Interval {
         let mut hi = f64::NEG_INFINITY;
         for a in [self.lo, self.hi] {
             for b in [other.lo, other.hi] {
-                // 0 * inf: the true product of a zero bound with anything finite is 0.
-                let p = if a == 0.0 || b == 0.0 { 0.0 } else { a * b };
-                if p.is_nan() {
-                    return None;
-                }
-                lo = lo.min(p);
-                hi = hi.max(p);
+                // 0 * inf: the true product of a zero bound with anything finite is 0, and
+                // exact; every other product is rounded outward (one that underflowed to 0
+                // is not 0: it widens to the smallest subnormals on both sides).
+                let (l, h) = if a == 0.0 || b == 0.0 {
+                    (0.0, 0.0)
+                } else {
+                    let p = a * b;
+                    if p.is_nan() {
+                        return None;
+                    }
+                    (next_down(p), next_up(p))
+                };
+                lo = lo.min(l);
+                hi = hi.max(h);
             }
         }
-        let lo = if lo == 0.0 { 0.0 } else { next_down(lo) };
-        let hi = if hi == 0.0 { 0.0 } else { next_up(hi) };
         Interval::new(lo, hi)
     }
 
@@ -302,8 +307,20 @@ fn pow_round(a: f64, n: u64, up: bool) -> f64 {
     let mut acc = 1.0;
     for _ in 0..n {
         let p = acc * a;
-        acc = if p == 0.0 || p.is_infinite() {
-            p
+        acc = if p.is_infinite() {
+            // Overflow: the exact power is finite, above the largest f64.
+            if up {
+                p
+            } else {
+                f64::MAX
+            }
+        } else if p == 0.0 {
+            // Underflow (or a zero base): the exact power of a nonzero base is above 0.
+            if up && a != 0.0 {
+                next_up(0.0)
+            } else {
+                0.0
+            }
         } else if up {
             next_up(p)
         } else {

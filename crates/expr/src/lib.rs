@@ -19,10 +19,12 @@
 //! Modules: [`expr`] (the tree, `add_all`/`mul_all`/`pow`), [`func`] (function rules),
 //! [`radical`] (exact rational powers), [`root`] (real algebraic roots), [`piecewise`], [`simplify`], [`diff`], [`subs`]
 //! (substitution, free symbols), [`poly`] (expand, coefficients, numerator/denominator),
-//! [`eval`] (f64), [`interval`] (sound enclosures), [`assume`] (sign, implication,
+//! [`eval`] (f64), [`interval`] (sound enclosures), [`compare`] (the one decider of
+//! constant comparisons), [`assume`] (sign, implication,
 //! consistency), [`print`] (text and exporters).
 
 pub mod assume;
+pub mod compare;
 pub mod diff;
 pub mod eval;
 pub mod expr;

@@ -71,6 +71,58 @@ impl Expr {
         self.map_symbols(&|s| pairs.iter().find(|(n, _)| n == s).map(|(_, v)| v.clone()))
     }
 
+    /// [`Expr::subs_all`] with every power built by `pow`, which may refuse one (a front end
+    /// rejecting `1/0` or `2^(10^9)` with its own error), e.g. `--set` values.
+    pub fn try_subs_all<E>(
+        &self,
+        pairs: &[(String, Expr)],
+        pow: &dyn Fn(Expr, Expr) -> Result<Expr, E>,
+    ) -> Result<Expr, E> {
+        Ok(match self {
+            Expr::Num(_) | Expr::Pi => self.clone(),
+            Expr::Sym(s) => pairs
+                .iter()
+                .find(|(n, _)| n == s)
+                .map_or_else(|| self.clone(), |(_, v)| v.clone()),
+            Expr::Add(ts) => Expr::add_all(
+                ts.iter()
+                    .map(|t| t.try_subs_all(pairs, pow))
+                    .collect::<Result<Vec<_>, E>>()?,
+            ),
+            Expr::Mul(ts) => Expr::mul_all(
+                ts.iter()
+                    .map(|t| t.try_subs_all(pairs, pow))
+                    .collect::<Result<Vec<_>, E>>()?,
+            ),
+            Expr::Pow(b, e) => pow(b.try_subs_all(pairs, pow)?, e.try_subs_all(pairs, pow)?)?,
+            Expr::Func(g, a) => Expr::func(*g, a.try_subs_all(pairs, pow)?),
+            Expr::Piecewise(bs) => Expr::piecewise(
+                bs.iter()
+                    .map(|(v, c)| Ok((v.try_subs_all(pairs, pow)?, c.try_subs_all(pairs, pow)?)))
+                    .collect::<Result<Vec<_>, E>>()?,
+            ),
+            Expr::Root { coeffs, index } => Expr::root(
+                coeffs
+                    .iter()
+                    .map(|c| c.try_subs_all(pairs, pow))
+                    .collect::<Result<Vec<_>, E>>()?,
+                *index,
+            ),
+        })
+    }
+
+    /// The number of nodes of the tree (each shared subtree counted every time it occurs).
+    pub fn node_count(&self) -> usize {
+        1 + match self {
+            Expr::Num(_) | Expr::Pi | Expr::Sym(_) => 0,
+            Expr::Add(ts) | Expr::Mul(ts) => ts.iter().map(Expr::node_count).sum(),
+            Expr::Pow(b, x) => b.node_count() + x.node_count(),
+            Expr::Func(_, a) => a.node_count(),
+            Expr::Piecewise(bs) => bs.iter().map(|(v, _)| v.node_count() + 1).sum(),
+            Expr::Root { coeffs, .. } => coeffs.iter().map(Expr::node_count).sum(),
+        }
+    }
+
     /// Rebuild through the canonical constructors, replacing symbols where `f` says.
     pub(crate) fn map_symbols(&self, f: &dyn Fn(&str) -> Option<Expr>) -> Expr {
         match self {
@@ -119,6 +171,31 @@ impl Formula {
     /// `self` with the simultaneous substitutions `pairs`.
     pub fn subs_all(&self, pairs: &[(String, Expr)]) -> Formula {
         self.map_symbols(&|s| pairs.iter().find(|(n, _)| n == s).map(|(_, v)| v.clone()))
+    }
+
+    /// [`Expr::try_subs_all`] for every expression of the formula.
+    pub fn try_subs_all<E>(
+        &self,
+        pairs: &[(String, Expr)],
+        pow: &dyn Fn(Expr, Expr) -> Result<Expr, E>,
+    ) -> Result<Formula, E> {
+        Ok(match self {
+            Formula::True | Formula::False => self.clone(),
+            Formula::Rel(a, r, b) => {
+                Formula::rel(a.try_subs_all(pairs, pow)?, *r, b.try_subs_all(pairs, pow)?)
+            }
+            Formula::And(ps) => Formula::and(
+                ps.iter()
+                    .map(|p| p.try_subs_all(pairs, pow))
+                    .collect::<Result<Vec<_>, E>>()?,
+            ),
+            Formula::Or(ps) => Formula::or(
+                ps.iter()
+                    .map(|p| p.try_subs_all(pairs, pow))
+                    .collect::<Result<Vec<_>, E>>()?,
+            ),
+            Formula::Not(p) => p.try_subs_all(pairs, pow)?.not(),
+        })
     }
 
     /// Rebuild through the canonical constructors, replacing symbols where `f` says.

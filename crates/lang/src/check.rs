@@ -1,14 +1,14 @@
 //! Semantic checks of a parsed [`Spec`]: names, assumptions, shapes, domains.
 //!
-//! Decisions are exact where the numbers are rational; constants with radicals, `pi` or
-//! elementary functions are compared in `f64` with a margin of [`crate::util::MARGIN`]
-//! (a difference within the margin counts as zero for degeneracy checks and as undecided for
-//! overlap checks); symbolic quantities are decided by `corners_expr::Assumptions::sign` and
-//! are accepted when it cannot decide.
+//! Constants are decided by the workspace's one decider ([`corners_expr::compare`], the same
+//! the generator uses: exact rationals, sound enclosures, exact algebra at ties); a tie it
+//! cannot settle counts as zero for degeneracy checks and as undecided elsewhere. Symbolic
+//! quantities are decided by `corners_expr::Assumptions::sign` and are accepted when it
+//! cannot decide.
 
 use crate::error::{Loc, SpecError};
 use crate::spec::{Bound, Piece, Shape, Span, Spec};
-use crate::util::{compare, decide, formula_symbols, symbol_set, Decision};
+use crate::util::{compare, decide, Decision};
 use corners_expr::{Assumptions, Expr, Formula, Rel};
 use std::cmp::Ordering;
 use std::collections::BTreeSet;
@@ -52,7 +52,7 @@ pub(crate) fn assumptions(spec: &Spec) -> Assumptions {
     for p in &spec.params {
         for f in &p.assumptions {
             if let Formula::Rel(l, _, r) = f {
-                if symbol_set(l).len() + symbol_set(r).len() == 1 {
+                if l.free_symbols().len() + r.free_symbols().len() == 1 {
                     a.assume(f.clone());
                 }
             }
@@ -119,8 +119,7 @@ fn check_params(spec: &Spec, cx: &Ctx<'_>) -> Result<(), SpecError> {
     for p in &spec.params {
         known.insert(p.name.clone());
         for f in &p.assumptions {
-            let mut used = BTreeSet::new();
-            formula_symbols(f, &mut used);
+            let used = f.free_symbols();
             if let Some(bad) = used.iter().find(|s| !known.contains(*s)) {
                 let later = spec.params.iter().any(|q| &q.name == bad);
                 let h = if later {
@@ -201,7 +200,7 @@ fn contradiction(p: &crate::spec::Param, cx: &Ctx<'_>) -> Result<(), SpecError> 
 
 /// Reject constants with no real value (`sqrt(-1)`, `log(0)`) inside `e`.
 fn defined(e: &Expr, span: Span, cx: &Ctx<'_>) -> Result<(), SpecError> {
-    if symbol_set(e).is_empty() {
+    if e.is_constant() {
         let empty: [(&str, f64); 0] = [];
         return match e.eval(&empty) {
             Ok(v) if v.is_finite() => Ok(()),
@@ -250,7 +249,7 @@ fn only_params(
     span: Span,
     cx: &Ctx<'_>,
 ) -> Result<(), SpecError> {
-    if let Some(bad) = symbol_set(e).into_iter().find(|s| !names.contains(s)) {
+    if let Some(bad) = e.free_symbols().into_iter().find(|s| !names.contains(s)) {
         return Err(SpecError::UnknownName {
             loc: cx.token(span, &bad),
             hint: hint(&bad),
@@ -269,7 +268,7 @@ fn positive(
     cx: &Ctx<'_>,
 ) -> Result<(), SpecError> {
     let bad = match decide(e, asm) {
-        Decision::Exact(o) | Decision::Approx(o) => o != Ordering::Greater,
+        Decision::Exact(o) => o != Ordering::Greater,
         Decision::Tiny => true,
         Decision::Unknown => false,
     };
@@ -330,6 +329,9 @@ pub(crate) fn cross(a: &(Expr, Expr), b: &(Expr, Expr), c: &(Expr, Expr)) -> Exp
     ux * vy - uy * vx
 }
 
+/// How the polygon errors number vertices.
+const NUMBERED: &str = "; vertices are numbered from 1 in the order written";
+
 /// Why `vs` is not a strictly convex polygon, when that is decidable.
 fn polygon(vs: &[(Expr, Expr)], asm: &Assumptions) -> Result<(), String> {
     let n = vs.len();
@@ -338,8 +340,7 @@ fn polygon(vs: &[(Expr, Expr)], asm: &Assumptions) -> Result<(), String> {
             "a polygon needs at least 3 vertices, this one has {n}"
         ));
     }
-    let approx_note =
-        " (checked in floating point with a margin of 1e-9, as the coordinates are not rational)";
+    let approx_note = " (as far as exact algebra and enclosures to hundreds of bits tell)";
     for i in 0..n {
         for j in i + 1..n {
             let dx = decide(&(vs[i].0.clone() - vs[j].0.clone()), asm);
@@ -352,7 +353,7 @@ fn polygon(vs: &[(Expr, Expr)], asm: &Assumptions) -> Result<(), String> {
                     approx_note
                 };
                 return Err(format!(
-                    "vertices {} and {} are the same point{note}",
+                    "vertices {} and {} are the same point{note}{NUMBERED}",
                     i + 1,
                     j + 1
                 ));
@@ -366,7 +367,7 @@ fn polygon(vs: &[(Expr, Expr)], asm: &Assumptions) -> Result<(), String> {
         area = area + a.0.clone() * b.1.clone() - b.0.clone() * a.1.clone();
     }
     let orientation = match decide(&area, asm) {
-        Decision::Exact(o) | Decision::Approx(o) => Some(o),
+        Decision::Exact(o) => Some(o),
         _ => None,
     };
     for i in 0..n {
@@ -378,14 +379,13 @@ fn polygon(vs: &[(Expr, Expr)], asm: &Assumptions) -> Result<(), String> {
             let side = decide(&cross(a, b, c), asm);
             let (o, exact) = match side {
                 Decision::Exact(o) => (o, true),
-                Decision::Approx(o) => (o, false),
                 Decision::Tiny => (Ordering::Equal, false),
                 Decision::Unknown => continue,
             };
             let note = if exact { "" } else { approx_note };
             if o == Ordering::Equal {
                 return Err(format!(
-                    "vertices {}, {} and {} are collinear{note}",
+                    "vertices {}, {} and {} are collinear{note}{NUMBERED}",
                     i + 1,
                     (i + 1) % n + 1,
                     k + 1
@@ -393,7 +393,7 @@ fn polygon(vs: &[(Expr, Expr)], asm: &Assumptions) -> Result<(), String> {
             }
             if orientation.is_some_and(|w| w != o) {
                 return Err(format!(
-                    "it is not convex: vertex {} lies on the wrong side of the edge from vertex {} to vertex {}{note}",
+                    "it is not convex: vertex {} lies on the wrong side of the edge from vertex {} to vertex {}{note}{NUMBERED}",
                     k + 1,
                     i + 1,
                     (i + 1) % n + 1
@@ -414,7 +414,7 @@ fn check_piece(
 ) -> Result<(), SpecError> {
     let var = piece.var.name();
     let dep = piece.var.other().name();
-    let used = symbol_set(&piece.f);
+    let used = piece.f.free_symbols();
     if used.contains(dep) {
         return Err(SpecError::WrongVariable {
             loc: cx.token(piece.span_after_eq(), dep),

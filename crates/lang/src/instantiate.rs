@@ -2,10 +2,10 @@
 
 use crate::error::{Loc, SpecError};
 use crate::spec::{Bound, Param, Piece, Shape, Spec};
-use crate::util::{decide, formula_symbols, subst, subst_formula, symbol_set, Decision};
+use crate::util::{decide, subst, subst_formula, Decision};
 use corners_expr::{Assumptions, Expr, Formula};
 use std::cmp::Ordering;
-use std::collections::{BTreeSet, HashMap};
+use std::collections::BTreeSet;
 
 impl Spec {
     /// The spec with each `(name, value)` of `sets` substituted everywhere and those parameters
@@ -26,7 +26,7 @@ impl Spec {
     /// ```
     pub fn instantiate(&self, sets: &[(String, Expr)]) -> Result<Spec, SpecError> {
         let declared: Vec<&str> = self.params.iter().map(|p| p.name.as_str()).collect();
-        let mut map: HashMap<String, Expr> = HashMap::new();
+        let mut map: Vec<(String, Expr)> = Vec::new();
         for (name, value) in sets {
             if !declared.contains(&name.as_str()) {
                 return Err(SpecError::UnknownSet {
@@ -34,17 +34,19 @@ impl Spec {
                     declared: declared.join(", "),
                 });
             }
-            if map.insert(name.clone(), value.clone()).is_some() {
+            if map.iter().any(|(n, _)| n == name) {
                 return Err(SpecError::SetTwice { name: name.clone() });
             }
+            map.push((name.clone(), value.clone()));
         }
         let remaining: BTreeSet<&str> = declared
             .iter()
             .copied()
-            .filter(|n| !map.contains_key(*n))
+            .filter(|n| !map.iter().any(|(m, _)| m == *n))
             .collect();
         for (name, value) in sets {
-            if let Some(other) = symbol_set(value)
+            if let Some(other) = value
+                .free_symbols()
                 .into_iter()
                 .find(|s| !remaining.contains(s.as_str()))
             {
@@ -72,16 +74,17 @@ impl Spec {
         for p in &self.params {
             for a in &p.assumptions {
                 let inst = subst_formula(a, &map).map_err(|d| undefined(d, p))?;
-                let mut used = BTreeSet::new();
-                formula_symbols(&inst, &mut used);
-                if used.is_empty() {
+                if inst.free_symbols().is_empty() {
                     if !holds(&inst) {
-                        let name = if map.contains_key(&p.name) {
+                        let name = if map.iter().any(|(n, _)| *n == p.name) {
                             p.name.clone()
                         } else {
                             first_set(a, &map).unwrap_or_else(|| p.name.clone())
                         };
-                        let value = map.get(&name).map_or_else(|| "?".into(), |v| v.to_string());
+                        let value = map
+                            .iter()
+                            .find(|(n, _)| *n == name)
+                            .map_or_else(|| "?".into(), |(_, v)| v.to_string());
                         return Err(SpecError::Violates {
                             loc: Loc::of_span(file, src, p.span),
                             name,
@@ -157,20 +160,20 @@ impl Spec {
 }
 
 /// The first parameter of `a` that is being set.
-fn first_set(a: &Formula, map: &HashMap<String, Expr>) -> Option<String> {
-    let mut used = BTreeSet::new();
-    formula_symbols(a, &mut used);
-    used.into_iter().find(|s| map.contains_key(s))
+fn first_set(a: &Formula, map: &[(String, Expr)]) -> Option<String> {
+    a.free_symbols()
+        .into_iter()
+        .find(|s| map.iter().any(|(n, _)| n == s))
 }
 
-/// Whether a formula without symbols holds: exactly for rationals, in `f64` with a margin
-/// otherwise (a comparison within the margin does not hold, the safe reading).
+/// Whether a formula without symbols holds, by the one decider of constants (a tie it cannot
+/// settle does not hold, the safe reading).
 fn holds(f: &Formula) -> bool {
     match f {
         Formula::True => true,
         Formula::False => false,
         Formula::Rel(a, r, b) => match decide(&(a.clone() - b.clone()), &Assumptions::new()) {
-            Decision::Exact(o) | Decision::Approx(o) => r.holds(o, Ordering::Equal),
+            Decision::Exact(o) => r.holds(o, Ordering::Equal),
             Decision::Tiny | Decision::Unknown => false,
         },
         Formula::And(ps) => ps.iter().all(holds),
@@ -183,8 +186,7 @@ fn holds(f: &Formula) -> bool {
 /// parameter alone on the left when it stands alone on a side, so that the printed spec
 /// parses back.
 fn attach(params: &mut [Param], f: Formula) {
-    let mut used = BTreeSet::new();
-    formula_symbols(&f, &mut used);
+    let used = f.free_symbols();
     let Some(k) = params.iter().rposition(|p| used.contains(&p.name)) else {
         return;
     };

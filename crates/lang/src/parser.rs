@@ -531,7 +531,7 @@ pub(crate) fn bounds(cond: &Formula, var: Axis) -> Result<(Option<Bound>, Option
                 var.name()
             ));
         };
-        if crate::util::symbol_set(other).contains(var.name()) {
+        if other.contains_symbol(var.name()) {
             return Err(format!("`{p}` has `{}` on both sides", var.name()));
         }
         let bound = Some(Bound {

@@ -94,7 +94,8 @@ fn num_integer_gcd(a: u32, b: u32) -> u32 {
 ///   multiples of 30, 36 and 45 degrees (a hexagon has `(r/2, sqrt(3)*r/2)`), else with
 ///   `cos`/`sin` of the exact angle.
 /// - `Polygon`: as written, reversed when it is clockwise and that is decidable (exactly for
-///   rational coordinates, in `f64` otherwise; kept as written when undecidable).
+///   rational coordinates, by the one decider of constants otherwise; kept as written when
+///   undecidable).
 /// - `Point`: the single vertex `(0, 0)`.
 ///
 /// ```
@@ -136,9 +137,7 @@ pub fn vertices_under(shape: &Shape, asm: &Assumptions) -> Vec<(Expr, Expr)> {
                 area = area + a.0.clone() * b.1.clone() - b.0.clone() * a.1.clone();
             }
             let mut out = vs.clone();
-            if let crate::util::Decision::Exact(Ordering::Less)
-            | crate::util::Decision::Approx(Ordering::Less) = crate::util::decide(&area, asm)
-            {
+            if let crate::util::Decision::Exact(Ordering::Less) = crate::util::decide(&area, asm) {
                 out.reverse();
             }
             out

@@ -2,14 +2,14 @@
 //!
 //! Every geometric decision of the generator (which transition points exist, in which order,
 //! which corners are active) is a comparison of two expressions. With numbers only, the
-//! comparison is exact algebra at ties and `f64` elsewhere ([`crate::exact`]). With symbolic
+//! comparison is the workspace's one decider of constants ([`corners_expr::compare`]: a sound
+//! `f64` filter, exact algebra at ties); a tie it cannot settle counts as equal. With symbolic
 //! parameters the assumptions decide where they can (sign determination); where they cannot,
 //! the decider *forks*: this run takes `a <= b` (or `a >= b`) as a guard, and the driver of
 //! [`crate::region::generate`] runs the generator again for the other choice. Each run is one
 //! case of the final formula, `guards => formula`; guards are closed, so at parameter values
 //! on a case boundary both neighbouring cases apply, and each is exact there by continuity.
 
-use crate::exact::{approx, compare};
 use crate::witness::{holds, Pool};
 use crate::RegionError;
 use corners_expr::{Assumptions, Expr, Formula, Rel, Sign};
@@ -157,10 +157,7 @@ impl Decider {
             return Ok(Ordering::Equal);
         }
         if d.is_constant() {
-            return Ok(compare(a, b).unwrap_or_else(|| {
-                // A tie that neither f64 nor algebra can settle: the f64 sign, 0 as equal.
-                approx(&d).partial_cmp(&0.0).unwrap_or(Ordering::Equal)
-            }));
+            return Ok(constant_order(&d));
         }
         let (d, flip) = self.without_signed_factors(d);
         let ord = self.sign_reduced(d)?;
@@ -216,10 +213,7 @@ impl Decider {
             return Some(Ordering::Equal);
         }
         if d.is_constant() {
-            return Some(
-                compare(d, &Expr::zero())
-                    .unwrap_or_else(|| approx(d).partial_cmp(&0.0).unwrap_or(Ordering::Equal)),
-            );
+            return Some(constant_order(d));
         }
         match self.facts.sign(d) {
             Sign::Positive => Some(Ordering::Greater),
@@ -314,6 +308,13 @@ impl Decider {
         }
         Ok(())
     }
+}
+
+/// The sign of the constant `d`: the decider's, and a tie it cannot settle (its refined
+/// enclosures contain 0, so `d` is 0 or within far less than an ulp of the values compared)
+/// counts as 0.
+fn constant_order(d: &Expr) -> Ordering {
+    corners_expr::compare::sign(d).unwrap_or(Ordering::Equal)
 }
 
 /// The number of nodes of `e`.

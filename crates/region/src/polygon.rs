@@ -41,11 +41,14 @@ impl Polygon {
             ));
         }
         // Andrew's monotone chain on the f64 values; near-collinear triples decided exactly.
+        // Lexicographic order; `f64` values that round together are compared exactly.
+        let coordinate = |a: f64, b: f64, x: &Expr, y: &Expr| match a.partial_cmp(&b) {
+            Some(Ordering::Equal) | None => compare(x, y).unwrap_or(Ordering::Equal),
+            Some(o) => o,
+        };
         pts.sort_by(|a, b| {
-            a.1 .0
-                .partial_cmp(&b.1 .0)
-                .unwrap_or(Ordering::Equal)
-                .then(a.1 .1.partial_cmp(&b.1 .1).unwrap_or(Ordering::Equal))
+            coordinate(a.1 .0, b.1 .0, &a.0 .0, &b.0 .0)
+                .then_with(|| coordinate(a.1 .1, b.1 .1, &a.0 .1, &b.0 .1))
         });
         pts.dedup_by(|a, b| same_point(&a.0, &b.0));
         if pts.len() < 3 {
@@ -64,9 +67,10 @@ impl Polygon {
             for p in iter {
                 while hull.len() >= start + 2 {
                     let n = hull.len();
-                    // Undecided (collinear within 1e-12, which algebra cannot settle, as with
-                    // cos(pi/7) ties): the middle vertex goes, moving the boundary by less than
-                    // 1e-12 relative; keeping it would leave the hull's orientation ambiguous.
+                    // Undecided (a tie the decider cannot settle, as with cos(pi/7)
+                    // identities, so collinear or closer to it than its refined enclosures
+                    // resolve): the middle vertex goes; keeping it would leave the hull's
+                    // orientation ambiguous.
                     if turn(&hull[n - 2].0, &hull[n - 1].0, &p.0) == Some(Ordering::Greater) {
                         break;
                     }
@@ -276,8 +280,8 @@ fn without_positive_factors(e: Point, d: &Decider) -> Point {
     )
 }
 
-/// Whether two exact points are equal, or closer than `1e-12` relative where algebra cannot
-/// tell (`5 cos(6 pi/7)/4` and `-5 cos(pi/7)/4`): merging them moves a vertex by less than that.
+/// Whether two exact points are equal, or tie where algebra cannot tell (`5 cos(6 pi/7)/4` and
+/// `-5 cos(pi/7)/4`, equal but not provably so here: the decider's enclosures contain 0).
 fn same_point(a: &Point, b: &Point) -> bool {
     let tie =
         |x: &Expr, y: &Expr| !matches!(compare(x, y), Some(Ordering::Less | Ordering::Greater));
