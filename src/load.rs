@@ -62,11 +62,84 @@ pub fn parse_sets(sets: &[String]) -> Result<Vec<(String, Expr)>, String> {
         .collect()
 }
 
-/// Read and parse a spec, then instantiate it.
-pub fn read_spec(path: &Path, sets: &[(String, Expr)]) -> Result<Spec, String> {
-    let src = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let spec = crate::lang::parse(&src, &path.display().to_string()).map_err(|e| e.to_string())?;
+/// The key of `region --format json` output that carries the spec the formula was generated
+/// from (its normal form), so that `plot`, `verify` and `--format spec` can read it back.
+pub const SPEC_KEY: &str = "spec";
+
+/// The JSON form of a generated region: the [`FormulaFile`] fields and, under [`SPEC_KEY`],
+/// the spec in normal form.
+pub fn to_json(file: &FormulaFile, spec: Option<&Spec>) -> Result<String, String> {
+    /// The fields in the order of [`FormulaFile`], then the spec.
+    #[derive(Serialize)]
+    struct Written<'a> {
+        params: &'a [String],
+        formula: &'a Formula,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        spec: Option<String>,
+    }
+    let written = Written {
+        params: &file.params,
+        formula: &file.formula,
+        spec: spec.map(Spec::to_string),
+    };
+    serde_json::to_string_pretty(&written).map_err(|e| e.to_string())
+}
+
+/// The text of a SPEC argument: the file, or standard input for `-`.
+fn read_text(path: &Path) -> Result<String, String> {
+    let bytes = if path == Path::new("-") {
+        let mut buf = Vec::new();
+        std::io::Read::read_to_end(&mut std::io::stdin(), &mut buf)
+            .map_err(|e| format!("cannot read standard input: {e}"))?;
+        buf
+    } else {
+        std::fs::read(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?
+    };
+    String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "{} is not UTF-8 text (invalid byte at offset {})",
+            shown(path),
+            e.utf8_error().valid_up_to()
+        )
+    })
+}
+
+/// How a SPEC argument is named in messages.
+fn shown(path: &Path) -> String {
+    if path == Path::new("-") {
+        "<stdin>".into()
+    } else {
+        path.display().to_string()
+    }
+}
+
+/// Whether a SPEC argument holds a JSON formula: a `.json` file, or text that starts with `{`.
+fn is_json(path: &Path, text: &str) -> bool {
+    path.extension().is_some_and(|e| e == "json")
+        || text
+            .trim_start_matches('\u{feff}')
+            .trim_start()
+            .starts_with('{')
+}
+
+/// Parse a `.corners` text, or the spec embedded in a JSON formula, then instantiate it.
+fn spec_of(path: &Path, text: &str, sets: &[(String, Expr)]) -> Result<Spec, String> {
+    let spec = if is_json(path, text) {
+        let value: serde_json::Value = serde_json::from_str(text)
+            .map_err(|e| format!("{}: not a corners formula: {e}", shown(path)))?;
+        let Some(src) = value.get(SPEC_KEY).and_then(|v| v.as_str()) else {
+            return Err(format!(
+                "error: {} holds a formula without the spec it came from (written by an older \
+                 `corners`, or by hand), and this needs the trajectory; write it again with \
+                 `corners region SPEC --format json`",
+                shown(path)
+            ));
+        };
+        let file = format!("{} (its spec)", shown(path));
+        crate::lang::parse(src, &file).map_err(|e| e.to_string())?
+    } else {
+        crate::lang::parse(text, &shown(path)).map_err(|e| e.to_string())?
+    };
     if sets.is_empty() {
         Ok(spec)
     } else {
@@ -74,13 +147,27 @@ pub fn read_spec(path: &Path, sets: &[(String, Expr)]) -> Result<Spec, String> {
     }
 }
 
-/// Load a SPEC argument: a `.json` formula or a `.corners` spec, instantiated with `sets`.
+/// Read and parse a spec (a `.corners` file, standard input for `-`, or the spec embedded in
+/// a JSON formula), then instantiate it.
+pub fn read_spec(path: &Path, sets: &[(String, Expr)]) -> Result<Spec, String> {
+    spec_of(path, &read_text(path)?, sets)
+}
+
+/// A spec with its generated region, from any SPEC argument (a JSON formula through the spec
+/// it embeds): what `plot` and `verify` need.
+pub fn load_spec(path: &Path, sets: &[(String, Expr)]) -> Result<(Spec, Region), String> {
+    let spec = read_spec(path, sets)?;
+    let region = crate::region::generate(&spec).map_err(|e| region_error(&spec, path, &e, sets))?;
+    Ok((spec, region))
+}
+
+/// Load a SPEC argument: a JSON formula or a `.corners` spec (standard input for `-`),
+/// instantiated with `sets`.
 pub fn load(path: &Path, sets: &[(String, Expr)]) -> Result<Loaded, String> {
-    if path.extension().is_some_and(|e| e == "json") {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let text = read_text(path)?;
+    if is_json(path, &text) {
         let mut file: FormulaFile = serde_json::from_str(&text)
-            .map_err(|e| format!("{}: not a corners formula: {e}", path.display()))?;
+            .map_err(|e| format!("{}: not a corners formula: {e}", shown(path)))?;
         for (name, value) in sets {
             if !file.params.contains(name) {
                 return Err(format!(
@@ -93,7 +180,7 @@ pub fn load(path: &Path, sets: &[(String, Expr)]) -> Result<Loaded, String> {
         file.params.retain(|p| !sets.iter().any(|(n, _)| n == p));
         return Ok(Loaded::Formula(file));
     }
-    let spec = read_spec(path, sets)?;
+    let spec = spec_of(path, &text, sets)?;
     let region = crate::region::generate(&spec).map_err(|e| region_error(&spec, path, &e, sets))?;
     Ok(Loaded::Spec {
         spec: Box::new(spec),
@@ -149,7 +236,9 @@ fn region_error(
 ) -> String {
     use crate::region::RegionError;
     let span = match e {
-        RegionError::Undefined { piece, .. } => spec.pieces.get(*piece).map(|p| p.span),
+        RegionError::Undefined { piece, .. }
+        | RegionError::OpenEnd { piece, .. }
+        | RegionError::OutOfRange { piece, .. } => spec.pieces.get(*piece).map(|p| p.span),
         RegionError::Polygon(_) => Some(spec.origin.vehicle),
         _ => None,
     };
@@ -161,7 +250,7 @@ fn region_error(
         _ => String::new(),
     };
     let Some(span) = span else {
-        return format!("error: {e}\n --> {}{note}", path.display());
+        return format!("error: {e}\n --> {}{note}", shown(path));
     };
     let line = spec
         .origin
@@ -176,7 +265,7 @@ fn region_error(
     let gutter = " ".repeat(span.line.to_string().len());
     format!(
         "error: {e}\n{gutter}--> {}:{}:{}\n{gutter} |\n{} | {line}\n{gutter} | {pad}{}{note}",
-        path.display(),
+        shown(path),
         span.line,
         span.col,
         span.line,

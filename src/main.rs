@@ -39,7 +39,7 @@ enum Format {
 enum Command {
     /// Generate the unsafe region of a spec (Eq. 6).
     Region {
-        /// A `.corners` spec or a `.json` formula.
+        /// A `.corners` spec or a `.json` formula (`-`: standard input).
         spec: PathBuf,
         /// Instantiate a parameter: NAME=VALUE (VALUE is an expression such as pi/3).
         #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -59,7 +59,7 @@ enum Command {
     },
     /// Classify points (one `x y` or `x,y` per line) as `unsafe` or `safe`.
     Check {
-        /// A `.corners` spec or a `.json` formula.
+        /// A `.corners` spec or a `.json` formula (`-`: standard input).
         spec: PathBuf,
         /// Instantiate a parameter: NAME=VALUE.
         #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -70,7 +70,7 @@ enum Command {
     },
     /// Draw the unsafe region, the trajectory, transition points and notches (SVG or PNG).
     Plot {
-        /// A `.corners` spec.
+        /// A `.corners` spec or a `.json` formula written by `region --format json`.
         spec: PathBuf,
         /// Instantiate a parameter: NAME=VALUE.
         #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -84,7 +84,7 @@ enum Command {
     },
     /// Check with an SMT solver that the formula equals the implicit formulation.
     Verify {
-        /// A `.corners` spec.
+        /// A `.corners` spec or a `.json` formula written by `region --format json`.
         spec: PathBuf,
         /// Instantiate a parameter: NAME=VALUE.
         #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -116,7 +116,13 @@ fn main() -> ExitCode {
     match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("{}", message.trim_end());
+            // Every failure reads `error: ...`, located errors included.
+            let message = message.trim_end();
+            if message.starts_with("error") {
+                eprintln!("{message}");
+            } else {
+                eprintln!("error: {message}");
+            }
             ExitCode::from(1)
         }
     }
@@ -139,7 +145,7 @@ fn run(command: Command) -> Result<(), String> {
             output,
             window,
         } => {
-            let (spec, region) = spec_and_region(&spec, &sets, "plot")?;
+            let (spec, region) = spec_and_region(&spec, &sets)?;
             let window = window.map(|w| [w[0], w[1], w[2], w[3]]);
             corners::plot::plot(&spec, &region, &output, window).map_err(|e| e.to_string())
         }
@@ -150,7 +156,7 @@ fn run(command: Command) -> Result<(), String> {
             solver,
             timeout,
         } => {
-            let (spec, region) = spec_and_region(&spec, &sets, "verify")?;
+            let (spec, region) = spec_and_region(&spec, &sets)?;
             if let Some(dir) = dir {
                 let queries =
                     corners::verify::smt_queries(&spec, &region).map_err(|e| e.to_string())?;
@@ -201,6 +207,14 @@ fn region(
     output: Option<&Path>,
 ) -> Result<(), String> {
     let sets = parse_sets(sets)?;
+    if standalone && format != Format::Latex {
+        return Err(format!(
+            "--standalone applies to --format latex only (not {})",
+            format
+                .to_possible_value()
+                .map_or_else(String::new, |v| v.get_name().to_string())
+        ));
+    }
     if format == Format::Spec {
         return emit(output, &format!("{}", read_spec(path, &sets)?));
     }
@@ -213,7 +227,11 @@ fn region(
                 params: loaded.params().to_vec(),
                 formula: formula.clone(),
             };
-            serde_json::to_string_pretty(&file).map_err(|e| e.to_string())? + "\n"
+            let spec = match &loaded {
+                Loaded::Spec { spec, .. } => Some(spec.as_ref()),
+                Loaded::Formula(_) => None,
+            };
+            corners::load::to_json(&file, spec)? + "\n"
         }
         Format::Latex if standalone => {
             corners::expr::print::latex::standalone(formula, &path.display().to_string())
@@ -247,19 +265,14 @@ fn region(
     emit(output, &text)
 }
 
-/// A `.corners` spec with its region (subcommands that need the trajectory).
+/// A spec with its region (subcommands that need the trajectory; a JSON formula through the
+/// spec it embeds).
 fn spec_and_region(
     path: &Path,
     sets: &[String],
-    what: &str,
 ) -> Result<(corners::lang::Spec, corners::region::Region), String> {
-    match load(path, &parse_sets(sets)?)? {
-        Loaded::Spec { spec, region } => Ok((*spec, *region)),
-        Loaded::Formula(_) => Err(format!(
-            "{}: {what} needs a .corners spec (a JSON formula has no trajectory)",
-            path.display()
-        )),
-    }
+    // A JSON formula is read back through the spec it embeds (`region --format json`).
+    corners::load::load_spec(path, &parse_sets(sets)?)
 }
 
 fn emit(output: Option<&Path>, text: &str) -> Result<(), String> {

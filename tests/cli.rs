@@ -156,3 +156,144 @@ fn bad_usage_exits_2() {
     assert_eq!(corners(&["region"], "").status.code(), Some(2));
     assert_eq!(corners(&["frobnicate"], "").status.code(), Some(2));
 }
+
+#[test]
+fn json_formulas_are_read_back_by_plot_verify_and_format_spec() {
+    // Issue 15, item 5: `--format json` embeds the spec, which every subcommand reads back.
+    let json = temp("figure1.json", "");
+    let out = corners(
+        &[
+            "region",
+            "examples/figure1.corners",
+            "--format",
+            "json",
+            "-o",
+            &json,
+        ],
+        "",
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let spec = corners(&["region", &json, "--format", "spec"], "");
+    assert_eq!(spec.status.code(), Some(0), "{}", text(&spec.stderr));
+    assert!(
+        text(&spec.stdout).contains("y = -2*x for 0 <= x <= 5"),
+        "{}",
+        text(&spec.stdout)
+    );
+    let svg = temp("figure1.svg", "");
+    let plot = corners(&["plot", &json, "-o", &svg], "");
+    assert_eq!(plot.status.code(), Some(0), "{}", text(&plot.stderr));
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    let dir = temp("figure1-smt", "");
+    std::fs::remove_file(&dir).ok();
+    let verify = corners(&["verify", &json, "--emit", &dir], "");
+    assert_eq!(verify.status.code(), Some(0), "{}", text(&verify.stderr));
+    assert!(text(&verify.stdout).contains(".smt2"));
+    // A formula without its spec: a clear error, not "needs a .corners spec" or a parse of `{`.
+    let bare = temp("bare.json", r#"{"params": [], "formula": "true"}"#);
+    for args in [
+        vec!["plot", &bare, "-o", &svg],
+        vec!["region", &bare, "--format", "spec"],
+    ] {
+        let out = corners(&args, "");
+        assert_eq!(out.status.code(), Some(1));
+        let err = text(&out.stderr);
+        assert!(
+            err.starts_with("error: ") && err.contains("without the spec"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn tiny_and_huge_vehicles_generate() {
+    // Issue 15, item 3: exact geometry does not depend on scale.
+    for (v, hi) in [
+        ("rectangle(1e-6, 1e-6)", "1"),
+        ("rectangle(1e-12, 1e-12)", "1"),
+        ("rectangle(1e155, 1e155)", "1"),
+        ("regular(6, 1e300)", "1"),
+    ] {
+        let spec = temp(
+            "scale.corners",
+            &format!("vehicle {v}\ntrajectory\n    y = x for 0 <= x <= {hi}\n"),
+        );
+        let out = corners(&["region", &spec], "");
+        assert_eq!(out.status.code(), Some(0), "{v}: {}", text(&out.stderr));
+    }
+    let out = corners(
+        &[
+            "region",
+            "examples/acasx_symbolic.corners",
+            "--set",
+            "w=1e-7",
+            "--set",
+            "h=1e-7",
+        ],
+        "",
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+}
+
+#[test]
+fn figure1_with_closed_intervals_generates() {
+    // Issue 15, item 2: pieces sharing the endpoint x = 5 (Eq. 2 as the paper writes it).
+    let spec = temp(
+        "closed.corners",
+        "vehicle rectangle(4, 2)\ntrajectory\n    y = -2*x for 0 <= x <= 5\n    y = x - 15 for 5 <= x\n",
+    );
+    let closed = corners(&["region", &spec], "");
+    assert_eq!(closed.status.code(), Some(0), "{}", text(&closed.stderr));
+    // The rectangle's half-height is 1: at x = 5 it covers y in [-11, -9] (and more beside).
+    let check = corners(&["check", &spec], "5 -10\n5 -10.9\n5 -12\n20 5\n20 9\n");
+    assert_eq!(
+        text(&check.stdout),
+        "unsafe\nunsafe\nsafe\nunsafe\nsafe\n",
+        "{}",
+        text(&check.stderr)
+    );
+}
+
+#[test]
+fn small_rough_edges_of_the_cli() {
+    // Issue 15, item 8. Standard input as `-`.
+    let spec = std::fs::read_to_string("examples/figure1.corners").unwrap();
+    let out = corners(&["region", "-"], &spec);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    assert!(text(&out.stdout).contains("xo <= 7"));
+    // Invalid UTF-8: an `error:` line.
+    let dir = std::env::temp_dir().join(format!("corners-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("latin1.corners");
+    std::fs::write(&bad, b"vehicle rectangle(2, 1) # caf\xe9\n").unwrap();
+    let out = corners(&["region", &bad.display().to_string()], "");
+    let err = text(&out.stderr);
+    assert!(
+        err.starts_with("error: ") && err.contains("not UTF-8"),
+        "{err}"
+    );
+    // `--standalone` outside LaTeX is refused, not ignored.
+    let out = corners(&["region", "examples/figure1.corners", "--standalone"], "");
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("--standalone applies to --format latex only"));
+    // A pole at an excluded end is explained, not "undefined at 0" without a word.
+    let pole = temp(
+        "pole.corners",
+        "vehicle rectangle(2, 1)\ntrajectory\n    y = 1/x for 0 < x <= 1\n",
+    );
+    let err = text(&corners(&["region", &pole], "").stderr);
+    assert!(
+        err.contains("the open end of its domain") && err.contains(":3:5"),
+        "{err}"
+    );
+    // Overflow is blamed on f64's range, not called "undefined".
+    let cube = temp(
+        "cube.corners",
+        "vehicle rectangle(2, 1)\ntrajectory\n    y = x^3 for -1e300 <= x <= 1e300\n",
+    );
+    let err = text(&corners(&["region", &cube], "").stderr);
+    assert!(
+        err.contains("beyond the range of f64") && err.contains("x = -1e300"),
+        "{err}"
+    );
+}

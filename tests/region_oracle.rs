@@ -1261,3 +1261,42 @@ fn generated_regions_match_oracle_on_examples() {
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// Overlapping pieces and pieces sharing an endpoint (issue 15, item 2): the generated formula
+/// agrees with the brute-force oracle of the union of the curves.
+#[test]
+fn generated_regions_match_oracle_on_overlapping_pieces() {
+    let specs = [
+        (
+            "Figure 1, closed intervals",
+            "vehicle rectangle(4, 2)\ntrajectory\n    y = -2*x for 0 <= x <= 5\n    y = x - 15 for 5 <= x <= 12\n",
+        ),
+        (
+            "a line and a step over a shared stretch",
+            "vehicle rectangle(2, 1)\ntrajectory\n    y = x for 0 <= x <= 2\n    y = 2 for 1 < x < 3\n",
+        ),
+        (
+            "a parabola crossing a line it overlaps",
+            "vehicle regular(6, 1)\ntrajectory\n    y = x^2 for -2 <= x <= 2\n    y = 1 - x/2 for -1 <= x <= 3\n",
+        ),
+    ];
+    let mut failures = Vec::new();
+    for (i, (name, src)) in specs.iter().enumerate() {
+        let sp = corners::lang::parse(src, name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let region = corners::region::generate(&sp)
+            .unwrap_or_else(|e| panic!("{name}: generate failed: {e}"));
+        let o = Oracle::new(&sp).expect("oracle");
+        let mut rng = Rng::new(9100 + i as u64);
+        let pts = test_points(&o, &mut rng, 3_000, 500);
+        let t = compare(&o, &region.formula, &pts);
+        eprintln!("{name}: {} points, {} uncertain", t.points, t.uncertain);
+        assert!(
+            t.uncertain * 10 < t.points,
+            "{name}: the oracle is mostly uncertain"
+        );
+        if !t.ok() {
+            failures.push(report(name, &sp, &o, &t));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -1,4 +1,5 @@
-//! Semantic checks of a parsed [`Spec`]: names, assumptions, shapes, domains.
+//! Semantic checks of a parsed [`Spec`]: names, assumptions, shapes, domains (pieces may
+//! overlap: their regions are united).
 //!
 //! Constants are decided by the workspace's one decider ([`corners_expr::compare`], the same
 //! the generator uses: exact rationals, sound enclosures, exact algebra at ties); a tie it
@@ -7,7 +8,7 @@
 //! cannot decide.
 
 use crate::error::{Loc, SpecError};
-use crate::spec::{Bound, Piece, Shape, Span, Spec};
+use crate::spec::{Piece, Shape, Span, Spec};
 use crate::util::{compare, decide, Decision};
 use corners_expr::{Assumptions, Expr, Formula, Rel};
 use std::cmp::Ordering;
@@ -88,15 +89,9 @@ pub(crate) fn check(spec: &Spec) -> Result<(), SpecError> {
     )?;
     for (k, piece) in spec.pieces.iter().enumerate() {
         let domain = spec.origin.domains.get(k).copied().unwrap_or(piece.span);
+        // Pieces may share endpoints or overlap: the unsafe region of a union of curves is
+        // the union of their regions (DESIGN.md, "Trajectories").
         check_piece(piece, domain, &names, &asm, &cx)?;
-        for earlier in &spec.pieces[..k] {
-            if earlier.var == piece.var && overlap(earlier, piece, &asm) {
-                return Err(SpecError::Overlap {
-                    loc: cx.loc(domain),
-                    other_line: earlier.span.line,
-                });
-            }
-        }
     }
     Ok(())
 }
@@ -204,6 +199,10 @@ fn defined(e: &Expr, span: Span, cx: &Ctx<'_>) -> Result<(), SpecError> {
         let empty: [(&str, f64); 0] = [];
         return match e.eval(&empty) {
             Ok(v) if v.is_finite() => Ok(()),
+            _ if crate::util::beyond_f64(e).is_some() => Err(SpecError::OutOfRange {
+                loc: cx.loc(span),
+                value: crate::util::beyond_f64(e).unwrap_or_default(),
+            }),
             _ => Err(SpecError::Undefined {
                 loc: cx.loc(span),
                 detail: format!("`{e}` has no real value"),
@@ -467,24 +466,4 @@ impl Piece {
             ..self.span
         }
     }
-}
-
-/// Whether `hi` lies strictly below `lo` (the intervals ending and starting there are apart).
-fn apart(hi: &Option<Bound>, lo: &Option<Bound>, asm: &Assumptions) -> Option<bool> {
-    let (Some(hi), Some(lo)) = (hi, lo) else {
-        return Some(false);
-    };
-    match compare(&hi.value, &lo.value, asm)? {
-        Ordering::Less => Some(true),
-        Ordering::Equal => Some(!(hi.inclusive && lo.inclusive)),
-        Ordering::Greater => Some(false),
-    }
-}
-
-/// Whether the domains of `a` and `b` provably share a point.
-fn overlap(a: &Piece, b: &Piece, asm: &Assumptions) -> bool {
-    matches!(
-        (apart(&a.hi, &b.lo, asm), apart(&b.hi, &a.lo, asm)),
-        (Some(false), Some(false))
-    )
 }

@@ -115,7 +115,9 @@ pub enum SpecError {
         /// Why it is empty.
         detail: String,
     },
-    /// Two pieces of the same variable whose domains share a point.
+    /// Two pieces of the same variable whose domains share a point. Not produced any more:
+    /// pieces may overlap (the region of a union of curves is the union of their regions);
+    /// kept so that code matching on it still compiles.
     #[error("{}", render(loc, &format!("this piece's domain overlaps the domain of the piece on line {other_line}"), "overlapping domain"))]
     Overlap {
         /// Where (the later piece).
@@ -205,6 +207,14 @@ pub enum SpecError {
         /// What is wrong.
         detail: String,
     },
+    /// A real constant beyond the range of `f64` (`1e400`), in which regions are evaluated.
+    #[error("{}", render(loc, &format!("the value {value} is beyond the range of f64 (about 1.8e308), in which regions are evaluated; rescale the units"), "too large for f64"))]
+    OutOfRange {
+        /// Where.
+        loc: Loc,
+        /// Its magnitude, printed (`1e400`).
+        value: String,
+    },
     /// Expressions nested deeper than the parser allows.
     #[error("{}", render(loc, &format!("nested more than {} levels deep", crate::syntax::MAX_DEPTH), "too deep"))]
     TooDeep {
@@ -224,7 +234,7 @@ pub enum SpecError {
         assumption: String,
     },
     /// `--set NAME=VALUE` of a name that is not a parameter.
-    #[error("error: `--set {name}=...`: there is no parameter `{name}` (declared: {declared})")]
+    #[error("error: `--set {name}=...`: there is no parameter `{name}` ({})", if declared.is_empty() { "the spec declares no parameters".to_string() } else { format!("declared: {declared}") })]
     UnknownSet {
         /// The name.
         name: String,
@@ -267,6 +277,7 @@ impl SpecError {
             | SpecError::DuplicateStatement { loc, .. }
             | SpecError::Missing { loc, .. }
             | SpecError::Undefined { loc, .. }
+            | SpecError::OutOfRange { loc, .. }
             | SpecError::TooDeep { loc }
             | SpecError::Violates { loc, .. } => Some(loc),
             SpecError::UnknownSet { .. }

@@ -40,6 +40,8 @@ use corners_expr::{Expr, Formula};
 /// assert!(err.to_string().starts_with("error: expected an expression after `=`"));
 /// ```
 pub fn parse(src: &str, file: &str) -> Result<Spec, SpecError> {
+    // A UTF-8 byte-order mark (some editors write one) is not part of the text.
+    let src = src.strip_prefix('\u{feff}').unwrap_or(src);
     let spec = parser::parse_unchecked(src, file)?;
     check::check(&spec)?;
     Ok(spec)

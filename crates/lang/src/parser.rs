@@ -14,11 +14,46 @@ use nom::{Input, Parser};
 pub(crate) fn located(e: PErr, file: &str, src: &str) -> SpecError {
     let loc = Loc::of(file, src, e.start, e.end);
     match e.kind {
-        PKind::Expected { what, context } => SpecError::Syntax { loc, what, context },
+        PKind::Expected { what, context } => {
+            let context = context + &fix_hint(src, e.start, &what);
+            SpecError::Syntax { loc, what, context }
+        }
         PKind::UnknownFunction(name) => SpecError::UnknownFunction { loc, name },
         PKind::TooDeep => SpecError::TooDeep { loc },
         PKind::Undefined(detail) => SpecError::Undefined { loc, detail },
     }
+}
+
+/// Advice for a syntax error at byte `at` of `src` that has a likely fix: a typographic
+/// operator (`≤`) or a trajectory piece that is not indented.
+fn fix_hint(src: &str, at: usize, what: &str) -> String {
+    let rest = src.get(at..).unwrap_or("");
+    let ascii = [
+        ('≤', "<="),
+        ('≥', ">="),
+        ('≠', "!="),
+        ('−', "-"),
+        ('×', "*"),
+        ('·', "*"),
+        ('÷', "/"),
+    ];
+    if let Some(c) = rest.chars().next() {
+        if let Some((_, fix)) = ascii.iter().find(|(u, _)| *u == c) {
+            return format!("; write `{fix}` for `{c}` (the language is ASCII)");
+        }
+    }
+    let line = rest.lines().next().unwrap_or("");
+    let starts_line = at == 0 || src[..at].ends_with('\n');
+    let mut words = line.split('=');
+    let lhs = words.next().unwrap_or("").trim();
+    if what.starts_with("a statement")
+        && starts_line
+        && (lhs == "x" || lhs == "y")
+        && words.next().is_some()
+    {
+        return "; a trajectory piece must be indented under `trajectory`".into();
+    }
+    String::new()
 }
 
 /// Unwrap a nom error.

@@ -58,6 +58,10 @@ pub const MAX_REGULAR_SIDES: u32 = 1000;
 /// The most digits of a number literal and the largest decimal exponent.
 const MAX_DIGITS: usize = 400;
 
+/// Why a number literal is rejected.
+const TOO_LARGE: &str = "a number with more than 400 significant digits or a decimal exponent \
+beyond 800: numbers are exact, but regions are evaluated in f64 (magnitudes 1e-308 to 1e308)";
+
 /// The largest number (in bits of numerator plus denominator) a power may produce.
 const MAX_POW_BITS: u64 = 20_000;
 
@@ -400,7 +404,7 @@ fn number(i: In<'_>) -> PResult<'_, Expr> {
                     return abort(
                         start,
                         k.location_offset(),
-                        PKind::Undefined("a number too large to hold exactly".into()),
+                        PKind::Undefined(TOO_LARGE.into()),
                     );
                 }
                 let n: i64 = if text.is_empty() {
@@ -426,11 +430,7 @@ fn number(i: In<'_>) -> PResult<'_, Expr> {
     let end = j.location_offset();
     let significant = digits.trim_start_matches('0');
     if significant.len() > MAX_DIGITS || scale.unsigned_abs() > MAX_DIGITS as u64 * 2 {
-        return abort(
-            start,
-            end,
-            PKind::Undefined("a number too large to hold exactly".into()),
-        );
+        return abort(start, end, PKind::Undefined(TOO_LARGE.into()));
     }
     let mantissa: BigInt = if significant.is_empty() {
         BigInt::zero()
@@ -449,8 +449,11 @@ fn number(i: In<'_>) -> PResult<'_, Expr> {
 
 /// atom = number | "pi" | NAME | FUNC "(" expr ")" | "piecewise" "(" branch { "," branch } ")" | "(" expr ")"
 fn atom(i: In<'_>, d: u32) -> PResult<'_, Expr> {
-    if let Ok(r) = number(i) {
-        return Ok(r);
+    match number(i) {
+        Ok(r) => return Ok(r),
+        // A number that is too large is an error of its own, not "expected an expression".
+        Err(nom::Err::Failure(e)) => return Err(nom::Err::Failure(e)),
+        Err(_) => {}
     }
     if let Ok((j, _)) = punct("(").parse(i) {
         let d = deeper(i, d)?;

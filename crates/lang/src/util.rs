@@ -64,6 +64,23 @@ pub(crate) fn compare(a: &Expr, b: &Expr, asm: &Assumptions) -> Option<Ordering>
     }
 }
 
+/// `e`'s magnitude, printed (`1e400`, `-2e309`), when it is a real constant beyond the range
+/// of `f64`.
+pub(crate) fn beyond_f64(e: &Expr) -> Option<String> {
+    let iv = corners_expr::compare::enclose(e, 64)?;
+    let mid = (&iv.lo + &iv.hi) / corners_expr::Rational::from_integer(2.into());
+    let int = num_traits::Signed::abs(&mid).to_integer().to_string();
+    if int.len() < 309 {
+        return None;
+    }
+    let sign = if num_traits::Signed::is_negative(&mid) {
+        "-"
+    } else {
+        ""
+    };
+    Some(format!("{sign}{}e{}", &int[..1], int.len() - 1))
+}
+
 /// The byte range of the first identifier token `name` in `src[from..to]`.
 pub(crate) fn find_token(src: &str, from: usize, to: usize, name: &str) -> Option<(usize, usize)> {
     let to = to.min(src.len());

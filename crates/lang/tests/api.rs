@@ -203,7 +203,78 @@ fn a_piece_over_the_whole_line_prints_and_parses_back() {
     assert!(printed.contains("for true"), "{printed}");
     let again = parse(&printed, "printed.corners").expect("the normal form parses back");
     assert_eq!(again.without_provenance(), spec.without_provenance());
-    // Still an error: a piece may not overlap one that covers everything.
+    // A piece may overlap one that covers everything: the region is the union.
     let two = "vehicle rectangle(2, 1)\ntrajectory\n    y = x for true\n    y = 1 for x >= 0\n";
-    assert!(parse(two, "two.corners").is_err());
+    assert_eq!(
+        parse(two, "two.corners")
+            .expect("overlap is a union")
+            .pieces
+            .len(),
+        2
+    );
+}
+
+#[test]
+fn pieces_that_share_an_endpoint_or_overlap_are_accepted() {
+    // The paper's Figure 1 (Eq. 2) with closed intervals sharing x = 5, numeric and through a
+    // parameter set to a number (issue 15, item 2).
+    let figure1 = "vehicle rectangle(2, 1)\ntrajectory\n    y = -2*x for 0 <= x <= 5\n    y = x - 15 for 5 <= x\n";
+    assert_eq!(
+        parse(figure1, "f.corners")
+            .expect("shared endpoint")
+            .pieces
+            .len(),
+        2
+    );
+    let symbolic = "param a > 0\nvehicle rectangle(2, 1)\ntrajectory\n    y = x for 0 <= x <= a\n    y = 2 for 1 < x <= 3\n";
+    let spec = parse(symbolic, "s.corners").expect("symbolic overlap");
+    let set = spec
+        .instantiate(&[("a".into(), corners_lang::parse_expr("2").unwrap())])
+        .expect("the same overlap with a = 2");
+    assert_eq!(set.pieces.len(), 2);
+}
+
+#[test]
+fn a_byte_order_mark_is_not_text() {
+    let src = "\u{feff}vehicle rectangle(2, 1)\ntrajectory\n    y = x for 0 <= x <= 1\n";
+    let spec = parse(src, "bom.corners").expect("a BOM at the start is skipped");
+    assert_eq!(spec.pieces[0].span.line, 3);
+}
+
+#[test]
+fn setting_a_parameter_of_a_spec_without_any_says_so() {
+    let spec = parse(
+        "vehicle rectangle(2, 1)\ntrajectory\n    y = x for 0 <= x <= 1\n",
+        "t.corners",
+    )
+    .unwrap();
+    let err = spec
+        .instantiate(&[("a".into(), corners_lang::parse_expr("1").unwrap())])
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("the spec declares no parameters"), "{err}");
+    assert!(!err.contains("(declared: )"), "{err}");
+}
+
+#[test]
+fn numbers_beyond_f64_get_errors_about_their_size() {
+    let piece = |f: &str| {
+        let src = format!("vehicle rectangle(2, 1)\ntrajectory\n    y = {f} for 0 <= x <= 1\n");
+        parse(&src, "big.corners").unwrap_err().to_string()
+    };
+    let digits = format!("{}*x", "7".repeat(500));
+    for f in [digits.as_str(), "1e99999*x"] {
+        let err = piece(f);
+        assert!(
+            err.contains("more than 400 significant digits"),
+            "{f}: {err}"
+        );
+        assert!(!err.contains("expected an expression"), "{f}: {err}");
+    }
+    let err = piece("1e309*x");
+    assert!(
+        err.contains("the value 1e309 is beyond the range of f64"),
+        "{err}"
+    );
+    assert!(err.contains("--> big.corners:3:5"), "{err}");
 }

@@ -84,13 +84,42 @@ pub enum RegionError {
     #[error("the assumptions of this case contradict each other")]
     Infeasible,
     /// A piece is not a finite real number somewhere on its domain.
-    #[error("piece {} is undefined at {at} (its value is not a finite real number)", .piece + 1)]
+    #[error("piece {} is undefined at {} (its value is not a finite real number)", .piece + 1, short(*.at))]
     Undefined {
         /// Index of the piece.
         piece: usize,
         /// The value of the independent variable where it is undefined.
         at: f64,
     },
+    /// A piece has no finite value at an end its domain excludes (`1/x` for `0 < x`).
+    #[error("piece {} has no finite value at {var} = {at}, the open end of its domain: the unsafe region is closed, so each end of a domain must be a point of the curve; move the bound to where the piece is defined", .piece + 1)]
+    OpenEnd {
+        /// Index of the piece.
+        piece: usize,
+        /// The independent variable.
+        var: String,
+        /// The end, printed.
+        at: String,
+    },
+    /// A piece's value is real but beyond the range of `f64`, in which formulas are evaluated.
+    #[error("piece {} reaches about {value} at {at}, beyond the range of f64 (about 1.8e308) in which the region is evaluated; rescale the units", .piece + 1)]
+    OutOfRange {
+        /// Index of the piece.
+        piece: usize,
+        /// The value of the independent variable, printed.
+        at: String,
+        /// The piece's value there, printed.
+        value: String,
+    },
+}
+
+/// `x` printed briefly: in scientific notation when very large or small.
+pub(crate) fn short(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-6..1e16).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 /// How many runs of the generator (cases, feasible or not) a symbolic spec may take.

@@ -44,7 +44,8 @@ impl LocalPiece {
             hi,
         };
         if local.is_numeric() {
-            local.check_defined()?;
+            let open = |b: &Option<corners_lang::Bound>| b.as_ref().is_some_and(|b| !b.inclusive);
+            local.check_defined([open(&piece.lo), open(&piece.hi)])?;
         }
         Ok(local)
     }
@@ -105,7 +106,8 @@ impl LocalPiece {
     ///
     /// Sampled at 513 points of the bounded part of the domain, endpoints included; a piece
     /// undefined only between samples is caught by the interval checks of transition points.
-    fn check_defined(&self) -> Result<(), RegionError> {
+    /// `open`: whether the lower and the upper end are excluded from the spec's domain.
+    fn check_defined(&self, open: [bool; 2]) -> Result<(), RegionError> {
         let (lo, hi) = self.approx_domain();
         let (a, b) = match (lo.is_finite(), hi.is_finite()) {
             (true, true) => (lo, hi),
@@ -115,9 +117,30 @@ impl LocalPiece {
         };
         // The ends exactly (sqrt(R^2 - x^2) at x = R is 0, though f64 may round it below),
         // the inside in f64.
-        for end in [&self.lo, &self.hi].into_iter().flatten() {
-            let v = approx(&self.at(end));
+        for (end, open) in [&self.lo, &self.hi].into_iter().zip(open) {
+            let Some(end) = end else { continue };
+            let value = self.at(end);
+            let v = approx(&value);
             if !v.is_finite() {
+                // Real but beyond f64 (`x^3` at `x = 1e300`): say so, not "undefined".
+                if let Some(big) = beyond_f64(&value) {
+                    return Err(RegionError::OutOfRange {
+                        piece: self.index,
+                        at: format!(
+                            "{} = {}",
+                            self.var.name(),
+                            crate::region::short(approx(end))
+                        ),
+                        value: big,
+                    });
+                }
+                if open {
+                    return Err(RegionError::OpenEnd {
+                        piece: self.index,
+                        var: self.var.name().to_string(),
+                        at: end.to_string(),
+                    });
+                }
                 return Err(RegionError::Undefined {
                     piece: self.index,
                     at: approx(end),
@@ -128,6 +151,16 @@ impl LocalPiece {
         for k in 1..N {
             let t = a + (b - a) * (k as f64) / (N as f64);
             let v = self.value(t);
+            if v.is_infinite() && self.at(&Expr::num(exact(t))).is_constant() {
+                let value = self.at(&Expr::num(exact(t)));
+                if let Some(big) = beyond_f64(&value) {
+                    return Err(RegionError::OutOfRange {
+                        piece: self.index,
+                        at: format!("{} = {}", self.var.name(), crate::region::short(t)),
+                        value: big,
+                    });
+                }
+            }
             if !v.is_finite() {
                 return Err(RegionError::Undefined {
                     piece: self.index,
@@ -137,4 +170,25 @@ impl LocalPiece {
         }
         Ok(())
     }
+}
+
+/// The exact rational value of a finite `f64`.
+fn exact(t: f64) -> corners_expr::Rational {
+    corners_expr::Rational::from_float(t).unwrap_or_default()
+}
+
+/// `e`'s approximate value, printed, when it is a real number beyond the range of `f64`.
+fn beyond_f64(e: &Expr) -> Option<String> {
+    let iv = corners_expr::compare::enclose(e, 64)?;
+    let mid = (&iv.lo + &iv.hi) / corners_expr::Rational::from_integer(2.into());
+    let digits = num_traits::Signed::abs(&mid).to_integer().to_string().len();
+    if digits < 309 {
+        return None;
+    }
+    let sign = if mid < corners_expr::Rational::from_integer(0.into()) {
+        "-"
+    } else {
+        ""
+    };
+    Some(format!("{sign}1e{}", digits - 1))
 }
