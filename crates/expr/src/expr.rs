@@ -168,14 +168,18 @@ impl Expr {
                 t => flat.push(t),
             }
         }
-        // Collect like terms: coefficient * rest.
+        // Collect like terms: coefficient * rest (hashed: a linear search made a sum of n
+        // terms cost n^2, minutes for x + x^2 + ... + x^10000).
         let mut collected: Vec<(Expr, Rational)> = Vec::new();
+        let mut slot_of: std::collections::HashMap<Expr, usize> = std::collections::HashMap::new();
         for t in flat {
             let (c, rest) = t.split_coefficient();
-            if let Some(slot) = collected.iter_mut().find(|(r, _)| *r == rest) {
-                slot.1 += c;
-            } else {
-                collected.push((rest, c));
+            match slot_of.get(&rest) {
+                Some(&k) => collected[k].1 += c,
+                None => {
+                    slot_of.insert(rest.clone(), collected.len());
+                    collected.push((rest, c));
+                }
             }
         }
         let mut out: Vec<Expr> = collected

@@ -249,14 +249,22 @@ fn built<T>(r: Result<T, String>, start: usize, end: usize) -> Result<T, nom::Er
 
 /// expr = term { ("+" | "-") term }
 pub(crate) fn expr(i: In<'_>, d: u32) -> PResult<'_, Expr> {
-    let (mut i, mut acc) = term(i, d)?;
+    let (mut i, first) = term(i, d)?;
+    // The terms are summed once at the end: canonicalising after every `+` made a sum of n
+    // terms cost n^2 (x + x^2 + ... + x^10000 took minutes).
+    let mut terms = vec![first];
     loop {
         let op = match punct("+").parse(i) {
             Ok((j, _)) => Some((j, true)),
             Err(_) => punct("-").parse(i).ok().map(|(j, _)| (j, false)),
         };
         let Some((j, plus)) = op else {
-            return Ok((i, acc));
+            let sum = if terms.len() == 1 {
+                terms.pop().unwrap_or_else(Expr::zero)
+            } else {
+                Expr::add_all(terms)
+            };
+            return Ok((i, sum));
         };
         let (k, rhs) = term(j, d).map_err(|e| {
             in_context(
@@ -266,7 +274,7 @@ pub(crate) fn expr(i: In<'_>, d: u32) -> PResult<'_, Expr> {
                 if plus { " after `+`" } else { " after `-`" },
             )
         })?;
-        acc = if plus { acc + rhs } else { acc - rhs };
+        terms.push(if plus { rhs } else { -rhs });
         i = k;
     }
 }

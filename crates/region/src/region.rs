@@ -141,7 +141,7 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
             facts.assume(a.clone());
         }
     }
-    let pool = Rc::new(Pool::sample(&spec.params));
+    let pool = Rc::new(Pool::sample(&relevant_params(spec)));
     let memo = Memo::shared();
     let mut stack: Vec<Vec<bool>> = vec![Vec::new()];
     let mut cases: Vec<(Vec<Formula>, Case)> = Vec::new();
@@ -226,6 +226,58 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
     let mut region = case.into_region(spec, Vec::new());
     region.stats.cases = n;
     Ok(region)
+}
+
+/// The parameters the region can depend on: those in the shapes and pieces, and those linked
+/// to them through assumptions (`param u < 1` and `param a < u` bound `a`). Witnesses are drawn
+/// for these alone: 2,000 unused parameters made sampling take half a minute.
+fn relevant_params(spec: &Spec) -> Vec<corners_lang::Param> {
+    use corners_lang::Shape;
+    let mut used = std::collections::BTreeSet::new();
+    let mut shape = |s: &Shape| match s {
+        Shape::Point => {}
+        Shape::Rectangle { w, h } => {
+            used.extend(w.free_symbols());
+            used.extend(h.free_symbols());
+        }
+        Shape::Regular { r, .. } => used.extend(r.free_symbols()),
+        Shape::Polygon(vs) => {
+            for (x, y) in vs {
+                used.extend(x.free_symbols());
+                used.extend(y.free_symbols());
+            }
+        }
+    };
+    shape(&spec.vehicle);
+    shape(&spec.obstacle);
+    for p in &spec.pieces {
+        used.extend(p.f.free_symbols());
+        for b in [&p.lo, &p.hi].into_iter().flatten() {
+            used.extend(b.value.free_symbols());
+        }
+    }
+    loop {
+        let before = used.len();
+        for p in &spec.params {
+            let mentioned: std::collections::BTreeSet<String> = p
+                .assumptions
+                .iter()
+                .flat_map(Formula::free_symbols)
+                .collect();
+            if used.contains(&p.name) || mentioned.iter().any(|s| used.contains(s)) {
+                used.insert(p.name.clone());
+                used.extend(mentioned);
+            }
+        }
+        if used.len() == before {
+            break;
+        }
+    }
+    spec.params
+        .iter()
+        .filter(|p| used.contains(&p.name))
+        .cloned()
+        .collect()
 }
 
 /// One case of generation: the region under one ordering of its split points.
