@@ -68,7 +68,7 @@ pub fn sign(e: &Expr) -> Option<Ordering> {
 /// use corners_expr::{compare::compare, Expr};
 /// use std::cmp::Ordering;
 /// let (a, b) = (Expr::int(3).sqrt(), Expr::rat(17321, 10000));
-/// assert_eq!(compare(&a, &b), Some(Ordering::Greater));
+/// assert_eq!(compare(&a, &b), Some(Ordering::Less)); // 1.7320508... < 1.7321
 /// ```
 pub fn compare(a: &Expr, b: &Expr) -> Option<Ordering> {
     if let (Some(x), Some(y)) = (a.as_rational(), b.as_rational()) {

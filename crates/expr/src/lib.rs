@@ -21,7 +21,7 @@
 //! (substitution, free symbols), [`poly`] (expand, coefficients, numerator/denominator),
 //! [`eval`] (f64), [`interval`] (sound enclosures), [`compare`] (the one decider of
 //! constant comparisons), [`assume`] (sign, implication,
-//! consistency), [`print`] (text and exporters).
+//! consistency), [`print`](mod@print) (text and exporters).
 
 pub mod assume;
 pub mod compare;
