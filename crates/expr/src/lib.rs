@@ -20,10 +20,12 @@
 //! hash-consed view code generators lower), [`func`] (function rules),
 //! [`radical`] (exact rational powers), [`root`] (real algebraic roots), [`piecewise`], [`simplify`], [`diff`], [`subs`]
 //! (substitution, free symbols), [`poly`] (expand, coefficients, numerator/denominator),
-//! [`eval`] (f64), [`interval`] (sound enclosures), [`assume`] (sign, implication,
+//! [`eval`] (f64), [`interval`] (sound enclosures), [`compare`] (the one decider of
+//! constant comparisons), [`assume`] (sign, implication,
 //! consistency), [`print`](mod@print) (text and exporters).
 
 pub mod assume;
+pub mod compare;
 pub mod dag;
 pub mod diff;
 pub mod eval;

@@ -84,13 +84,42 @@ pub enum RegionError {
     #[error("the assumptions of this case contradict each other")]
     Infeasible,
     /// A piece is not a finite real number somewhere on its domain.
-    #[error("piece {} is undefined at {at} (its value is not a finite real number)", .piece + 1)]
+    #[error("piece {} is undefined at {} (its value is not a finite real number)", .piece + 1, short(*.at))]
     Undefined {
         /// Index of the piece.
         piece: usize,
         /// The value of the independent variable where it is undefined.
         at: f64,
     },
+    /// A piece has no finite value at an end its domain excludes (`1/x` for `0 < x`).
+    #[error("piece {} has no finite value at {var} = {at}, the open end of its domain: the unsafe region is closed, so each end of a domain must be a point of the curve; move the bound to where the piece is defined", .piece + 1)]
+    OpenEnd {
+        /// Index of the piece.
+        piece: usize,
+        /// The independent variable.
+        var: String,
+        /// The end, printed.
+        at: String,
+    },
+    /// A piece's value is real but beyond the range of `f64`, in which formulas are evaluated.
+    #[error("piece {} reaches about {value} at {at}, beyond the range of f64 (about 1.8e308) in which the region is evaluated; rescale the units", .piece + 1)]
+    OutOfRange {
+        /// Index of the piece.
+        piece: usize,
+        /// The value of the independent variable, printed.
+        at: String,
+        /// The piece's value there, printed.
+        value: String,
+    },
+}
+
+/// `x` printed briefly: in scientific notation when very large or small.
+pub(crate) fn short(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-6..1e16).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 /// How many runs of the generator (cases, feasible or not) a symbolic spec may take.
@@ -112,7 +141,7 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
             facts.assume(a.clone());
         }
     }
-    let pool = Rc::new(Pool::sample(&spec.params));
+    let pool = Rc::new(Pool::sample(&relevant_params(spec)));
     let memo = Memo::shared();
     let mut stack: Vec<Vec<bool>> = vec![Vec::new()];
     let mut cases: Vec<(Vec<Formula>, Case)> = Vec::new();
@@ -197,6 +226,58 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
     let mut region = case.into_region(spec, Vec::new());
     region.stats.cases = n;
     Ok(region)
+}
+
+/// The parameters the region can depend on: those in the shapes and pieces, and those linked
+/// to them through assumptions (`param u < 1` and `param a < u` bound `a`). Witnesses are drawn
+/// for these alone: 2,000 unused parameters made sampling take half a minute.
+fn relevant_params(spec: &Spec) -> Vec<corners_lang::Param> {
+    use corners_lang::Shape;
+    let mut used = std::collections::BTreeSet::new();
+    let mut shape = |s: &Shape| match s {
+        Shape::Point => {}
+        Shape::Rectangle { w, h } => {
+            used.extend(w.free_symbols());
+            used.extend(h.free_symbols());
+        }
+        Shape::Regular { r, .. } => used.extend(r.free_symbols()),
+        Shape::Polygon(vs) => {
+            for (x, y) in vs {
+                used.extend(x.free_symbols());
+                used.extend(y.free_symbols());
+            }
+        }
+    };
+    shape(&spec.vehicle);
+    shape(&spec.obstacle);
+    for p in &spec.pieces {
+        used.extend(p.f.free_symbols());
+        for b in [&p.lo, &p.hi].into_iter().flatten() {
+            used.extend(b.value.free_symbols());
+        }
+    }
+    loop {
+        let before = used.len();
+        for p in &spec.params {
+            let mentioned: std::collections::BTreeSet<String> = p
+                .assumptions
+                .iter()
+                .flat_map(Formula::free_symbols)
+                .collect();
+            if used.contains(&p.name) || mentioned.iter().any(|s| used.contains(s)) {
+                used.insert(p.name.clone());
+                used.extend(mentioned);
+            }
+        }
+        if used.len() == before {
+            break;
+        }
+    }
+    spec.params
+        .iter()
+        .filter(|p| used.contains(&p.name))
+        .cloned()
+        .collect()
 }
 
 /// One case of generation: the region under one ordering of its split points.

@@ -2,6 +2,7 @@
 //! file). `cargo test -p corners-expr --test it MODULE::` runs one suite.
 
 mod calculus;
+mod compare;
 mod print;
 mod props;
 mod root;
