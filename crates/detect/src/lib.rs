@@ -31,6 +31,7 @@ mod dot_nn;
 mod edge;
 mod edge_detect;
 mod error;
+mod exact;
 mod intervals;
 mod polygon;
 pub mod program;

@@ -4,6 +4,7 @@
 
 use crate::edge::near_edge_raw;
 use crate::error::{check_buff, finite_v, DetectError};
+use crate::exact::orient;
 use crate::Vect2;
 
 /// How the vertices of a possibly moving polygon are read at one instant.
@@ -129,14 +130,19 @@ pub fn buff_perturbation(p: Vect2, s: Vect2, buff: f64) -> Vect2 {
 /// The crossing test of `num_cross` (Sec. II.D) for one edge: does the segment `[a, b]` cross
 /// the upward ray `{(s_x, s_y + z) : z ≥ 0}`? The half-open rule (exactly one endpoint with
 /// `x ≥ s_x`) counts a vertex on the ray's line once.
+///
+/// **Exact**: the half-open rule compares floats, and the side of the crossing is the sign of
+/// the exact orientation `det(b − a, s − a)` times that of `b_x − a_x` (the crossing is at or
+/// above `s` when `s` is on the right of an edge running in `+x`). `None` when the orientation
+/// is outside the exact range.
 #[inline]
-fn crosses(a: Vect2, b: Vect2, s: Vect2) -> bool {
+fn crosses(a: Vect2, b: Vect2, s: Vect2) -> Option<bool> {
     if (a.x >= s.x) == (b.x >= s.x) {
-        return false;
+        return Some(false);
     }
-    let d = b - a;
-    // d.x != 0 here. (d_x)·((s − a)·d⊥) ≥ 0 ⇔ the crossing height is ≥ s_y.
-    d.x * (s - a).dot(d.perp_r()) >= 0.0
+    // b.x ≠ a.x here. Height ≥ s_y ⇔ (b_x − a_x)·det(b − a, s − a) ≤ 0.
+    let o = orient(a, b, s)?;
+    Some(if b.x > a.x { o <= 0 } else { o >= 0 })
 }
 
 /// The height at which the segment `[a, b]`, known to cross the vertical line `x = s_x`,
@@ -149,9 +155,9 @@ fn crossing_height(a: Vect2, b: Vect2, s: Vect2) -> f64 {
 /// `num_cross(P, s)` (Sec. II.D): the number of edges of `P` that cross the upward ray from
 /// `s`.
 ///
-/// **Exact** over the reals with the half-open rule for vertices on the ray's line; the paper
-/// assumes `P` already perturbed (Sec. II.B) so that no vertex lies on the ray, which makes the
-/// count robust in floating point too. Errors on non-finite input or fewer than 3 vertices.
+/// **Exact**, in floating point too, with the half-open rule for vertices on the ray's line
+/// (each crossing's side is an exact orientation; the paper assumes `P` already perturbed,
+/// Sec. II.B, so that no vertex lies on the ray). Errors on non-finite input or fewer than 3 vertices.
 ///
 /// ```
 /// use corners_detect::{num_cross, Vect2};
@@ -169,7 +175,7 @@ pub fn num_cross(poly: &[Vect2], s: Vect2) -> Result<usize, DetectError> {
     finite_v(s, "s")?;
     let n = poly.len();
     Ok((0..n)
-        .filter(|&i| crosses(poly[i], poly[(i + 1) % n], s))
+        .filter(|&i| crosses(poly[i], poly[(i + 1) % n], s) == Some(true))
         .count())
 }
 
@@ -186,6 +192,13 @@ pub(crate) enum Containment {
 
 /// Ray casting with the buffer: the common core of `definitely_outside` and
 /// `definitely_inside`. One pass over the edges, no allocation.
+///
+/// Sound in floating point by construction: a verdict needs every edge of `P` to be farther
+/// than `BUFF` from `s` (by [`near_edge_raw`], which never says "far" for a near edge), so `s`
+/// is off the boundary, and it needs the winding number of `P` about `s` (exact crossings) to
+/// be 0 (`Outside`) or 1 (`Inside`). Winding number 0 means outside and 1 inside under both the
+/// even-odd and the nonzero rule, simple polygon or not. The perturbed `P*` of the paper only
+/// adds `Unknown`s.
 pub(crate) fn classify(p: &Frame<'_>, s: Vect2, buff: f64) -> Containment {
     let n = p.len();
     let mut winding: i64 = 0;
@@ -205,12 +218,16 @@ pub(crate) fn classify(p: &Frame<'_>, s: Vect2, buff: f64) -> Containment {
         if (a_star != a || b_star != b) && near_edge_raw(a_star, b_star, s, buff) {
             return Containment::Unknown;
         }
-        // The winding number of the original P, by signed crossings of the upward ray.
-        if crosses(a, b, s) {
-            winding += if a.x < b.x { -1 } else { 1 };
+        // The winding number of the original P, by signed crossings of the upward ray
+        // (exact: the verdicts rest on it).
+        match crosses(a, b, s) {
+            Some(true) => winding += if a.x < b.x { -1 } else { 1 },
+            Some(false) => {}
+            None => return Containment::Unknown,
         }
-        // Sec. II.E step 4: crossings of the perturbed P*, and the lowest one.
-        if crosses(a_star, b_star, s) {
+        // Sec. II.E step 4: crossings of the perturbed P*, and the lowest one (a second
+        // opinion: it can only turn a verdict into Unknown).
+        if crosses(a_star, b_star, s) != Some(false) {
             crossings += 1;
             let h = crossing_height(a_star, b_star, s);
             if h < lowest {
@@ -234,8 +251,9 @@ pub(crate) fn classify(p: &Frame<'_>, s: Vect2, buff: f64) -> Containment {
 /// `definitely_outside(P, s, BUFF)` (Sec. II.E): is `s` certainly outside the closed
 /// counterclockwise polygon `P`, and farther than `BUFF` from its edges?
 ///
-/// **Conservative**: `true` implies `s ∉ P` (exact arithmetic; in floating point with the
-/// margin `BUFF`). `false` means "possibly inside": it happens inside `P`, within `BUFF` of an
+/// **Conservative**, in floating point too, by construction: `true` implies that the exact
+/// `s` is outside the exact `P` and farther than `BUFF` from every edge (the buffer tests never
+/// say "far" for a near edge, and the winding number is counted with exact orientations). `false` means "possibly inside": it happens inside `P`, within `BUFF` of an
 /// edge of `P` or of the perturbed `P*` (so within `3·BUFF` of `P`), or where the paper's
 /// ray parity, the winding number of `P` and the direction of the lowest crossed edge (the
 /// last two from PolyCARP) disagree. For a simple `P` and `s` farther than `3·BUFF` from it,
@@ -260,8 +278,8 @@ pub fn definitely_outside(poly: &[Vect2], s: Vect2, buff: f64) -> Result<bool, D
 /// `definitely_inside(P, s, BUFF)` (PolyCARP; the dual of Sec. II.E): is `s` certainly in
 /// the interior of the counterclockwise polygon `P`, farther than `BUFF` from its edges?
 ///
-/// **Conservative**: `true` implies `s` is in the interior of `P`; `false` means "possibly
-/// outside". Never both `definitely_inside` and `definitely_outside`. For a simple `P` and `s`
+/// **Conservative**, in floating point too, by construction (as [`definitely_outside`]):
+/// `true` implies `s` is in the interior of `P`; `false` means "possibly outside". Never both `definitely_inside` and `definitely_outside`. For a simple `P` and `s`
 /// inside, farther than `3·BUFF` from its edges, the answer is exact.
 ///
 /// Errors as [`definitely_outside`].

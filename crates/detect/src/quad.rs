@@ -1,6 +1,7 @@
 //! Quadratic minimisation over the unit interval and the unit box (Narkawicz & Hagen, Sec. I).
 
 use crate::error::{finite, DetectError};
+use crate::exact::Exp;
 
 /// `quad(a, b, c)(t) = a·t² + b·t + c` (Sec. I).
 #[inline]
@@ -15,22 +16,33 @@ pub fn quad2d(a: f64, b: f64, c: f64, d: f64, e: f64, f: f64, r: f64, t: f64) ->
     a * r * r + b * t * t + c * r * t + d * r + e * t + f
 }
 
-/// The paper's `quad_min_le_D` without input checks; see [`quad_min_le_d`].
-#[inline]
-pub(crate) fn quad_min_le_d_raw(a: f64, b: f64, c: f64, d: f64) -> bool {
-    // Step 1: an endpoint is below D.
-    if c < d || a + b + c < d {
+/// `quad_min_le_D` over exact coefficients: is `A·t² + B·t + C < D` for some `t ∈ [0, 1]`?
+/// Every test is the exact sign of an expansion; an expansion out of the exact range answers
+/// "yes" (the conservative side).
+pub(crate) fn quad_min_le_exact(a: &Exp, b: &Exp, c: &Exp, d: &Exp) -> bool {
+    let neg = |x: &Exp| x.sign().is_none_or(|s| s < 0);
+    // Step 1: an endpoint is below D: C − D < 0 or A + B + C − D < 0.
+    let c_d = c.minus(d);
+    if neg(&c_d) || neg(&a.plus(b).plus(&c_d)) {
         return true;
     }
-    // Step 2: the vertex -b/(2a) lies in [0, 1] (stated without dividing) and the minimum
-    // c - b²/(4a) is below D, i.e. b² - 4a(c - D) > 0.
-    a > 0.0 && b <= 0.0 && -b <= 2.0 * a && b * b - 4.0 * a * (c - d) > 0.0
+    // Step 2: A > 0, the vertex −B/(2A) in [0, 1] (B ≤ 0 and 2A + B ≥ 0), and the minimum
+    // C − B²/(4A) below D: B² − 4A(C − D) > 0.
+    let pos = |x: &Exp| x.sign().is_none_or(|s| s > 0);
+    let nonneg = |x: &Exp| x.sign().is_none_or(|s| s >= 0);
+    let two_a = a.scale(2.0);
+    pos(a)
+        && nonneg(&b.scale(-1.0))
+        && nonneg(&two_a.plus(b))
+        && pos(&b.mul(b).minus(&a.mul(&c_d).scale(4.0)))
 }
 
 /// `quad_min_le_D(a, b, c, D)` (Sec. I): is there `t ∈ [0, 1]` with `a·t² + b·t + c < D`?
 ///
-/// **Exact** over the reals for every sign of `a` (for `a ≤ 0` the minimum is at an endpoint;
-/// for `a > 0` at the clamped vertex); in floating point, as rounded. Errors on non-finite input.
+/// **Exact**, in floating point too, for every sign of `a` (for `a ≤ 0` the minimum is at an
+/// endpoint; for `a > 0` at the clamped vertex): each test is the exact sign of a polynomial in
+/// the inputs, by expansions (Shewchuk). Only when a product leaves `[2^-960, 2^960]` does it
+/// answer `true` without being sure (the conservative side). Errors on non-finite input.
 ///
 /// ```
 /// use corners_detect::quad_min_le_d;
@@ -43,45 +55,58 @@ pub fn quad_min_le_d(a: f64, b: f64, c: f64, d: f64) -> Result<bool, DetectError
     finite(b, "b")?;
     finite(c, "c")?;
     finite(d, "bound")?;
-    Ok(quad_min_le_d_raw(a, b, c, d))
+    let e = Exp::from;
+    Ok(quad_min_le_exact(&e(a), &e(b), &e(c), &e(d)))
 }
 
-/// The paper's `quad_min_box_le_D` without input checks; see [`quad_min_box_le_d`].
+/// `quad_min_box_le_D` in exact arithmetic; see [`quad_min_box_le_d`].
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn quad_min_box_le_d_raw(
-    a: f64,
-    b: f64,
-    c: f64,
-    d: f64,
-    e: f64,
-    f: f64,
-    bound: f64,
-) -> bool {
-    // Steps 1-4: the four sides of the box.
-    if quad_min_le_d_raw(a, c + d, quad(b, e, f, 1.0), bound)
-        || quad_min_le_d_raw(a, d, f, bound)
-        || quad_min_le_d_raw(b, c + e, quad(a, d, f, 1.0), bound)
-        || quad_min_le_d_raw(b, e, f, bound)
+fn quad_min_box_le_exact(a: f64, b: f64, c: f64, d: f64, e: f64, f: f64, bound: f64) -> bool {
+    let x = Exp::from;
+    let (ea, eb, ec, ed, ee, ef, eq) = (x(a), x(b), x(c), x(d), x(e), x(f), x(bound));
+    // Steps 1-4: the four sides of the box, t = 1, t = 0, r = 1, r = 0.
+    if quad_min_le_exact(&ea, &ec.plus(&ed), &eb.plus(&ee).plus(&ef), &eq)
+        || quad_min_le_exact(&ea, &ed, &ef, &eq)
+        || quad_min_le_exact(&eb, &ec.plus(&ee), &ea.plus(&ed).plus(&ef), &eq)
+        || quad_min_le_exact(&eb, &ee, &ef, &eq)
     {
         return true;
     }
-    // Steps 5-6: the interior critical point (mx, my)/disc, tested without dividing.
-    let disc = c * c - 4.0 * a * b;
-    let mx = 2.0 * b * d - c * e;
-    let my = 2.0 * a * e - c * d;
-    let d2 = disc * disc;
-    let in_x = 0.0 <= mx * disc && mx * disc <= d2;
-    let in_y = 0.0 <= my * disc && my * disc <= d2;
-    in_x && in_y && quad2d(a, b, c, d * disc, e * disc, f * d2, mx, my) < bound * d2
+    // Steps 5-6: the critical point (mx, my)/disc in the box, and the value there below the
+    // bound, all multiplied through by disc² (division-free).
+    let unsure_or = |x: &Exp, ok: fn(i8) -> bool| x.sign().is_none_or(ok);
+    let disc = ec.mul(&ec).minus(&ea.mul(&eb).scale(4.0));
+    let mx = eb.mul(&ed).scale(2.0).minus(&ec.mul(&ee));
+    let my = ea.mul(&ee).scale(2.0).minus(&ec.mul(&ed));
+    let d2 = disc.mul(&disc);
+    let (xd, yd) = (mx.mul(&disc), my.mul(&disc));
+    if !(unsure_or(&xd, |s| s >= 0)
+        && unsure_or(&d2.minus(&xd), |s| s >= 0)
+        && unsure_or(&yd, |s| s >= 0)
+        && unsure_or(&d2.minus(&yd), |s| s >= 0))
+    {
+        return false;
+    }
+    let value = ea
+        .mul(&mx.mul(&mx))
+        .plus(&eb.mul(&my.mul(&my)))
+        .plus(&ec.mul(&mx.mul(&my)))
+        .plus(&ed.mul(&xd))
+        .plus(&ee.mul(&yd))
+        .plus(&ef.minus(&eq).mul(&d2));
+    unsure_or(&value, |s| s < 0)
 }
 
 /// `quad_min_box_le_D(a, b, c, d, e, f, D)` (Sec. I): is there `(r, t) ∈ [0, 1]²` with
 /// `a·r² + b·t² + c·r·t + d·r + e·t + f < D`?
 ///
-/// **Exact** over the reals for every coefficient sign: when the form is not positive
-/// definite (`c² − 4ab ≥ 0`, or `a, b` not positive) the infimum lies on the boundary, which
-/// steps 1–4 search exactly; otherwise the interior critical point is tested division-free.
-/// In floating point, as rounded. Errors on non-finite input.
+/// **Exact**, in floating point too, for every coefficient sign: steps 1–4 search the four
+/// sides, and the interior critical point (when it lies in the box) is tested division-free;
+/// a critical point in the box is a point of the box, so the test is sound for indefinite and
+/// concave forms too, and for a positive definite form it is the minimum. Every sign is that
+/// of an exact expansion (Shewchuk), so no cancellation can flip it; only when a product
+/// leaves `[2^-960, 2^960]` does it answer `true` without being sure (the conservative side).
+/// Errors on non-finite input.
 ///
 /// ```
 /// use corners_detect::quad_min_box_le_d;
@@ -110,5 +135,5 @@ pub fn quad_min_box_le_d(
     ] {
         finite(x, n)?;
     }
-    Ok(quad_min_box_le_d_raw(a, b, c, d, e, f, bound))
+    Ok(quad_min_box_le_exact(a, b, c, d, e, f, bound))
 }

@@ -1,7 +1,8 @@
 //! Well-formed 2D polygons (Narkawicz & Hagen, Sec. II.J), with the angle threshold `κ`.
 
-use crate::edge::{near_edge_raw, segments_close_raw};
+use crate::edge::{seg_dist, surely_below, surely_near_edge, surely_segments_close};
 use crate::error::{check_buff, finite, finite_v, DetectError};
+use crate::exact::{norm2, orient, U};
 use crate::{Defect, Vect2};
 
 /// PolyCARP's spike threshold, 3° in radians: the `κ` that [`crate::detect_3d`] and
@@ -9,15 +10,19 @@ use crate::{Defect, Vect2};
 pub const DEFAULT_KAPPA: f64 = core::f64::consts::PI / 60.0;
 
 /// The first defect of a polygon in the order of Sec. II.J, or `None`. No input checks.
+///
+/// Every defect reported is certain in exact arithmetic (each test is resolved towards "no
+/// defect": a refusal is never caused by rounding). The detectors' guarantees do not rest on
+/// well-formedness (see [`crate::detect_diff_2d`]), so this is the direction that removes
+/// refusals without losing a detection.
 pub(crate) fn first_defect(poly: &[Vect2], buff: f64, cos_kappa: f64) -> Option<Defect> {
     let n = poly.len();
     let next = |i: usize| if i + 1 == n { 0 } else { i + 1 };
     let prev = |i: usize| if i == 0 { n - 1 } else { i - 1 };
     // Step 1: distinct vertices, at least 2·BUFF apart.
-    let lim = 4.0 * buff * buff;
     for i in 0..n {
         for j in i + 1..n {
-            if (poly[i] - poly[j]).sqv() < lim {
+            if surely_below(seg_dist(poly[i], poly[i], poly[j]), 2.0 * buff) {
                 return Some(Defect::CloseVertices { i, j });
             }
         }
@@ -28,7 +33,7 @@ pub(crate) fn first_defect(poly: &[Vect2], buff: f64, cos_kappa: f64) -> Option<
             if i == 0 && j == n - 1 {
                 continue; // edges n-1 and 0 are adjacent
             }
-            if segments_close_raw(poly[i], poly[next(i)], poly[j], poly[next(j)], buff) {
+            if surely_segments_close(poly[i], poly[next(i)], poly[j], poly[next(j)], buff) {
                 return Some(Defect::CloseEdges { i, j });
             }
         }
@@ -37,10 +42,9 @@ pub(crate) fn first_defect(poly: &[Vect2], buff: f64, cos_kappa: f64) -> Option<
     // within BUFF of the neighbouring edge.
     for i in 0..n {
         let (a, b, c) = (poly[prev(i)], poly[i], poly[next(i)]);
-        let (g, h) = (b - a, c - b);
-        if g.dot(h) < -cos_kappa * g.norm() * h.norm()
-            || near_edge_raw(a, b, c, buff)
-            || near_edge_raw(b, c, a, buff)
+        if surely_sharp(b - a, c - b, cos_kappa)
+            || surely_near_edge(a, b, c, buff)
+            || surely_near_edge(b, c, a, buff)
         {
             return Some(Defect::SharpCorner { i });
         }
@@ -56,11 +60,20 @@ pub(crate) fn first_defect(poly: &[Vect2], buff: f64, cos_kappa: f64) -> Option<
         }
     }
     let (a, b, c) = (poly[prev(k)], poly[k], poly[next(k)]);
-    if (b - a).dot((c - b).perp_r()) <= 0.0 {
-        // (b − a)·(c − b)⊥ = det(b − a, c − b): ≤ 0 is a right turn or no turn.
+    // det(b − a, c − b) = det(b − a, c − a), exactly: ≤ 0 is a right turn or no turn.
+    if orient(a, b, c).is_some_and(|o| o <= 0) {
         return Some(Defect::NotCounterclockwise);
     }
     None
+}
+
+/// Whether the turn from `g` to `h` is certainly sharper than the angle whose cosine is
+/// `cos_kappa`: `g·h + cos κ·|g|·|h| < 0` with the rounding error (at most `14u·|g|·|h|`
+/// for the rounded `g`, `h`; bounded here by `32u·|ĝ|·|ĥ|`) resolved towards "not sharp".
+#[inline]
+fn surely_sharp(g: Vect2, h: Vect2, cos_kappa: f64) -> bool {
+    let nn = norm2(g.x, g.y) * norm2(h.x, h.y);
+    g.dot(h) + cos_kappa * nn + 32.0 * U * nn < 0.0
 }
 
 /// Checks the scalar and vertex arguments of [`well_formed`].
@@ -83,9 +96,14 @@ fn check_args(poly: &[Vect2], buff: f64, kappa: f64) -> Result<f64, DetectError>
 /// `2·BUFF` apart, the non-adjacent edges at least `BUFF` apart, every corner at least `κ`
 /// (radians) wide, and the vertices counterclockwise?
 ///
-/// **Exact** over the reals for the four tests of the paper (step 4 at the lexicographically
-/// least vertex, since the paper's extremal vertex need not exist), plus PolyCARP's fold test
-/// (no vertex within `BUFF` of its neighbouring edge). A clockwise polygon gives `false`.
+/// The four tests of the paper (step 4 at the lexicographically least vertex, since the
+/// paper's extremal vertex need not exist), plus PolyCARP's fold test (no vertex within `BUFF`
+/// of its neighbouring edge). A clockwise polygon gives `false`.
+///
+/// **Never refuses for rounding**, by construction: a `false` means the exact polygon fails a
+/// test (orientation and proper edge crossings exactly; distances by residual vectors with a
+/// proven error bound, resolved towards "far enough"). A polygon that fails a distance test by
+/// less than the margin of [`crate::near_edge`] (`2^-46` of the coordinates' scale) may pass.
 /// Errors on non-finite input, fewer than 3 vertices, `BUFF <= 0` or `κ ∉ [0, π]`.
 ///
 /// ```

@@ -9,3 +9,4 @@ mod oracle;
 mod props_detect;
 mod props_geometry;
 mod pvs;
+mod regressions;
