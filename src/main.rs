@@ -108,7 +108,11 @@ enum Command {
         json: bool,
     },
     /// Answer JSON calls to the runtime detectors, one object per line.
-    Call,
+    Call {
+        /// Print every function with its arguments, their meaning and units, and exit.
+        #[arg(long)]
+        list: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -184,7 +188,8 @@ fn run(command: Command) -> Result<(), String> {
             };
             emit(None, &format!("{}\n", out.trim_end()))
         }
-        Command::Call => {
+        Command::Call { list: true } => emit(None, &corners::call::list()),
+        Command::Call { list: false } => {
             let stdin = std::io::stdin();
             let stdout = std::io::stdout();
             corners::call::run(stdin.lock(), stdout.lock()).map_err(|e| e.to_string())

@@ -123,6 +123,7 @@ fn check_slab(sz: f64, vz: f64, pmin: f64, pmax: f64, vsp: f64) -> Result<(), De
 #[derive(Clone, Copy, Debug)]
 pub struct Polygon3d<'a> {
     poly: &'a [Vect2],
+    warning: Option<Defect>,
     vels: &'a [Vect2],
     same: Option<Vect2>,
     pmin: f64,
@@ -135,10 +136,14 @@ pub struct Polygon3d<'a> {
 
 impl<'a> Polygon3d<'a> {
     /// Checks the polygon: finite values, at least 3 vertices, one velocity per vertex,
-    /// `pmin ≤ pmax`, `BUFF > 0`, `F > 0`, `horizon ≥ 0`, counterclockwise, well formed at
-    /// time 0 (Sec. II.J with `κ` = [`DEFAULT_KAPPA`]) and, when it warps, no vertex meeting a
-    /// non-incident edge over `[0, horizon]` (by `edge_detect`). Runs on every branch, whatever
-    /// the orientation or the velocities.
+    /// `pmin ≤ pmax`, `BUFF > 0`, `F > 0`, `horizon ≥ 0`, counterclockwise and well formed at
+    /// time 0 (Sec. II.J with `κ` = [`DEFAULT_KAPPA`]). Runs on every branch, whatever the
+    /// orientation or the velocities.
+    ///
+    /// A warping polygon that may stop being simple over `[0, horizon]` (a vertex may meet a
+    /// non-incident edge, by [`warping_defect`]) is accepted: the queries stay sound (see
+    /// [`detect_diff_2d`](crate::detect_diff_2d)), and [`Polygon3d::warning`] reports the
+    /// defect. [`Polygon3d::new_strict`] refuses it instead.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         poly: &'a [Vect2],
@@ -165,27 +170,13 @@ impl<'a> Polygon3d<'a> {
         }
         let v0 = vels[0];
         let same = vels.iter().all(|&v| v == v0).then_some(v0);
-        if same.is_none() {
-            let n = poly.len();
-            for i in 0..n {
-                for e in 0..n {
-                    let j = (e + 1) % n;
-                    if e == i || j == i {
-                        continue;
-                    }
-                    if edge_detect_raw(
-                        horizon, poly[i], vels[i], poly[e], poly[j], vels[e], vels[j], f,
-                    ) {
-                        return Err(DetectError::NotWellFormed(Defect::SweepsEdge {
-                            vertex: i,
-                            edge: e,
-                        }));
-                    }
-                }
-            }
-        }
+        let warning = match same {
+            Some(_) => None,
+            None => sweep_defect(poly, vels, horizon, f),
+        };
         Ok(Polygon3d {
             poly,
+            warning,
             vels,
             same,
             pmin,
@@ -195,6 +186,33 @@ impl<'a> Polygon3d<'a> {
             f,
             horizon,
         })
+    }
+
+    /// [`Polygon3d::new`] that refuses a warping polygon that may stop being simple over the
+    /// horizon: `Err(DetectError::NotWellFormed(Defect::SweepsEdge { .. }))`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new_strict(
+        poly: &'a [Vect2],
+        vels: &'a [Vect2],
+        pmin: f64,
+        pmax: f64,
+        vsp: f64,
+        buff: f64,
+        f: f64,
+        horizon: f64,
+    ) -> Result<Self, DetectError> {
+        let p = Self::new(poly, vels, pmin, pmax, vsp, buff, f, horizon)?;
+        match p.warning {
+            Some(d) => Err(DetectError::NotWellFormed(d)),
+            None => Ok(p),
+        }
+    }
+
+    /// The defect found while checking, if any: `Some(Defect::SweepsEdge { .. })` when the
+    /// warping polygon may stop being simple over the horizon. The answers stay sound; this
+    /// says that "inside" may then have more than one reading (both are covered).
+    pub fn warning(&self) -> Option<Defect> {
+        self.warning
     }
 
     /// The vertices at time 0.
@@ -289,6 +307,56 @@ impl<'a> Polygon3d<'a> {
     }
 }
 
+/// The first vertex that may meet a non-incident edge over `[0, horizon]`, by `edge_detect`
+/// (conservative: a polygon that stops being simple is always reported). No input checks.
+pub(crate) fn sweep_defect(poly: &[Vect2], vels: &[Vect2], horizon: f64, f: f64) -> Option<Defect> {
+    let n = poly.len();
+    for i in 0..n {
+        for e in 0..n {
+            let j = (e + 1) % n;
+            if e == i || j == i {
+                continue;
+            }
+            if edge_detect_raw(
+                horizon, poly[i], vels[i], poly[e], poly[j], vels[e], vels[j], f,
+            ) {
+                return Some(Defect::SweepsEdge { vertex: i, edge: e });
+            }
+        }
+    }
+    None
+}
+
+/// Whether the warping polygon `P + t·V` may stop being simple over `[0, T]`: the first vertex
+/// that may meet a non-incident edge, as `Some(Defect::SweepsEdge { .. })`, or `None` when
+/// it certainly stays simple.
+///
+/// **Conservative** (by `edge_detect`, sound in floating point): a polygon that stops being
+/// simple is always reported; a report may be a false alarm within `F` of an edge. `O(n²)`.
+/// This is the warning the detectors attach to their verdict; it never changes the verdict.
+/// Errors on non-finite input, `T < 0`, `F <= 0`, fewer than 3 vertices, a clockwise polygon
+/// or a velocity count different from the vertex count.
+///
+/// ```
+/// use corners_detect::{warping_defect, Defect, Vect2};
+/// let sq = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]].map(Vect2::from);
+/// // Vertex 2 moves down through edge 0 within 1 s.
+/// let vs = [[0.0, 0.0], [0.0, 0.0], [0.0, -3.0], [0.0, 0.0]].map(Vect2::from);
+/// assert_eq!(warping_defect(&sq, &vs, 1.0, 1e-3), Ok(Some(Defect::SweepsEdge { vertex: 1, edge: 2 })));
+/// assert_eq!(warping_defect(&sq, &vs, 0.1, 1e-3), Ok(None));
+/// ```
+pub fn warping_defect(
+    poly: &[Vect2],
+    vels: &[Vect2],
+    t: f64,
+    f: f64,
+) -> Result<Option<Defect>, DetectError> {
+    check_time(t)?;
+    check_moving(poly, vels)?;
+    check_fraction(f)?;
+    Ok(sweep_defect(poly, vels, t, f))
+}
+
 /// `detect_3D(T, s, v, sz, vz, P, V, pmin, pmax, vsp, BUFF, F)` (Sec. III): may the point
 /// `(s + t·v, sz + t·vz)` be in the 3D polygon — horizontally in `P + t·V`, vertically in
 /// `[pmin + t·vsp, pmax + t·vsp]` — for some `t ∈ [0, T]`?
@@ -299,8 +367,10 @@ impl<'a> Polygon3d<'a> {
 ///
 /// **Conservative** (no missed detection), as the 2D detector it picks; the vertical part is
 /// exact up to an outward rounding bound. Before detecting, the polygon is checked as
-/// [`Polygon3d::new`] does, with horizon `T`: a polygon that is clockwise, not well formed, or
-/// may stop being simple while it warps is an error, never a silent answer. Errors also on
+/// [`Polygon3d::new`] does, with horizon `T`: a polygon that is clockwise or not well formed
+/// at time 0 is an error, never a silent answer. A warping polygon that may stop being simple
+/// later gets a sound answer all the same (its defect: [`warping_defect`], or
+/// [`Polygon3d::warning`]). Errors also on
 /// non-finite input, `T < 0`, `BUFF <= 0`, `F <= 0`, `pmin > pmax`, fewer than 3 vertices, or a
 /// velocity count different from the vertex count.
 ///

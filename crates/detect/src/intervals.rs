@@ -93,14 +93,24 @@ impl Polygon3d<'_> {
             }
         }
         let is_relevant = |e: usize| e >= 256 || relevant[e / 64] & (1 << (e % 64)) != 0;
-        let state = |tau: f64| classify(&p.at(tau), s.linear(v, tau), buff);
+        let state_with = |tau: f64, b: f64| classify(&p.at(tau), s.linear(v, tau), b);
+        let state = |tau: f64| state_with(tau, buff);
         let flagged = |tau: f64| state(tau) != Containment::Outside;
         // Containment is constant on the open gap between two candidate times, so the first
-        // sample of the gap with a definite verdict decides it; a gap that stays within the
-        // buffer at every sample counts as a conflict.
+        // sample of the gap with a definite verdict decides it. Any positive buffer gives a
+        // sound verdict (the winding number is exact), so where every sample is within BUFF
+        // the midpoint is asked again with buffers 2^-10, 2^-20 and 2^-30 as wide; a gap that
+        // stays undecided (the point runs along an edge) counts as a conflict.
         let gap_flagged = |lo: f64, hi: f64| {
             for k in [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875] {
                 match state(lo + k * (hi - lo)) {
+                    Containment::Inside => return true,
+                    Containment::Outside => return false,
+                    Containment::Unknown => {}
+                }
+            }
+            for shrink in [9.765625e-4, 9.5367431640625e-7, 9.313225746154785e-10] {
+                match state_with(lo + 0.5 * (hi - lo), buff * shrink) {
                     Containment::Inside => return true,
                     Containment::Outside => return false,
                     Containment::Unknown => {}
@@ -155,7 +165,8 @@ impl Polygon3d<'_> {
 /// Within the altitude window, the candidate times are the window's ends and the swap times
 /// of every edge the point may meet (PVS `swap_times_ivt`: containment is constant between
 /// consecutive ones). Each gap is classified by its first sample (midpoint, quarters, eighths)
-/// that is `definitely_inside` or `definitely_outside` (a conflict if none is), *and each
+/// that is `definitely_inside` or `definitely_outside` (then its midpoint with ever smaller
+/// buffers; a conflict if none decides), *and each
 /// candidate time itself* by "not `definitely_outside`", so a point that starts in the buffer
 /// and leaves before the first swap time yields an interval such as `[0, 0]` instead of
 /// nothing (PolyCARP classifies the midpoints only, by "not `definitely_outside`"). Interval ends that come from roots are widened outward by

@@ -42,7 +42,7 @@ mod vect2;
 mod well_formed;
 
 pub use detect2d::{detect_diff_2d, detect_same_2d};
-pub use detect3d::{altitude_window, detect_3d, detect_exit_3d, Polygon3d};
+pub use detect3d::{altitude_window, detect_3d, detect_exit_3d, warping_defect, Polygon3d};
 pub use dot_nn::{dot_nn, dot_nn_lin, Sign};
 pub use edge::{near_edge, segments_close};
 pub use edge_detect::{edge_detect, edge_detect_simp};

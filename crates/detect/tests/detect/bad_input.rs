@@ -226,12 +226,13 @@ fn bad_altitude_range_and_ill_formed_polygons_are_errors() {
         ),
         Err(DetectError::NotWellFormed(Defect::CloseVertices { .. }))
     ));
-    // a warping polygon whose vertex 2 sweeps through edge 0 within T
+    // a warping polygon whose vertex 2 sweeps through edge 0 within T: a verdict, with the
+    // defect as a warning; the strict constructor refuses it
     let vs = [[0.0, 0.0], [0.0, 0.0], [0.0, -3.0], [0.0, 0.0]].map(Vect2::from);
-    assert!(matches!(
+    let det = |s: Vect2| {
         detect_3d(
             1.0,
-            Vect2::ZERO,
+            s,
             Vect2::ZERO,
             0.0,
             0.0,
@@ -241,10 +242,23 @@ fn bad_altitude_range_and_ill_formed_polygons_are_errors() {
             1.0,
             0.0,
             0.01,
-            1e-3
-        ),
+            1e-3,
+        )
+    };
+    assert_eq!(det(Vect2::new(1.0, 1.0)), Ok(true));
+    assert_eq!(det(Vect2::new(9.0, 9.0)), Ok(false));
+    let warp = Polygon3d::new(&p, &vs, 0.0, 1.0, 0.0, 0.01, 1e-3, 1.0).unwrap();
+    assert!(matches!(warp.warning(), Some(Defect::SweepsEdge { .. })));
+    assert!(matches!(
+        Polygon3d::new_strict(&p, &vs, 0.0, 1.0, 0.0, 0.01, 1e-3, 1.0),
         Err(DetectError::NotWellFormed(Defect::SweepsEdge { .. }))
     ));
+    assert_eq!(
+        Polygon3d::new(&p, &vs, 0.0, 1.0, 0.0, 0.01, 1e-3, 0.1)
+            .unwrap()
+            .warning(),
+        None
+    );
     let poly = Polygon3d::new(&p, &z, 0.0, 1.0, 0.0, 0.01, 1e-3, 5.0).unwrap();
     assert_eq!(
         poly.detect_3d(6.0, Vect2::ZERO, Vect2::ZERO, 0.0, 0.0),

@@ -151,7 +151,10 @@ proptest! {
             }
         }
         // Every interval is explained: in the altitude window, and horizontally inside or
-        // within the buffer at its sampled times.
+        // within the buffer at its sampled times (for a polygon that stays simple; one that
+        // may not is answered, soundly, with a warning, and its "inside" may differ from the
+        // even-odd one of the oracle).
+        let warned = Polygon3d::new(&poly, &vs, pmin, pmax, vsp, buff, f, t).unwrap().warning().is_some();
         let (a, b) = window(t, sz, vz, pmin, pmax, vsp);
         let mut buf = Vec::new();
         for i in iv {
@@ -160,7 +163,7 @@ proptest! {
                 let tk = i.lo + (i.hi - i.lo) * k as f64 / 4.0;
                 crate::oracle::moved(&poly, &vs, tk, &mut buf);
                 let p = s.linear(v, tk);
-                let ok = crate::oracle::inside(&buf, p) || crate::oracle::boundary_dist(&buf, p) <= 3.0 * buff * (1.0 + 1e-9) + 1e-9;
+                let ok = warned || crate::oracle::inside(&buf, p) || crate::oracle::boundary_dist(&buf, p) <= 3.0 * buff * (1.0 + 1e-9) + 1e-9;
                 prop_assert!(ok, "interval {:?} unexplained at {}", i, tk);
             }
         }
