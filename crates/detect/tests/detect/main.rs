@@ -4,9 +4,12 @@
 
 mod adversarial;
 mod bad_input;
+mod exact;
 mod gen;
 mod oracle;
 mod props_detect;
+mod props_encounters;
+mod props_exact;
 mod props_geometry;
 mod pvs;
 mod regressions;
