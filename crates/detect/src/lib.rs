@@ -31,6 +31,7 @@ mod dot_nn;
 mod edge;
 mod edge_detect;
 mod error;
+mod exact;
 mod intervals;
 mod polygon;
 pub mod program;
@@ -42,7 +43,7 @@ mod well_formed;
 /// Real-root isolation (the `corners-roots` crate), the value of `program`'s `Op::Root`.
 pub use corners_roots as roots;
 pub use detect2d::{detect_diff_2d, detect_same_2d};
-pub use detect3d::{altitude_window, detect_3d, detect_exit_3d, Polygon3d};
+pub use detect3d::{altitude_window, detect_3d, detect_exit_3d, warping_defect, Polygon3d};
 pub use dot_nn::{dot_nn, dot_nn_lin, Sign};
 pub use edge::{near_edge, segments_close};
 pub use edge_detect::{edge_detect, edge_detect_simp};
