@@ -13,4 +13,5 @@ pub mod call;
 pub mod load;
 pub mod plan;
 pub mod plot;
+pub mod render;
 pub mod verify;

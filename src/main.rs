@@ -1,7 +1,8 @@
 //! The `corners` command-line tool (DESIGN.md, "The CLI").
 
-use clap::{Parser, Subcommand, ValueEnum};
-use corners::load::{load, parse_sets, read_spec, FormulaFile, Loaded};
+use clap::{Parser, Subcommand};
+use corners::load::{load, parse_sets, read_spec, Loaded};
+use corners::render::{render, Format};
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -12,27 +13,6 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
-}
-
-/// Output formats of `corners region`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-enum Format {
-    /// The formula in the spec language's syntax.
-    Text,
-    /// LaTeX (display-math body; `--standalone` for a document).
-    Latex,
-    /// Wolfram Language with a `RegionPlot` line.
-    Mathematica,
-    /// A self-contained Rust module with `is_unsafe`.
-    Rust,
-    /// One SymPy expression.
-    Sympy,
-    /// The serde form, read back by every subcommand.
-    Json,
-    /// The parsed spec in normal form.
-    Spec,
-    /// The compiled, allocation-free program of `corners_detect::program` (JSON).
-    Program,
 }
 
 #[derive(Subcommand)]
@@ -212,50 +192,13 @@ fn region(
     output: Option<&Path>,
 ) -> Result<(), String> {
     let sets = parse_sets(sets)?;
-    if standalone && format != Format::Latex {
-        return Err(format!(
-            "--standalone applies to --format latex only (not {})",
-            format
-                .to_possible_value()
-                .map_or_else(String::new, |v| v.get_name().to_string())
-        ));
-    }
+    corners::render::check_options(format, standalone)?;
     if format == Format::Spec {
+        // The spec alone: no need to generate.
         return emit(output, &format!("{}", read_spec(path, &sets)?));
     }
     let loaded = load(path, &sets)?;
-    let formula = loaded.formula();
-    let text = match format {
-        Format::Text => format!("{formula}\n"),
-        Format::Json => {
-            let file = FormulaFile {
-                params: loaded.params().to_vec(),
-                formula: formula.clone(),
-            };
-            let spec = match &loaded {
-                Loaded::Spec { spec, .. } => Some(spec.as_ref()),
-                Loaded::Formula(_) => None,
-            };
-            corners::load::to_json(&file, spec)? + "\n"
-        }
-        Format::Latex if standalone => {
-            corners::expr::print::latex::standalone(formula, &path.display().to_string())
-        }
-        Format::Latex => corners::expr::print::latex::formula(formula) + "\n",
-        Format::Mathematica => {
-            let window = corners::load::window(&loaded);
-            corners::expr::print::mathematica::module(formula, loaded.params(), window)
-        }
-        Format::Sympy => corners::expr::print::sympy::formula(formula) + "\n",
-        Format::Rust => corners::codegen::rust::module(formula, loaded.params(), "is_unsafe"),
-        Format::Program => {
-            corners::compile::compile(formula, loaded.params())
-                .map_err(|e| e.to_string())?
-                .to_json()
-                + "\n"
-        }
-        Format::Spec => unreachable!("handled above"),
-    };
+    let text = render(&loaded, path, format, standalone)?;
     if stats {
         if let Loaded::Spec { region, .. } = &loaded {
             let s = region.stats;
@@ -264,7 +207,7 @@ fn region(
                 s.pieces, s.transition_points, s.clauses, s.atoms, s.cases
             );
         } else {
-            eprintln!("atoms: {}", formula.atom_count());
+            eprintln!("atoms: {}", loaded.formula().atom_count());
         }
     }
     emit(output, &text)
