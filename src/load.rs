@@ -140,7 +140,7 @@ pub fn window(loaded: &Loaded) -> [f64; 4] {
 }
 
 /// A generation error, located at the piece it is about (`file:line:col`, the line, a caret).
-fn region_error(spec: &Spec, path: &Path, e: &crate::region::RegionError) -> String {
+pub fn region_error(spec: &Spec, path: &Path, e: &crate::region::RegionError) -> String {
     let piece = match e {
         crate::region::RegionError::Undefined { piece, .. } => Some(*piece),
         _ => None,
