@@ -147,14 +147,8 @@ impl Formula {
         }
         let (xr, yr) = (xa.readonly(), ya.readonly());
         // Contiguous arrays are read in place; others are copied once, in logical order.
-        let xv: std::borrow::Cow<'_, [f64]> = match xr.as_slice() {
-            Ok(s) => s.into(),
-            Err(_) => xr.as_array().iter().copied().collect::<Vec<_>>().into(),
-        };
-        let yv: std::borrow::Cow<'_, [f64]> = match yr.as_slice() {
-            Ok(s) => s.into(),
-            Err(_) => yr.as_array().iter().copied().collect::<Vec<_>>().into(),
-        };
+        let xv = c_order(&xr, xa.is_c_contiguous());
+        let yv = c_order(&yr, ya.is_c_contiguous());
         let program = self
             .compiled
             .program()
@@ -179,6 +173,18 @@ impl Formula {
         let out = result.map_err(|e| e.to_py(&shape, xs, ys))?;
         let array = numpy::PyArray1::from_vec(py, out);
         Ok(array.reshape(shape)?.into_any().unbind())
+    }
+}
+
+/// The elements in C (row-major) order: the array's memory when it is C-contiguous, else a
+/// copy (a Fortran-ordered or strided array's memory is not in that order).
+fn c_order<'a>(
+    a: &'a numpy::PyReadonlyArrayDyn<'_, f64>,
+    c_contiguous: bool,
+) -> std::borrow::Cow<'a, [f64]> {
+    match a.as_slice() {
+        Ok(s) if c_contiguous => s.into(),
+        _ => a.as_array().iter().copied().collect::<Vec<_>>().into(),
     }
 }
 
@@ -347,6 +353,15 @@ impl Formula {
             None => d.set_item("atoms", self.state.file.formula.atom_count())?,
         }
         Ok(d)
+    }
+
+    /// A window `(xmin, xmax, ymin, ymax)` around the region (the notch and transition points
+    /// widened by the polygon; `(-10, 10, -10, 10)` for a JSON formula), as the Mathematica
+    /// export's `RegionPlot` uses.
+    #[getter]
+    fn window(&self) -> (f64, f64, f64, f64) {
+        let [a, b, c, d] = corners::load::window(&self.loaded());
+        (a, b, c, d)
     }
 
     /// The file the formula comes from.

@@ -87,6 +87,10 @@ fn value_expr(py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<Expr
         )));
     } else if v.is_instance_of::<PyInt>() {
         v.str()?.to_string()
+    } else if is_sympy(py, v)? {
+        py.import("corners._sympy")?
+            .call_method1("spec_text", (v,))?
+            .extract()?
     } else if let Ok(x) = v.extract::<f64>() {
         if !x.is_finite() {
             return Err(located(
@@ -97,10 +101,6 @@ fn value_expr(py: Python<'_>, name: &str, v: &Bound<'_, PyAny>) -> PyResult<Expr
         }
         // Rust prints the shortest decimal that reads back as `x`, never in exponent form.
         format!("{x}")
-    } else if is_sympy(py, v)? {
-        py.import("corners._sympy")?
-            .call_method1("spec_text", (v,))?
-            .extract()?
     } else {
         return Err(PyTypeError::new_err(format!(
             "the value of `{name}` must be a number, an expression string or a SymPy expression, not {}",

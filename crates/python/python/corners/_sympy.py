@@ -90,7 +90,13 @@ def _print(e: sympy.Basic) -> Tuple[str, int]:
         raise ValueError(f"the spec language has no value {e}")
     if e.is_Add:
         terms = e.as_ordered_terms()
-        return (" + ".join(_expr(t, _MUL) for t in terms), _ADD)
+        text = _expr(terms[0], _MUL) if not terms[0].could_extract_minus_sign() else _print(terms[0])[0]
+        for t in terms[1:]:
+            if t.could_extract_minus_sign():
+                text += " - " + _expr(-t, _MUL + 1) if (-t).is_Add else " - " + _expr(-t, _MUL)
+            else:
+                text += " + " + _expr(t, _MUL)
+        return (text, _ADD)
     if e.is_Mul:
         return _mul(e)
     if e.is_Pow:
@@ -122,7 +128,8 @@ def _mul(e: sympy.Mul) -> Tuple[str, int]:
     den: List[str] = []
     if coeff != 1:
         if coeff.is_Rational and not coeff.is_Integer:
-            num.append(str(coeff.p))
+            if coeff.p != 1:
+                num.append(str(coeff.p))
             den.append(str(coeff.q))
         else:
             num.append(_expr(coeff, _UNARY))
@@ -316,49 +323,47 @@ def _minus(lo, hi, earlier, piece) -> Optional[Tuple[Optional[_Bound], Optional[
     """[lo, hi] minus the interval `earlier` (first match: an earlier piece's condition wins),
     or None when nothing is left."""
     l2, h2 = earlier
+    what = f"piece {piece + 1}'s domain after the earlier pieces' conditions"
     if l2 is None and h2 is None:
         return None
-    if h2 is None:  # earlier = [l2, oo): keep what is below l2
-        if hi is not None and _decide(l2.value, hi.value) in (0, 1):
-            if not (_decide(l2.value, hi.value) == 0 and hi.inclusive and l2.inclusive):
-                return (lo, hi)
-        elif hi is not None:
-            raise _ambiguous(piece, l2.value, hi.value)
-        return (lo, _Bound(l2.value, not l2.inclusive))
-    if l2 is None:  # earlier = (-oo, h2]: keep what is above h2
-        if lo is not None and _decide(h2.value, lo.value) in (0, -1):
-            if not (_decide(h2.value, lo.value) == 0 and lo.inclusive and h2.inclusive):
-                return (lo, hi)
-        elif lo is not None:
-            raise _ambiguous(piece, h2.value, lo.value)
-        return (_Bound(h2.value, not h2.inclusive), hi)
-    # A bounded earlier interval: disjoint, covering, or cutting one end.
-    if (hi is not None and _decide(l2.value, hi.value) == 1) or (
-        lo is not None and _decide(h2.value, lo.value) == -1
-    ):
-        return (lo, hi)
-    below = lo is None or _decide(l2.value, lo.value) == 1
-    above = hi is None or _decide(h2.value, hi.value) == -1
-    if not below and lo is not None and _decide(l2.value, lo.value) in (0, -1):
-        if not above and hi is not None and _decide(h2.value, hi.value) in (0, 1):
-            return None
-        if hi is None or _decide(h2.value, hi.value) == -1:
-            return (_Bound(h2.value, not h2.inclusive), hi)
-    if not above and hi is not None and _decide(h2.value, hi.value) in (0, 1):
-        if lo is None or _decide(l2.value, lo.value) == 1:
-            return (lo, _Bound(l2.value, not l2.inclusive))
+    if _before(hi, l2) or _before(h2, lo):
+        return (lo, hi)  # disjoint
+    below = None if l2 is None else _Bound(l2.value, not l2.inclusive)  # upper end of x < l2
+    above = None if h2 is None else _Bound(h2.value, not h2.inclusive)  # lower end of x > h2
+    if h2 is None:  # [lo, hi] and x < l2
+        return _nonempty(lo, _tighter(hi, below, lower=False, what=what))
+    if l2 is None:  # [lo, hi] and x > h2
+        return _nonempty(_tighter(lo, above, lower=True, what=what), hi)
+    # A bounded earlier interval leaves the part below it and the part above it; one of them
+    # must be empty for the rest to be one interval.
+    low_part = _nonempty(lo, _tighter(hi, below, lower=False, what=what))
+    high_part = _nonempty(_tighter(lo, above, lower=True, what=what), hi)
+    if low_part is None:
+        return high_part
+    if high_part is None:
+        return low_part
     raise ValueError(
-        f"piece {piece + 1}: an earlier condition cuts its domain in two; give each piece's "
+        f"piece {piece + 1}: an earlier condition may cut its domain in two; give each piece's "
         "interval explicitly (domain=[Interval(...), ...], one per piece)"
     )
 
 
-def _ambiguous(piece, a, b):
-    return ValueError(
-        f"piece {piece + 1}: cannot tell whether {a} lies below {b}, so its domain after the "
-        "earlier pieces' conditions is unknown; give each piece's interval explicitly "
-        "(domain=[Interval(...), ...], one per piece) or add the assumption"
-    )
+def _before(hi: Optional[_Bound], lo: Optional[_Bound]) -> bool:
+    """Whether every point up to `hi` lies below every point from `lo` (decidedly)."""
+    if hi is None or lo is None:
+        return False
+    s = _decide(hi.value, lo.value)
+    return s == -1 or (s == 0 and not (hi.inclusive and lo.inclusive))
+
+
+def _nonempty(lo, hi):
+    """(lo, hi), or None when SymPy can tell the interval is empty."""
+    if lo is None or hi is None:
+        return (lo, hi)
+    s = _decide(lo.value, hi.value)
+    if s == 1 or (s == 0 and not (lo.inclusive and hi.inclusive)):
+        return None
+    return (lo, hi)
 
 
 def _domain_text(lo: Optional[_Bound], hi: Optional[_Bound], var: str) -> str:
@@ -504,7 +509,16 @@ def _spec_from_sympy(trajectory, vehicle, domain, obstacle, var, assumptions, pa
         if f is sympy.nan:
             continue
         if per_piece:
-            bounds = _interval_bounds(domain[k])
+            # Explicit intervals may share endpoints; the first piece keeps a shared point
+            # (SymPy's first match), since the language rejects domains sharing one.
+            lo, hi = _interval_bounds(domain[k])
+            for l2, h2 in earlier:
+                if lo is not None and h2 is not None and lo.inclusive and h2.inclusive and _decide(lo.value, h2.value) == 0:
+                    lo = _Bound(lo.value, False)
+                if hi is not None and l2 is not None and hi.inclusive and l2.inclusive and _decide(hi.value, l2.value) == 0:
+                    hi = _Bound(hi.value, False)
+            earlier.append(_interval_bounds(domain[k]))
+            bounds = (lo, hi)
         else:
             own = _condition_interval(cond, v)
             lo = _tighter(own[0], whole[0], lower=True, what=f"piece {k + 1}'s domain")
