@@ -336,14 +336,25 @@ fn sparse(
     }
 }
 
-/// The mask of the lanes where `a[i] CMP b[i]` holds.
+/// The mask of the lanes where `a[i] CMP b[i]` holds (IEEE comparisons, as [`Cmp::holds`]).
 #[inline(always)]
 fn compare(a: &[f64; LANES], cmp: Cmp, b: &[f64; LANES]) -> u64 {
-    let mut out = 0u64;
-    for i in 0..LANES {
-        out |= (cmp.holds(a[i], b[i]) as u64) << i;
+    #[inline(always)]
+    fn bits(a: &[f64; LANES], b: &[f64; LANES], f: impl Fn(f64, f64) -> bool) -> u64 {
+        let mut out = 0u64;
+        for i in 0..LANES {
+            out |= (f(a[i], b[i]) as u64) << i;
+        }
+        out
     }
-    out
+    match cmp {
+        Cmp::Lt => bits(a, b, |x, y| x < y),
+        Cmp::Le => bits(a, b, |x, y| x <= y),
+        Cmp::Eq => bits(a, b, |x, y| x == y),
+        Cmp::Ne => bits(a, b, |x, y| x != y),
+        Cmp::Ge => bits(a, b, |x, y| x >= y),
+        Cmp::Gt => bits(a, b, |x, y| x > y),
+    }
 }
 
 /// The register an instruction writes.
