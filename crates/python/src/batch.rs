@@ -26,6 +26,9 @@ const LANES: usize = 64;
 /// Lanes up to which an instruction runs lane by lane rather than on the whole batch.
 const SPARSE_MAX: u32 = 12;
 
+/// Points per unit of work handed to a thread.
+const CHUNK: usize = 1 << 16;
+
 /// Points below which the work is not split over threads.
 const PARALLEL_MIN: usize = 1 << 14;
 
@@ -89,29 +92,47 @@ impl<'p> Batch<'p> {
             });
         }
         let n = xo.len();
-        let threads = threads.max(1);
-        if threads == 1 || n < PARALLEL_MIN {
+        let threads = threads.max(1).min(n.div_ceil(CHUNK));
+        if threads <= 1 || n < PARALLEL_MIN {
             return self.eval_serial(params, xo, yo, out, 0);
         }
-        // Chunks of whole batches, one per thread.
-        let chunk = n.div_ceil(threads).div_ceil(LANES) * LANES;
-        let results: Vec<Result<(), BatchError>> = std::thread::scope(|s| {
-            let handles: Vec<_> = xo
-                .chunks(chunk)
-                .zip(yo.chunks(chunk))
-                .zip(out.chunks_mut(chunk))
+        // Chunks handed out one at a time, so a thread that gets less of the machine (it is
+        // shared) takes fewer of them.
+        let queue: std::sync::Mutex<Vec<(usize, &mut [bool])>> = std::sync::Mutex::new(
+            out.chunks_mut(CHUNK)
                 .enumerate()
-                .map(|(k, ((x, y), o))| {
-                    s.spawn(move || self.eval_serial(params, x, y, o, k * chunk))
+                .map(|(k, o)| (k * CHUNK, o))
+                .rev()
+                .collect(),
+        );
+        let first_error = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..threads)
+                .map(|_| {
+                    s.spawn(|| {
+                        let mut first: Option<BatchError> = None;
+                        loop {
+                            let next = queue.lock().unwrap_or_else(|e| e.into_inner()).pop();
+                            let Some((start, o)) = next else { break };
+                            let end = start + o.len();
+                            if let Err(e) =
+                                self.eval_serial(params, &xo[start..end], &yo[start..end], o, start)
+                            {
+                                first =
+                                    Some(
+                                        first.map_or(e, |f| if f.index < e.index { f } else { e }),
+                                    );
+                            }
+                        }
+                        first
+                    })
                 })
                 .collect();
             handles
                 .into_iter()
-                .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-                .collect()
+                .filter_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+                .min_by_key(|e| e.index)
         });
-        // The first failing chunk holds the first failing point.
-        results.into_iter().collect()
+        first_error.map_or(Ok(()), Err)
     }
 
     fn eval_serial(

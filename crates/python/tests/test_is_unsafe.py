@@ -106,3 +106,25 @@ def test_dtype_shape_and_value_errors_are_clear():
         f.is_unsafe("1", 0.0)
     with pytest.raises(NotImplementedError, match="conservative"):
         f.is_unsafe(x, x, conservative=True)
+
+
+def test_undefined_points_raise_region_error_at_the_first(tmp_path, cli):
+    # unsafe = piecewise((1, xo > 0)) <= yo: undefined (no branch) where xo <= 0.
+    p = tmp_path / "partial.json"
+    p.write_text(
+        '{"params": [], "formula": {"rel": [{"piecewise": [[{"num": "1"}, '
+        '{"rel": [{"sym": "xo"}, "gt", {"num": "0"}]}]]}, "le", {"sym": "yo"}]}}'
+    )
+    f = corners.load(p)
+    assert f.is_unsafe(1.0, 2.0) is True and f.is_unsafe(1.0, 0.0) is False
+    with pytest.raises(corners.RegionError, match="no branch of a piecewise expression applies"):
+        f.is_unsafe(-1.0, 0.0)
+    n = 300_000
+    x, y = np.ones(n), np.zeros(n)
+    x[[150_001, 299_999, 4 * 65_536 - 1]] = -1.0
+    for threads in (1, 2, 4):
+        with pytest.raises(corners.RegionError, match=r"^point 150001 \(xo, yo\) = \(-1, 0\): no branch"):
+            f.is_unsafe(x, y, threads=threads)
+    import subprocess
+    r = subprocess.run([str(cli), "check", str(p)], input="1 0\n-1 0\n", capture_output=True, text=True)
+    assert r.returncode == 1 and "no branch of a piecewise expression applies" in r.stderr
