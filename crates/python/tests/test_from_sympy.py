@@ -148,9 +148,13 @@ def test_dubins_symbolic(cli, tmp_path):
 
 def test_x_of_y_pieces_and_obstacles(cli, tmp_path):
     spec = corners.from_sympy(2 + (y - 2) ** 2 / 4, _rectangle(0.5, 0.5), domain=Interval.Lopen(2, 6))
-    assert "    x = 2 + (y - 2)^2/4" in spec.source.replace("(-2 + y)", "(y - 2)") or "x = " in spec.source
+    assert [l for l in spec.source.splitlines() if l.startswith("    ")][0].lstrip().startswith("x = ")
+    assert spec.source.rstrip().endswith("for 2 < y <= 6")
     f = spec.region()
-    assert f.is_unsafe(2.0, 2.5) and not f.is_unsafe(10.0, 2.5)
+    hand = corners.parse("vehicle rectangle(1, 1)\ntrajectory\n    x = 2 + (y - 2)^2/4 for 2 < y <= 6\n").region()
+    pts = random_points(hand.window, 5000, seed=1)
+    got = f.is_unsafe(pts[:, 0].copy(), pts[:, 1].copy())
+    assert (got == hand.is_unsafe(pts[:, 0].copy(), pts[:, 1].copy())).all() and got.any()
     wo, ho = symbols("wo ho", positive=True)
     g = corners.from_sympy(x**2, _rectangle(1, 1), Interval(0, 1), obstacle=_rectangle(wo, ho))
     assert "obstacle rectangle(2*wo, 2*ho)" in g.source
