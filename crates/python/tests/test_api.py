@@ -128,8 +128,7 @@ def test_region_error_is_the_cli_s(cli, tmp_path):
     p.write_text(text)
     r = _cli(cli, "region", str(p))
     spec = corners.load(p)
-    if r.returncode == 0:
-        pytest.skip("the generator accepts this spec")
+    assert r.returncode == 1, r.stdout
     with pytest.raises(corners.RegionError) as e:
         spec.region()
     assert str(e.value) == r.stderr.strip()
