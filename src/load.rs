@@ -226,9 +226,9 @@ pub fn window(loaded: &Loaded) -> [f64; 4] {
     [w[0] - margin, w[1] + margin, w[2] - margin, w[3] + margin]
 }
 
-/// A generation error, located at what it is about (`file:line:col`, the line, a caret): the
+/// A generation error (also the Python package's message), located at what it is about (`file:line:col`, the line, a caret): the
 /// piece, or the `vehicle` statement for a degenerate polygon (with the `--set` values used).
-fn region_error(
+pub fn region_error(
     spec: &Spec,
     path: &Path,
     e: &crate::region::RegionError,
