@@ -22,9 +22,10 @@ start=$(date +%s)
 "${pip[@]}" install --force-reinstall --no-deps ./crates/python
 echo "python.sh: pip install ./crates/python took $(( $(date +%s) - start )) s" >&2
 
-# The reference the tests compare with, bit for bit.
-cargo build --release --bin corners
-export CORNERS_BIN="$PWD/target/release/corners"
+# The reference the tests compare with, bit for bit: the CLI in the test profile, which
+# `cargo test` has already built in CI (same semantics as release, no second build).
+cargo build --bin corners
+export CORNERS_BIN="$PWD/target/debug/corners"
 export MPLBACKEND=Agg
 
 status=0
