@@ -8,6 +8,7 @@ mod clients;
 mod plan;
 mod plot;
 mod program;
+mod readme;
 mod region_oracle;
 mod region_snapshots;
 mod symbolic;

@@ -398,13 +398,15 @@ fn mathics_agrees_with_eval() {
     // region of some 10 kB in a third of a second or more: every hand-built case, every example
     // and the first few random cases, split over two Mathics processes. Mathics3 is an
     // interpreter: a point costs about 0.1 s plus 0.03 s per kB of module (measured: 85 kB
-    // trig_symbolic 2.3 s a point), so an example's points shrink with its module past
-    // SMALL_MODULE (200 * SMALL_MODULE / size, at least MIN_POINTS), which keeps the suite
-    // inside CI's budget; SymPy (>= 1000) and rustc (>= 10,000) carry the volume for those.
+    // trig_symbolic 2.3 s a point), so a small module gets SMALL_POINTS points and an example's
+    // points shrink with its module past SMALL_MODULE (SMALL_POINTS * SMALL_MODULE / size, at
+    // least MIN_POINTS), which keeps the suite in proportion (about 3 minutes on CI's 2 cores);
+    // SymPy (>= 1000) and rustc (>= 10,000) carry the volume.
     // A module past HUGE_MODULE gets one point per parameter point, one evaluation each
     // (batches of such modules pass Mathics3's $IterationLimit). The symbolic quartic's corpus
     // cases are left to the other clients: its example runs here (root helpers included).
     const SMALL_MODULE: usize = 8_000;
+    const SMALL_POINTS: usize = 100;
     const MIN_POINTS: usize = 24;
     const HUGE_MODULE: usize = 100_000;
     const HUGE_POINTS: usize = corpus::PARAMETER_POINTS;
@@ -423,7 +425,7 @@ fn mathics_agrees_with_eval() {
         let total = if huge {
             HUGE_POINTS
         } else {
-            (200 * SMALL_MODULE / module.len().max(SMALL_MODULE)).max(MIN_POINTS)
+            (SMALL_POINTS * SMALL_MODULE / module.len().max(SMALL_MODULE)).max(MIN_POINTS)
         };
         let budget = total.div_ceil(share(case));
         let mut pts = defined_points(case, budget, 2 * budget / 5, 200 + k as u64);
