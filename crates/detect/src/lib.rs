@@ -25,6 +25,7 @@
 //! ```
 #![no_std]
 
+pub mod checker;
 mod detect2d;
 mod detect3d;
 mod dot_nn;
