@@ -165,8 +165,9 @@ fn run(command: Command) -> Result<(), String> {
         Command::Plan { plan, json } => {
             let text = std::fs::read_to_string(&plan)
                 .map_err(|e| format!("cannot read {}: {e}", plan.display()))?;
-            let report =
-                corners::plan::run_plan(&text).map_err(|e| format!("{}: {e}", plan.display()))?;
+            let base = plan.parent().unwrap_or(std::path::Path::new("."));
+            let report = corners::plan::run_plan_in(&text, base)
+                .map_err(|e| format!("{}: {e}", plan.display()))?;
             let out = if json {
                 report.to_json()
             } else {

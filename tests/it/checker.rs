@@ -655,3 +655,69 @@ fn a_placed_manoeuvre_is_the_region_of_the_moved_trajectory() {
         "{unsafe_points} unsafe of {compared}"
     );
 }
+
+/// The example mission, through the CLI's library entry point: each conflict named by leg
+/// and cell or obstacle.
+#[test]
+fn the_example_mission_reports_its_conflicts() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/missions/mission.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let report = corners::plan::run_plan_in(&text, path.parent().unwrap()).unwrap();
+    let out = report.to_string();
+    for line in [
+        "leg 1 (straight), obstacle 1 \"mast\": [29.849, 30.151]",
+        "leg 2 (manoeuvre), obstacle 3 \"tower\": in the unsafe region, during [60.000, 75.000]",
+        "leg 3 (straight), cell 1 \"storm\": [98.918, 113.167]",
+        "leg 4 (manoeuvre), obstacle 4 \"ridge\": in the unsafe region, during [135.000, 195.000]",
+        "leg 5 (manoeuvre), cell 2 \"anvil\": in the unsafe region, during [195.000, 225.000]",
+    ] {
+        assert!(out.contains(line), "missing {line:?} in\n{out}");
+    }
+    assert!(!out.contains("hangar"), "{out}");
+    assert!(report.to_json().contains("\"leg_kind\": \"manoeuvre\""));
+}
+
+/// Bad missions get an error naming the field, never a panic.
+#[test]
+fn bad_missions_name_the_field() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/missions");
+    let straight = r#"{"t0": 0, "t1": 10, "from": [0, 0, 0], "to": [100, 0, 0]}"#;
+    let turn = |extra: &str| {
+        format!(
+            r#"{{"spec": "uav_turn.corners", "at": [0, 0], "heading": 0, "z": [0, 10], "t0": 10, "t1": 20{extra}}}"#
+        )
+    };
+    let cases = [
+        (format!(r#"{{"legs": [{straight}, {{"t0": 5, "t1": 8, "from": [0,0,0], "to": [1,1,1]}}]}}"#), "legs[1].t0"),
+        (r#"{"legs": [{"t0": 5, "t1": 1, "from": [0,0,0], "to": [1,1,1]}]}"#.to_string(), "legs[0].t1"),
+        (r#"{"legs": [{"spec": "nope.corners", "at": [0, 0], "heading": 0, "z": [0, 1], "t0": 0, "t1": 1}]}"#.to_string(), "legs[0].spec"),
+        (format!(r#"{{"legs": [{}]}}"#, turn(r#", "set": {"R": 1}"#)), "legs[0].set"),
+        (r#"{"legs": [{"t0": 0, "t1": 1, "from": [0, 0], "to": [1, 1, 1]}]}"#.to_string(), "legs[0].from"),
+        (format!(r#"{{"legs": [{straight}], "cells": [{{"vertices": [[0,0],[1,0],[1,1]], "velocities": [[0,0]], "floor": 0, "ceiling": 1}}]}}"#), "cells[0].velocities"),
+        (format!(r#"{{"legs": [{}]}}"#, turn("").replace(r#""z": [0, 10], "#, "")), "legs[0].z"),
+        (format!(r#"{{"legs": [{straight}], "obstacles": [{{"at": [0, 0]}}]}}"#), "obstacles[0].z"),
+        (r#"{"legs": [{"t0": NaN, "t1": 1, "from": [0,0,0], "to": [1,1,1]}]}"#.to_string(), "not valid JSON"),
+    ];
+    for (text, field) in cases {
+        let e = corners::plan::run_plan_in(&text, &dir)
+            .expect_err(&text)
+            .to_string();
+        assert!(e.contains(field), "{text}\n -> {e}\n(expected {field})");
+    }
+    // A spec that does not parse.
+    let tmp = std::env::temp_dir().join("corners_bad_mission_spec.corners");
+    std::fs::write(
+        &tmp,
+        "vehicle rectangle(1, 1\ntrajectory\n    y = x for 0 <= x <= 1\n",
+    )
+    .unwrap();
+    let text = format!(
+        r#"{{"legs": [{{"spec": {:?}, "at": [0, 0], "heading": 0, "z": [0, 1], "t0": 0, "t1": 1}}]}}"#,
+        tmp.display().to_string()
+    );
+    let e = corners::plan::run_plan_in(&text, &dir)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("legs[0].spec"), "{e}");
+}

@@ -97,6 +97,9 @@ use serde::Serialize;
 use serde_json::{Map, Value};
 use std::fmt;
 
+pub mod mission;
+pub use mission::{run_plan_in, Report};
+
 /// The most conflict intervals reported per (segment, cell) pair (more are merged).
 const MAX_INTERVALS: usize = 256;
 
@@ -224,7 +227,7 @@ impl PlanReport {
 }
 
 /// Rounds down (`dir < 0`) or up to the millisecond, for printing.
-fn millis(t: f64, dir: f64) -> String {
+pub(crate) fn millis(t: f64, dir: f64) -> String {
     let ms = t * 1000.0;
     let r = if dir < 0.0 { ms.floor() } else { ms.ceil() };
     // `ms` itself is rounded: step once more outward when the product was not exact.
@@ -272,19 +275,19 @@ impl fmt::Display for PlanReport {
 }
 
 /// A JSON object being read, with its path for messages and the fields it accepts.
-struct Obj<'a> {
-    path: String,
-    map: &'a Map<String, Value>,
+pub(crate) struct Obj<'a> {
+    pub(crate) path: String,
+    pub(crate) map: &'a Map<String, Value>,
 }
 
-fn field_err(path: &str, message: impl Into<String>) -> PlanError {
+pub(crate) fn field_err(path: &str, message: impl Into<String>) -> PlanError {
     PlanError::Field {
         path: path.to_string(),
         message: message.into(),
     }
 }
 
-fn as_obj<'a>(v: &'a Value, path: &str) -> Result<Obj<'a>, PlanError> {
+pub(crate) fn as_obj<'a>(v: &'a Value, path: &str) -> Result<Obj<'a>, PlanError> {
     v.as_object()
         .map(|map| Obj {
             path: path.to_string(),
@@ -293,7 +296,7 @@ fn as_obj<'a>(v: &'a Value, path: &str) -> Result<Obj<'a>, PlanError> {
         .ok_or_else(|| field_err(path, format!("expected an object, found {}", kind(v))))
 }
 
-fn kind(v: &Value) -> &'static str {
+pub(crate) fn kind(v: &Value) -> &'static str {
     match v {
         Value::Null => "null",
         Value::Bool(_) => "a boolean",
@@ -304,7 +307,7 @@ fn kind(v: &Value) -> &'static str {
     }
 }
 
-fn number(v: &Value, path: &str) -> Result<f64, PlanError> {
+pub(crate) fn number(v: &Value, path: &str) -> Result<f64, PlanError> {
     let x = v
         .as_f64()
         .ok_or_else(|| field_err(path, format!("expected a number, found {}", kind(v))))?;
@@ -315,7 +318,7 @@ fn number(v: &Value, path: &str) -> Result<f64, PlanError> {
     }
 }
 
-fn vect(v: &Value, path: &str) -> Result<[f64; 2], PlanError> {
+pub(crate) fn vect(v: &Value, path: &str) -> Result<[f64; 2], PlanError> {
     match v.as_array().map(Vec::as_slice) {
         Some([x, y]) => Ok([
             number(x, &format!("{path}[0]"))?,
@@ -328,7 +331,7 @@ fn vect(v: &Value, path: &str) -> Result<[f64; 2], PlanError> {
     }
 }
 
-fn vects(v: &Value, path: &str) -> Result<Vec<[f64; 2]>, PlanError> {
+pub(crate) fn vects(v: &Value, path: &str) -> Result<Vec<[f64; 2]>, PlanError> {
     v.as_array()
         .ok_or_else(|| {
             field_err(
@@ -346,7 +349,7 @@ fn vects(v: &Value, path: &str) -> Result<Vec<[f64; 2]>, PlanError> {
 }
 
 impl<'a> Obj<'a> {
-    fn sub(&self, key: &str) -> String {
+    pub(crate) fn sub(&self, key: &str) -> String {
         if self.path.is_empty() {
             key.to_string()
         } else {
@@ -354,7 +357,7 @@ impl<'a> Obj<'a> {
         }
     }
 
-    fn only(&self, keys: &[&str]) -> Result<(), PlanError> {
+    pub(crate) fn only(&self, keys: &[&str]) -> Result<(), PlanError> {
         for k in self.map.keys() {
             if !keys.contains(&k.as_str()) {
                 let at = if self.path.is_empty() {
@@ -371,25 +374,25 @@ impl<'a> Obj<'a> {
         Ok(())
     }
 
-    fn opt(&self, key: &str) -> Option<&'a Value> {
+    pub(crate) fn opt(&self, key: &str) -> Option<&'a Value> {
         self.map.get(key)
     }
 
-    fn req(&self, key: &str) -> Result<&'a Value, PlanError> {
+    pub(crate) fn req(&self, key: &str) -> Result<&'a Value, PlanError> {
         self.map
             .get(key)
             .ok_or_else(|| field_err(&self.sub(key), "missing"))
     }
 
-    fn num(&self, key: &str) -> Result<f64, PlanError> {
+    pub(crate) fn num(&self, key: &str) -> Result<f64, PlanError> {
         number(self.req(key)?, &self.sub(key))
     }
 
-    fn opt_num(&self, key: &str) -> Result<Option<f64>, PlanError> {
+    pub(crate) fn opt_num(&self, key: &str) -> Result<Option<f64>, PlanError> {
         self.opt(key).map(|v| number(v, &self.sub(key))).transpose()
     }
 
-    fn array(&self, key: &str) -> Result<&'a [Value], PlanError> {
+    pub(crate) fn array(&self, key: &str) -> Result<&'a [Value], PlanError> {
         let v = self.req(key)?;
         v.as_array().map(Vec::as_slice).ok_or_else(|| {
             field_err(
@@ -461,6 +464,19 @@ pub fn parse_plan(text: &str) -> Result<Plan, PlanError> {
         return Err(field_err("f", "must be > 0"));
     }
 
+    let cells = parse_cells(&top, now)?;
+    Ok(Plan {
+        now,
+        lookahead,
+        buff,
+        f,
+        waypoints,
+        cells,
+    })
+}
+
+/// The `cells` array of a plan (every cell's `time` defaults to `now`).
+pub(crate) fn parse_cells(top: &Obj<'_>, now: f64) -> Result<Vec<Cell>, PlanError> {
     let mut cells = Vec::new();
     for (i, c) in top.array("cells")?.iter().enumerate() {
         let o = as_obj(c, &format!("cells[{i}]"))?;
@@ -531,14 +547,7 @@ pub fn parse_plan(text: &str) -> Result<Plan, PlanError> {
             time: o.opt_num("time")?.unwrap_or(now),
         });
     }
-    Ok(Plan {
-        now,
-        lookahead,
-        buff,
-        f,
-        waypoints,
-        cells,
-    })
+    Ok(cells)
 }
 
 /// A cell moved to `now`.
