@@ -136,3 +136,61 @@ fn the_cli_synopsis_matches_the_binarys_help() {
         }
     }
 }
+
+#[test]
+fn the_build_script_snippet_is_the_codegen_crates_compiled_doctest() {
+    let text = readme();
+    let at = text
+        .find("// fn main() of build.rs:")
+        .expect("the README's build.rs snippet");
+    let snippet = &text[at..text[at..].find("```").map(|e| at + e).expect("its end")];
+    let docs = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/crates/codegen/src/lib.rs"
+    ))
+    .expect("crates/codegen/src/lib.rs");
+    let doctest: String = docs
+        .lines()
+        .filter_map(|l| l.strip_prefix("//! "))
+        .collect::<Vec<_>>()
+        .join("\n");
+    for line in snippet.lines().filter(|l| !l.trim().is_empty()) {
+        assert!(
+            doctest.contains(line),
+            "the README's build.rs line `{line}` is not in corners-codegen's doctest"
+        );
+    }
+}
+
+#[test]
+fn the_codegen_crate_needs_no_cli_plotting_or_font_crates() {
+    let out = Command::new(env!("CARGO"))
+        .args([
+            "tree",
+            "-p",
+            "corners-codegen",
+            "-e",
+            "normal",
+            "--prefix",
+            "none",
+            "--offline",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("cargo tree runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let tree = String::from_utf8_lossy(&out.stdout);
+    for heavy in ["clap", "plotters", "ttf-noto-sans", "png", "ab_glyph"] {
+        assert!(
+            !tree
+                .lines()
+                .any(|l| l.split_whitespace().next() == Some(heavy)),
+            "corners-codegen pulls in {heavy}"
+        );
+    }
+    assert!(tree.contains("corners-region"), "the tree was read: {tree}");
+}

@@ -41,6 +41,23 @@ pub enum EvalError {
     NoBranch,
 }
 
+impl Func {
+    /// The function at `x` in `f64` (std's functions; NaN outside the domain).
+    pub fn eval_f64(self, x: f64) -> f64 {
+        match self {
+            Func::Abs => x.abs(),
+            Func::Sin => x.sin(),
+            Func::Cos => x.cos(),
+            Func::Tan => x.tan(),
+            Func::Asin => x.asin(),
+            Func::Acos => x.acos(),
+            Func::Atan => x.atan(),
+            Func::Exp => x.exp(),
+            Func::Log => x.ln(),
+        }
+    }
+}
+
 impl Expr {
     /// The `f64` value under `env` (NaN where the expression is undefined, e.g. `sqrt(-1)`).
     pub fn eval<E: Env + ?Sized>(&self, env: &E) -> Result<f64, EvalError> {
@@ -83,20 +100,7 @@ impl Expr {
                     None => base.powf(e.eval(env)?),
                 }
             }
-            Expr::Func(f, a) => {
-                let x = a.eval(env)?;
-                match f {
-                    Func::Abs => x.abs(),
-                    Func::Sin => x.sin(),
-                    Func::Cos => x.cos(),
-                    Func::Tan => x.tan(),
-                    Func::Asin => x.asin(),
-                    Func::Acos => x.acos(),
-                    Func::Atan => x.atan(),
-                    Func::Exp => x.exp(),
-                    Func::Log => x.ln(),
-                }
-            }
+            Expr::Func(f, a) => f.eval_f64(a.eval(env)?),
             Expr::Piecewise(branches) => {
                 for (value, cond) in branches {
                     if cond.eval(env)? {

@@ -1,7 +1,7 @@
 //! Sample points: a grid, uniform random points, and points at and near the boundary (found by
 //! bisection between differently classified points), plus the reference verdicts.
 
-use corners::expr::{Expr, Formula, Func, Rational};
+use corners::expr::{Expr, Formula, Rational};
 
 use super::corpus::Case;
 
@@ -99,20 +99,7 @@ fn expr(e: &Expr, env: &dyn Fn(&str) -> Option<f64>) -> Option<f64> {
                 None => base.powf(expr(x, env)?),
             }
         }
-        Expr::Func(f, a) => {
-            let x = expr(a, env)?;
-            match f {
-                Func::Abs => x.abs(),
-                Func::Sin => x.sin(),
-                Func::Cos => x.cos(),
-                Func::Tan => x.tan(),
-                Func::Asin => x.asin(),
-                Func::Acos => x.acos(),
-                Func::Atan => x.atan(),
-                Func::Exp => x.exp(),
-                Func::Log => x.ln(),
-            }
-        }
+        Expr::Func(f, a) => f.eval_f64(expr(a, env)?),
         Expr::Piecewise(bs) => {
             let mut found = None;
             for (value, cond) in bs {

@@ -1,13 +1,7 @@
 //! Derivatives, substitution, free symbols, expansion and polynomial helpers.
 
+use crate::build::{n, s};
 use corners_expr::{Expr, Formula, Func, Rel};
-
-fn s(n: &str) -> Expr {
-    Expr::sym(n)
-}
-fn n(k: i64) -> Expr {
-    Expr::int(k)
-}
 
 #[test]
 fn derivatives() {

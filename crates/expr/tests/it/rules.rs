@@ -1,14 +1,9 @@
 //! Table-style tests of the rewrite rules: each line is an expression built with the
 //! constructors and the printed canonical form it must take.
 
+use crate::build::{n, s};
 use corners_expr::{Assumptions, Expr, Formula, Func, Rel};
 
-fn s(n: &str) -> Expr {
-    Expr::sym(n)
-}
-fn n(k: i64) -> Expr {
-    Expr::int(k)
-}
 fn r(p: i64, q: i64) -> Expr {
     Expr::rat(p, q)
 }

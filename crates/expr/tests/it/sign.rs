@@ -1,16 +1,7 @@
 //! Sign determination, implication and consistency under assumptions; interval enclosures.
 
+use crate::build::{n, rel, s};
 use corners_expr::{Assumptions, Expr, Formula, Func, Interval, Rel, Sign};
-
-fn s(n: &str) -> Expr {
-    Expr::sym(n)
-}
-fn n(k: i64) -> Expr {
-    Expr::int(k)
-}
-fn rel(a: Expr, r: Rel, b: Expr) -> Formula {
-    Formula::rel(a, r, b)
-}
 
 /// The paper's parameters: c > 0, b > 0, b < p, w > 0, h > 0, 0 < theta < pi/2, R >= 1, z >= 0.
 fn paper_facts() -> Assumptions {

@@ -1,17 +1,8 @@
 //! Sign determination with preprocessed facts: bounds through other symbols, the cache that
 //! follows the facts, contradictions, and expressions deep enough to expose any blow-up.
 
+use crate::build::{n, rel, s};
 use corners_expr::{Assumptions, Expr, Formula, Func, Rel, Sign};
-
-fn s(n: &str) -> Expr {
-    Expr::sym(n)
-}
-fn n(k: i64) -> Expr {
-    Expr::int(k)
-}
-fn rel(a: Expr, r: Rel, b: Expr) -> Formula {
-    Formula::rel(a, r, b)
-}
 
 /// `R > 0`, `0 < theta < pi/2`, `0 < p < R*cos(theta)`, `b < p`.
 fn arc_facts() -> Assumptions {
