@@ -6,8 +6,9 @@
 //!   `abs(c*u) = |c|*abs(u)`; `abs` of an even power, an even root, `exp(u)`, `abs(u)` is itself.
 //! - `sin`, `cos`, `tan`: the argument's multiple of `pi` is reduced (`sin(u + pi) = -sin(u)`),
 //!   odd/even symmetry makes the argument's leading term positive (`sin(-x) = -sin(x)`,
-//!   `cos(-x) = cos(x)`), and rational multiples of `pi` with denominator 1, 2, 3, 4 or 6 have
-//!   exact values (`tan(pi/3) = sqrt(3)`); `tan(pi/2)` stays unevaluated (undefined).
+//!   `cos(-x) = cos(x)`), and rational multiples of `pi` with denominator 1, 2, 3, 4, 5 or 6
+//!   have exact values (`tan(pi/3) = sqrt(3)`, `cos(2*pi/5) = (sqrt(5) - 1)/4`); `tan(pi/2)`
+//!   stays unevaluated (undefined).
 //! - `asin`, `acos`, `atan` at `0, 1/2, sqrt(2)/2, sqrt(3)/2, 1` (and `sqrt(3)/3, sqrt(3)` for
 //!   `atan`) and their negatives; `asin(-u) = -asin(u)`, `atan(-u) = -atan(u)`.
 //! - `exp(0) = 1`, `log(1) = 0`, `log(exp(u)) = u`, `exp(log(u)) = u`.
@@ -135,33 +136,55 @@ fn rem_euclid(x: &Rational, m: &Rational) -> Rational {
     x - q * m
 }
 
-/// `sin(k*pi)` for `k` in `[0, 1)` with `12k` integral and denominator 1, 2, 3, 4 or 6.
-fn exact_sin(k: &Rational) -> Option<Expr> {
-    let twelve = k * Rational::from_integer(12.into());
-    if !twelve.is_integer() {
+/// `(cos(k*pi), sin(k*pi))` for `k` in `[0, 1/2]` a multiple of `1/4`, `1/5` or `1/6`, else
+/// `None`. The one table of exact trigonometric values (the shapes' vertices use it too):
+/// `cos(pi/5) = (1 + sqrt(5))/4`, `cos(2 pi/5) = (sqrt(5) - 1)/4`,
+/// `sin(pi/5) = sqrt(10 - 2 sqrt(5))/4`, `sin(2 pi/5) = sqrt(10 + 2 sqrt(5))/4`.
+fn first_quadrant(k: &Rational) -> Option<(Expr, Expr)> {
+    let sixty = k * Rational::from_integer(60.into());
+    if !sixty.is_integer() {
         return None;
     }
     let half_sqrt = |n: i64| Expr::int(n).sqrt() / Expr::int(2);
+    let sqrt5 = || Expr::int(5).sqrt();
+    let quarter = || Expr::rat(1, 4);
     Some(
-        match num_traits::ToPrimitive::to_i64(&twelve.to_integer())? {
-            0 => Expr::zero(),
-            2 | 10 => Expr::rat(1, 2),
-            3 | 9 => half_sqrt(2),
-            4 | 8 => half_sqrt(3),
-            6 => Expr::one(),
+        match num_traits::ToPrimitive::to_i64(&sixty.to_integer())? {
+            0 => (Expr::one(), Expr::zero()),
+            10 => (half_sqrt(3), Expr::rat(1, 2)),
+            12 => (
+                (Expr::one() + sqrt5()) * quarter(),
+                (Expr::int(10) - Expr::int(2) * sqrt5()).sqrt() * quarter(),
+            ),
+            15 => (half_sqrt(2), half_sqrt(2)),
+            20 => (Expr::rat(1, 2), half_sqrt(3)),
+            24 => (
+                (sqrt5() - Expr::one()) * quarter(),
+                (Expr::int(10) + Expr::int(2) * sqrt5()).sqrt() * quarter(),
+            ),
+            30 => (Expr::zero(), Expr::one()),
             _ => return None,
         },
     )
 }
 
-/// `cos(k*pi)` for `k` in `[0, 1)`, as for [`exact_sin`].
-fn exact_cos(k: &Rational) -> Option<Expr> {
-    // cos(k pi) = sin((1/2 - k) pi) for k <= 1/2, and -sin((k - 1/2) pi) above.
+/// `sin(k*pi)` for `k` in `[0, 1)`, from [`first_quadrant`] (`sin(pi - x) = sin(x)`).
+fn exact_sin(k: &Rational) -> Option<Expr> {
     let half = Rational::new(1.into(), 2.into());
     if *k <= half {
-        exact_sin(&(&half - k))
+        first_quadrant(k).map(|(_, s)| s)
     } else {
-        exact_sin(&(k - &half)).map(|v| -v)
+        first_quadrant(&(Rational::one() - k)).map(|(_, s)| s)
+    }
+}
+
+/// `cos(k*pi)` for `k` in `[0, 1)`, from [`first_quadrant`] (`cos(pi - x) = -cos(x)`).
+fn exact_cos(k: &Rational) -> Option<Expr> {
+    let half = Rational::new(1.into(), 2.into());
+    if *k <= half {
+        first_quadrant(k).map(|(c, _)| c)
+    } else {
+        first_quadrant(&(Rational::one() - k)).map(|(c, _)| -c)
     }
 }
 

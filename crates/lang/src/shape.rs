@@ -1,90 +1,39 @@
 //! Vertex lists of the shapes of a spec, counterclockwise.
 
 use crate::spec::Shape;
-use corners_expr::{Assumptions, Expr, Func};
+use corners_expr::{Assumptions, Expr, Func, Rational};
+use num_traits::One;
 use std::cmp::Ordering;
 
-/// Exact `(cos, sin)` of the angle `2 pi k / n` when it is a multiple of 30 or 45 degrees (or
-/// of 36 degrees, via the golden ratio), else `None`.
-fn exact_unit(k: u32, n: u32) -> Option<(Expr, Expr)> {
-    let g = num_integer_gcd(k, n);
-    let (k, n) = (k / g, n / g);
-    let half = || Expr::rat(1, 2);
-    let s = |v: i64| Expr::int(v).sqrt();
-    // First-quadrant values (cos, sin) of the angle 2 pi k / n for n dividing 12 or 8.
-    let (k12, base) = match n {
-        1 | 2 | 3 | 4 | 6 | 12 => (k * (12 / n), 12),
-        8 => (k, 8),
-        5 | 10 => (k * (10 / n), 10),
-        _ => return None,
-    };
-    let (c, sn) = match (base, k12) {
-        (12, m) => {
-            // Multiples of 30 degrees.
-            let table = [
-                (Expr::one(), Expr::zero()),
-                (s(3) * half(), half()),
-                (half(), s(3) * half()),
-            ];
-            let quadrant = m / 3;
-            let r = m % 3;
-            let (c, s0) = if r == 0 {
-                (Expr::one(), Expr::zero())
-            } else {
-                table[r as usize].clone()
-            };
-            rotate_quadrant(c, s0, quadrant)
-        }
-        (8, m) => {
-            let r2 = s(2) * half();
-            let quadrant = m / 2;
-            let (c, s0) = if m % 2 == 0 {
-                (Expr::one(), Expr::zero())
-            } else {
-                (r2.clone(), r2)
-            };
-            rotate_quadrant(c, s0, quadrant)
-        }
-        (_, m) => {
-            // Multiples of 36 degrees: cos 36 = (1 + sqrt5)/4, cos 72 = (sqrt5 - 1)/4.
-            let c36 = (Expr::one() + s(5)) * Expr::rat(1, 4);
-            let c72 = (s(5) - Expr::one()) * Expr::rat(1, 4);
-            let s36 = (Expr::int(10) - Expr::int(2) * s(5)).sqrt() * Expr::rat(1, 4);
-            let s72 = (Expr::int(10) + Expr::int(2) * s(5)).sqrt() * Expr::rat(1, 4);
-            match m % 10 {
-                0 => (Expr::one(), Expr::zero()),
-                1 => (c36, s36),
-                2 => (c72, s72),
-                3 => (-c72, s72),
-                4 => (-c36, s36),
-                5 => (Expr::int(-1), Expr::zero()),
-                6 => (-c36.clone(), -s36),
-                7 => (-c72, -s72),
-                8 => (c72, -s72),
-                _ => (c36, -s36),
-            }
-        }
-    };
-    Some((c, sn))
-}
-
-/// `(c, s)` rotated by `q` quarter turns.
-fn rotate_quadrant(c: Expr, s: Expr, q: u32) -> (Expr, Expr) {
-    match q % 4 {
-        0 => (c, s),
-        1 => (-s, c),
-        2 => (-c, -s),
-        _ => (s, -c),
+/// `(cos, sin)` of the angle `2 pi k / n`: the angle is reduced to `[0, pi/2]` by the
+/// reflections in the axes (`cos(2 pi - a) = cos(a)`, `sin(pi - a) = sin(a)`), then
+/// [`Expr::func`] gives the exact value of its one table of angles (multiples of 30, 36 and
+/// 45 degrees) or keeps `cos`/`sin` of the reduced angle. Mirror-image vertices thus share their
+/// coordinates syntactically: vertex `n - k` is vertex `k` with `-sin`, and so on, which keeps
+/// exact ties between them (equal `x` of two vertices) decidable by algebra.
+fn unit(k: u32, n: u32) -> (Expr, Expr) {
+    let one = Rational::one();
+    let half = Rational::new(1.into(), 2.into());
+    // The angle in units of pi, in [0, 2).
+    let mut a = Rational::new((2 * u64::from(k)).into(), u64::from(n).into());
+    let (mut negate_cos, mut negate_sin) = (false, false);
+    if a > one {
+        a = Rational::from_integer(2.into()) - a;
+        negate_sin = true;
     }
-}
-
-/// Greatest common divisor (`gcd(0, n) = n`).
-fn num_integer_gcd(a: u32, b: u32) -> u32 {
-    if b == 0 {
-        a.max(1)
-    } else {
-        num_integer_gcd(b, a % b)
+    if a > half {
+        a = one - a;
+        negate_cos = true;
     }
+    let angle = Expr::pi_times(a);
+    let (c, s) = (
+        Expr::func(Func::Cos, angle.clone()),
+        Expr::func(Func::Sin, angle),
+    );
+    (
+        if negate_cos { -c } else { c },
+        if negate_sin { -s } else { s },
+    )
 }
 
 /// The vertices of `shape` as offsets from its reference point, counterclockwise.
@@ -92,7 +41,8 @@ fn num_integer_gcd(a: u32, b: u32) -> u32 {
 /// - `Rectangle { w, h }`: `(w/2, -h/2), (w/2, h/2), (-w/2, h/2), (-w/2, -h/2)`.
 /// - `Regular { n, r }`: `(r cos(2 pi k/n), r sin(2 pi k/n))` for `k = 0..n`, exact for
 ///   multiples of 30, 36 and 45 degrees (a hexagon has `(r/2, sqrt(3)*r/2)`), else with
-///   `cos`/`sin` of the exact angle.
+///   `cos`/`sin` of the angle reduced to `[0, pi/2]` (vertex 6 of `regular(7, 1)` is
+///   `(cos(2*pi/7), -sin(2*pi/7))`).
 /// - `Polygon`: as written, reversed when it is clockwise and that is decidable (exactly for
 ///   rational coordinates, by the one decider of constants otherwise; kept as written when
 ///   undecidable).
@@ -123,10 +73,7 @@ pub fn vertices_under(shape: &Shape, asm: &Assumptions) -> Vec<(Expr, Expr)> {
         }
         Shape::Regular { n, r } => (0..*n)
             .map(|k| {
-                let (c, s) = exact_unit(k, *n).unwrap_or_else(|| {
-                    let angle = Expr::int(2) * Expr::Pi * Expr::rat(i64::from(k), i64::from(*n));
-                    (angle.clone().apply(Func::Cos), angle.apply(Func::Sin))
-                });
+                let (c, s) = unit(k, *n);
                 (r.clone() * c, r.clone() * s)
             })
             .collect(),

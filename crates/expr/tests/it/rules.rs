@@ -97,7 +97,16 @@ fn functions() {
         (f(Tan, pi() / n(6)), "sqrt(3)/3"),
         (f(Tan, n(3) * pi() / n(4)), "-1"),
         (f(Tan, pi() / n(2)), "tan(pi/2)"),
-        (f(Sin, pi() / n(5)), "sin(pi/5)"),
+        (f(Sin, pi() / n(5)), "sqrt(2)*sqrt(5 - sqrt(5))/4"),
+        (f(Cos, n(2) * pi() / n(5)), "sqrt(5)/4 - 1/4"),
+        (f(Cos, n(4) * pi() / n(5)), "-sqrt(5)/4 - 1/4"),
+        (f(Sin, n(8) * pi() / n(5)), "-sqrt(2)*sqrt(sqrt(5) + 5)/4"),
+        (
+            f(Tan, pi() / n(5)),
+            "sqrt(2)*sqrt(5 - sqrt(5))/(sqrt(5) + 1)",
+        ),
+        (f(Sin, pi() / n(7)), "sin(pi/7)"),
+        (f(Cos, n(3) * pi() / n(10)), "cos(3*pi/10)"),
         (f(Sin, -s("x")), "-sin(x)"),
         (f(Cos, -s("x")), "cos(x)"),
         (f(Tan, -s("x")), "-tan(x)"),
@@ -152,4 +161,40 @@ fn rewriting_under_assumptions() {
         Formula::rel(s("y"), Rel::Gt, n(0)),
     ]);
     assert_eq!(cond.simplify_under(&facts).to_string(), "y > 0");
+}
+
+/// Every exact value of the trigonometric table agrees with `f64` (multiples of `pi/4`,
+/// `pi/5`, `pi/6` over several turns, both signs); other multiples stay unevaluated.
+#[test]
+fn exact_trigonometric_values_agree_with_f64() {
+    use Func::*;
+    let mut exact = 0;
+    for q in 1..=12i64 {
+        for p in -30..=30i64 {
+            let x = std::f64::consts::PI * p as f64 / q as f64;
+            // p/q is a multiple of 1/4, 1/5 or 1/6; tan is undefined at odd multiples of 1/2.
+            let tabled = [4, 5, 6].iter().any(|d| (p * d) % q == 0);
+            let pole = (2 * p) % q == 0 && ((2 * p) / q) % 2 != 0;
+            for (g, want) in [(Sin, x.sin()), (Cos, x.cos()), (Tan, x.tan())] {
+                let e = f(g, r(p, q) * pi());
+                let text = e.to_string();
+                let unevaluated = ["sin(", "cos(", "tan("].iter().any(|t| text.contains(t));
+                assert_eq!(
+                    unevaluated,
+                    !tabled || (g == Tan && pole),
+                    "{g:?}({p}*pi/{q}) = {e}"
+                );
+                if unevaluated {
+                    continue;
+                }
+                let got = e.eval(&[("", 0.0)]).expect("value");
+                assert!(
+                    (got - want).abs() <= 1e-12 * want.abs().max(1.0),
+                    "{g:?}({p}*pi/{q}) = {e} = {got}, not {want}"
+                );
+                exact += 1;
+            }
+        }
+    }
+    assert!(exact > 1000, "{exact}");
 }

@@ -112,8 +112,8 @@ fn signs_under_the_papers_assumptions() {
 #[test]
 fn an_exactly_zero_transcendental_constant_is_never_strict() {
     let a = Assumptions::new();
-    // sin(pi/5)^2 + cos(pi/5)^2 - 1 = 0, which no rule knows.
-    let t = Expr::Pi / n(5);
+    // sin(pi/7)^2 + cos(pi/7)^2 - 1 = 0, which no rule knows.
+    let t = Expr::Pi / n(7);
     let e = t.clone().apply(Func::Sin).powi(2) + t.apply(Func::Cos).powi(2) - n(1);
     assert!(!e.is_zero());
     let got = a.sign(&e);

@@ -278,3 +278,50 @@ fn numbers_beyond_f64_get_errors_about_their_size() {
     );
     assert!(err.contains("--> big.corners:3:5"), "{err}");
 }
+
+/// One table of exact trigonometric values: `cos(2*pi/5)` typed in a spec is the exact value
+/// that `regular(5, R)` gives its vertex, not an unevaluated `cos`.
+#[test]
+fn typed_trigonometry_and_regular_vertices_share_one_table() {
+    let spec = parse(
+        "vehicle polygon((cos(2*pi/5), sin(2*pi/5)), (cos(4*pi/5), sin(4*pi/5)), (1, 0))\n\
+         trajectory\n    y = 0 for 0 <= x <= 1\n",
+        "<test>",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let Shape::Polygon(typed) = &spec.vehicle else {
+        panic!("a polygon: {:?}", spec.vehicle);
+    };
+    let regular = vertices(&Shape::Regular {
+        n: 5,
+        r: Expr::int(1),
+    });
+    assert_eq!(typed[0], regular[1]);
+    assert_eq!(typed[1], regular[2]);
+    assert_eq!(typed[0].0.to_string(), "sqrt(5)/4 - 1/4");
+    assert_eq!(typed[1].1.to_string(), "sqrt(2)*sqrt(5 - sqrt(5))/4");
+    // Through `parse_expr` too, and with a radius.
+    let r5 = vertices(&Shape::Regular {
+        n: 10,
+        r: Expr::int(3),
+    });
+    assert_eq!(parse_expr("3*cos(2*pi/10)").expect("expr"), r5[1].0);
+    assert_eq!(parse_expr("3*sin(-2*pi/10)").expect("expr"), r5[9].1);
+}
+
+/// Mirror-image vertices of a regular polygon share their coordinates syntactically (the
+/// angle is reduced to the first quadrant), so exact ties between them need no algebra.
+#[test]
+fn regular_vertices_reflect_exactly() {
+    for n in [7u32, 9, 20, 100, 1000] {
+        let v = vertices(&Shape::Regular { n, r: Expr::int(1) });
+        for k in 1..n as usize {
+            let (x, y) = (&v[k].0, &v[k].1);
+            assert_eq!(v[n as usize - k], (x.clone(), -y.clone()), "n {n} k {k}");
+            let angle = 2.0 * std::f64::consts::PI * k as f64 / f64::from(n);
+            let value = |e: &Expr| e.eval(&[("", 0.0)]).expect("value");
+            assert!((value(x) - angle.cos()).abs() < 1e-14, "n {n} k {k}: {x}");
+            assert!((value(y) - angle.sin()).abs() < 1e-14, "n {n} k {k}: {y}");
+        }
+    }
+}
