@@ -6,7 +6,8 @@
 //! the symbolic one; "numeric trajectory" instantiates the trajectory parameters of the
 //! symbolic file and keeps the polygon symbolic, "numeric hexagon/rectangle" the reverse, with
 //! the values of the numeric files (UAV: R = 10, theta = pi/3, r = 2; ACAS X: c = 1/4, b = 2,
-//! w = 2, h = 1). Example files not in a row are in group `examples`.
+//! w = 2, h = 1). Example files not in a row are in group `examples`; group `shapes` has
+//! large numeric regular polygons (`regular(100, 1)`, `regular(1000, 1)` on `y = x^2`).
 //!
 //! Each row is first generated once in a child process (this executable with
 //! `CORNERS_BENCH_PROBE=<row>`), which prints its time, stats and peak memory (VmHWM). A row
@@ -37,8 +38,17 @@ type Sets = &'static [(&'static str, &'static str)];
 /// A Table I row: name, example file, parameters instantiated, speed.
 type Table1Row = (&'static str, &'static str, Sets, Speed);
 
-/// A benchmarked row: group, name, example file, parameters instantiated, speed.
-type Row = (&'static str, &'static str, &'static str, Sets, Speed);
+/// A benchmarked row: group, name, example file (or spec text), parameters instantiated, speed.
+type Row = (&'static str, &'static str, Source, Sets, Speed);
+
+/// Where a row's spec comes from.
+#[derive(Clone, Copy)]
+enum Source {
+    /// `examples/<name>.corners`.
+    File(&'static str),
+    /// The spec text itself.
+    Text(&'static str),
+}
 
 const TABLE1: &[Table1Row] = &[
     ("uav/fully_numeric", "uav", &[], Speed::Fast),
@@ -97,9 +107,30 @@ const OTHERS: &[(&str, Speed)] = &[
     ("quartic_symbolic", Speed::Slow),
 ];
 
-fn load(file: &str, sets: &[(&str, &str)]) -> Spec {
-    let path = format!("{}/examples/{file}.corners", env!("CARGO_MANIFEST_DIR"));
-    let src = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+/// Large numeric regular polygons (issue 15, item 4): one notch relation per side at every
+/// transition point, about 0.18 N notches of N sides on `y = x^2` over `[0, 1]`.
+const SHAPES: &[(&str, &str, Speed)] = &[
+    (
+        "regular_100",
+        "vehicle regular(100, 1)\ntrajectory\n    y = x^2 for 0 <= x <= 1\n",
+        Speed::Slow,
+    ),
+    (
+        "regular_1000",
+        "vehicle regular(1000, 1)\ntrajectory\n    y = x^2 for 0 <= x <= 1\n",
+        Speed::Slow,
+    ),
+];
+
+fn load(source: Source, sets: &[(&str, &str)]) -> Spec {
+    let (path, src) = match source {
+        Source::File(file) => {
+            let path = format!("{}/examples/{file}.corners", env!("CARGO_MANIFEST_DIR"));
+            let src = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+            (path, src)
+        }
+        Source::Text(text) => ("<bench>".to_string(), text.to_string()),
+    };
     let spec = parse(&src, &path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let sets: Vec<_> = sets
         .iter()
@@ -113,20 +144,25 @@ fn load(file: &str, sets: &[(&str, &str)]) -> Spec {
 fn rows() -> Vec<Row> {
     let mut rows: Vec<_> = TABLE1
         .iter()
-        .map(|&(name, file, sets, speed)| ("table1", name, file, sets, speed))
+        .map(|&(name, file, sets, speed)| ("table1", name, Source::File(file), sets, speed))
         .collect();
     rows.extend(
         OTHERS
             .iter()
-            .map(|&(file, speed)| ("examples", file, file, &[][..], speed)),
+            .map(|&(file, speed)| ("examples", file, Source::File(file), &[][..], speed)),
+    );
+    rows.extend(
+        SHAPES
+            .iter()
+            .map(|&(name, text, speed)| ("shapes", name, Source::Text(text), &[][..], speed)),
     );
     rows
 }
 
 /// The child process: generate row `index` once, print its time, stats and peak memory.
 fn probe(index: usize) {
-    let (group, name, file, sets, _) = rows()[index];
-    let spec = load(file, sets);
+    let (group, name, source, sets, _) = rows()[index];
+    let spec = load(source, sets);
     let start = Instant::now();
     let result = generate(&spec);
     let once = start.elapsed();
@@ -192,7 +228,7 @@ fn bench(c: &mut Criterion, filter: Option<&str>) {
             .and_then(|s| s.parse().ok())
             .unwrap_or(120),
     );
-    for (index, (group, name, file, sets, speed)) in rows().into_iter().enumerate() {
+    for (index, (group, name, source, sets, speed)) in rows().into_iter().enumerate() {
         let id = format!("{group}/{name}");
         if filter.is_some_and(|f| !id.contains(f)) {
             continue;
@@ -207,7 +243,7 @@ fn bench(c: &mut Criterion, filter: Option<&str>) {
             eprintln!("{id}: timed once only (CORNERS_BENCH_LONG=1 for criterion)");
             continue;
         }
-        let spec = load(file, sets);
+        let spec = load(source, sets);
         let mut g = c.benchmark_group(group);
         if speed == Speed::Fast && once < Duration::from_millis(200) {
             g.warm_up_time(Duration::from_millis(500));

@@ -152,6 +152,11 @@ impl Decider {
                 return Ok(ka.cmp(kb));
             }
         }
+        // Disjoint f64 enclosures decide at once (numeric polygons compare thousands of
+        // side directions, nearly all far apart): no simplification, no exact algebra.
+        if let Some(ord) = crate::exact::filtered(a, b) {
+            return Ok(ord);
+        }
         let d = self.simplify(a.clone() - b.clone());
         if d.is_zero() {
             return Ok(Ordering::Equal);
@@ -198,7 +203,7 @@ impl Decider {
         // Products of sums hide cancellations (`(a/sqrt(q) + b/sqrt(q)) sqrt(q)` is `a + b`):
         // multiplied out, the difference may be decided, or at least smaller.
         let expanded = self.simplify(d.clone().expand());
-        if expanded == d || size(&expanded) > size(&d) {
+        if expanded == d || expanded.node_count() > d.node_count() {
             return self.fork_once(d);
         }
         match self.decided(&expanded) {
@@ -315,16 +320,4 @@ impl Decider {
 /// counts as 0.
 fn constant_order(d: &Expr) -> Ordering {
     corners_expr::compare::sign(d).unwrap_or(Ordering::Equal)
-}
-
-/// The number of nodes of `e`.
-pub(crate) fn size(e: &Expr) -> usize {
-    1 + match e {
-        Expr::Add(ts) | Expr::Mul(ts) => ts.iter().map(size).sum(),
-        Expr::Pow(b, x) => size(b) + size(x),
-        Expr::Func(_, a) => size(a),
-        Expr::Piecewise(bs) => bs.iter().map(|(v, _)| size(v)).sum(),
-        Expr::Root { coeffs, .. } => coeffs.iter().map(size).sum(),
-        Expr::Num(_) | Expr::Pi | Expr::Sym(_) => 0,
-    }
 }

@@ -2,7 +2,7 @@
 
 use crate::decide::Decider;
 use crate::exact::{approx, compare};
-use crate::RegionError;
+use crate::{RegionError, XO, YO};
 use corners_expr::{Expr, Formula, Rational, Rel, Sign};
 use corners_lang::Shape;
 use num_traits::Zero;
@@ -20,6 +20,9 @@ pub struct Polygon {
     approx: Vec<(f64, f64)>,
     /// The side directions `v[k+1] - v[k]`, without their positive symbolic factors.
     sides: Vec<Point>,
+    /// Per side whose coordinates are constants that multiplied out are not numbers: the parts
+    /// of its notch relation that do not depend on the notch (see [`Polygon::contains`]).
+    irrational: Vec<Option<IrrationalSide>>,
 }
 
 impl Polygon {
@@ -144,11 +147,24 @@ impl Polygon {
                     None => e,
                 }
             })
+            .collect::<Vec<Point>>();
+        let irrational = sides
+            .iter()
+            .zip(&vertices)
+            .map(|((ex, ey), a)| {
+                (multiplied_out_irrational(ex) && multiplied_out_irrational(ey)).then(|| {
+                    IrrationalSide {
+                        neg_ey: -ey.clone(),
+                        rhs: ex.clone() * a.1.clone() - ey.clone() * a.0.clone(),
+                    }
+                })
+            })
             .collect();
         Polygon {
             vertices,
             approx,
             sides,
+            irrational,
         }
     }
 
@@ -224,7 +240,30 @@ impl Polygon {
     /// The notch: `O in c + P` as one linear inequality per side (Sec. III-C, `in_polygon`).
     pub fn contains(&self, c: &Point, o: &Point) -> Formula {
         let n = self.len();
-        Formula::and((0..n).map(|k| {
+        // Sides whose coefficients are not numbers, with `O = (xo, yo)` and `c` free of it:
+        // `ex*(yo - cy) - ey*(xo - cx) >= ex*ay - ey*ax`, the same half-plane (both are
+        // cross(e, O - c - a) >= 0), from two differences made once per notch and a right
+        // side made once per polygon. `tidy::relation` would multiply each relation out only
+        // to find no numeric coefficient of `yo` or `xo` and return it as it is; this is
+        // where a large numeric polygon spent its time (one relation per side at every notch).
+        let plain = o.0 == Expr::sym(XO)
+            && o.1 == Expr::sym(YO)
+            && ![&c.0, &c.1]
+                .iter()
+                .any(|e| e.contains_symbol(XO) || e.contains_symbol(YO));
+        let offset = plain.then(|| (o.0.clone() - c.0.clone(), o.1.clone() - c.1.clone()));
+        let relations = (0..n).map(|k| {
+            if let (Some((dx, dy)), Some(side)) = (&offset, &self.irrational[k]) {
+                // Built as the tree it is, not through the canonicalising constructors: at
+                // 1000 sides and 176 notches their rational arithmetic and hashing were the
+                // cost. The relation is a leaf of the formula (printed, evaluated, compiled);
+                // `simplify` gives its canonical form where one is wanted.
+                let lhs = Expr::Add(vec![
+                    product(&self.sides[k].0, dy),
+                    product(&side.neg_ey, dx),
+                ]);
+                return Formula::Rel(lhs, Rel::Ge, side.rhs.clone());
+            }
             let a = &self.vertices[k];
             let (ex, ey) = self.sides[k].clone();
             // cross(e, O - c - a) >= 0:  ex*yo - ey*xo >= ex*(cy + ay) - ey*(cx + ax).
@@ -244,7 +283,10 @@ impl Polygon {
                     Formula::rel(o.1.clone(), rel, value)
                 }
                 (_, Some(s)) if s != Ordering::Equal => {
-                    let value = (-rhs / ey).simplify();
+                    // ey*xo <= ex*yo - rhs. (The `ex*yo` term was missing: a side with an
+                    // irrational `ex` and a rational `ey`, such as the sides of `regular(12)`
+                    // at (1, 0), lost its `yo` dependence, a missed detection.)
+                    let value = ((ex * o.1.clone() - rhs) / ey).simplify();
                     let rel = if s == Ordering::Greater {
                         Rel::Le
                     } else {
@@ -254,8 +296,56 @@ impl Polygon {
                 }
                 _ => crate::tidy::relation(ex * o.1.clone() - ey * o.0.clone(), Rel::Ge, rhs),
             }
-        }))
+        });
+        if plain && self.irrational.iter().all(Option::is_some) {
+            // Every relation is `ex*dy - ey*dx >= rhs` for a different side vector `(ex, ey)`
+            // (a convex polygon has no two equal sides), so none repeats another and none is
+            // `true` or `false`: `Formula::and`'s search for duplicates, quadratic in the
+            // number of sides, would find nothing.
+            return Formula::And(relations.collect());
+        }
+        Formula::and(relations)
     }
+}
+
+/// The product `a*b` as one flat `Mul` (the factors of `a` and `b` that are products
+/// spliced in, a numeric coefficient first), without canonicalising.
+fn product(a: &Expr, b: &Expr) -> Expr {
+    let mut coefficient: Option<Rational> = None;
+    let mut factors = Vec::new();
+    for f in [a, b] {
+        let parts = match f {
+            Expr::Mul(fs) => fs.as_slice(),
+            f => std::slice::from_ref(f),
+        };
+        for g in parts {
+            match g {
+                Expr::Num(q) => {
+                    coefficient = Some(coefficient.map_or_else(|| q.clone(), |c| c * q));
+                }
+                g => factors.push(g.clone()),
+            }
+        }
+    }
+    if let Some(c) = coefficient {
+        factors.insert(0, Expr::Num(c));
+    }
+    Expr::Mul(factors)
+}
+
+/// What the notch relation of a side with irrational coefficients needs, made once per polygon.
+#[derive(Clone, Debug, PartialEq)]
+struct IrrationalSide {
+    /// `-ey`.
+    neg_ey: Expr,
+    /// `ex*ay - ey*ax` for the side's first vertex `a`.
+    rhs: Expr,
+}
+
+/// Whether the constant `e` multiplied out is not a number, so that in `e*yo + rest` (with no
+/// other `yo` term) [`crate::tidy::relation`] finds no numeric coefficient of `yo` to solve for.
+fn multiplied_out_irrational(e: &Expr) -> bool {
+    e.is_constant() && e.clone().expand().as_rational().is_none()
 }
 
 /// `e` divided by the symbolic factors common to both coordinates that the facts make positive.
@@ -292,6 +382,11 @@ fn same_point(a: &Point, b: &Point) -> bool {
 fn turn(a: &Point, b: &Point, c: &Point) -> Option<Ordering> {
     let cross = (b.0.clone() - a.0.clone()) * (c.1.clone() - a.1.clone())
         - (b.1.clone() - a.1.clone()) * (c.0.clone() - a.0.clone());
+    // Far from collinear (almost always), the enclosure of the cross product decides before
+    // anything is multiplied out.
+    if let Some(o) = crate::exact::filtered(&cross, &Expr::zero()) {
+        return Some(o);
+    }
     compare(&cross.expand(), &Expr::zero())
 }
 

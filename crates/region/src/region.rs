@@ -209,7 +209,7 @@ pub fn generate(spec: &Spec) -> Result<Region, RegionError> {
     let tidy = |e: &Expr| {
         let e = e.simplify_under(&facts);
         let expanded = e.expand().simplify_under(&facts);
-        if crate::decide::size(&expanded) < crate::decide::size(&e) {
+        if expanded.node_count() < e.node_count() {
             expanded
         } else {
             e

@@ -15,7 +15,7 @@
 //! 3. Anything else: sign-change isolation on the domain, refined to adjacent floats.
 
 use crate::decide::Decider;
-use crate::exact::approx;
+use crate::exact::{approx, enclosure};
 use crate::polygon::{Point, Polygon};
 use crate::trajectory::LocalPiece;
 use crate::RegionError;
@@ -56,10 +56,20 @@ fn unique_directions(
     d: &mut Decider,
 ) -> Result<Vec<Point>, RegionError> {
     let mut out: Vec<Point> = Vec::new();
+    // The f64 enclosures of the kept directions: a numeric polygon of N sides makes N^2/2
+    // cross products, nearly all far from 0, which interval arithmetic decides alone.
+    let mut enclosures: Vec<Option<(Interval, Interval)>> = Vec::new();
     for s in sides {
         let (sa, sb) = piece.local(s);
+        let here = enclosure(&sa).zip(enclosure(&sb));
         let mut parallel = false;
-        for (ua, ub) in &out {
+        for ((ua, ub), there) in out.iter().zip(&enclosures) {
+            if let (Some((xa, xb)), Some((ya, yb))) = (there, &here) {
+                let cross = xa.mul(yb).zip(xb.mul(ya)).and_then(|(p, q)| p.sub(&q));
+                if cross.is_some_and(|c| c.lo > 0.0 || c.hi < 0.0) {
+                    continue;
+                }
+            }
             let cross = ua.clone() * sb.clone() - ub.clone() * sa.clone();
             if d.sign(&cross)? == Ordering::Equal {
                 parallel = true;
@@ -68,6 +78,7 @@ fn unique_directions(
         }
         if !parallel {
             out.push((sa, sb));
+            enclosures.push(here);
         }
     }
     Ok(out)
