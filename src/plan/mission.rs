@@ -2,7 +2,8 @@
 //! `"obstacles"` and a `"vehicle"`, checked by [`corners_detect::checker`]. See docs/plan.md.
 
 use super::{
-    as_obj, field_err, kind, millis, number, parse_cells, vect, vects, Obj, PlanError, PlanReport,
+    as_obj, field_err, kind, millis, number, parse_cells, vect, vects, write_intervals, Obj,
+    PlanError, PlanReport,
 };
 use crate::compile::{compile, CompiledRegion};
 use crate::detect::checker::{
@@ -101,18 +102,13 @@ impl fmt::Display for MissionReport {
                     millis(lo, -1.0),
                     millis(hi, 1.0)
                 )?;
-            } else {
-                for (k, [lo, hi]) in c.intervals.iter().enumerate() {
-                    if k > 0 {
-                        write!(f, ", ")?;
-                    }
-                    write!(f, "[{}, {}]", millis(*lo, -1.0), millis(*hi, 1.0))?;
+                if c.coarsened {
+                    write!(f, " (later intervals merged)")?;
                 }
+                writeln!(f)?;
+            } else {
+                write_intervals(f, &c.intervals, c.coarsened)?;
             }
-            if c.coarsened {
-                write!(f, " (later intervals merged)")?;
-            }
-            writeln!(f)?;
         }
         Ok(())
     }

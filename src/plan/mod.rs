@@ -227,6 +227,25 @@ impl PlanReport {
 }
 
 /// Rounds down (`dir < 0`) or up to the millisecond, for printing.
+/// Conflict intervals as `[lo, hi], ...` in whole milliseconds rounded outward, then a note
+/// when later intervals were merged, and the end of the line.
+pub(crate) fn write_intervals(
+    f: &mut fmt::Formatter<'_>,
+    intervals: &[[f64; 2]],
+    coarsened: bool,
+) -> fmt::Result {
+    for (k, [lo, hi]) in intervals.iter().enumerate() {
+        if k > 0 {
+            write!(f, ", ")?;
+        }
+        write!(f, "[{}, {}]", millis(*lo, -1.0), millis(*hi, 1.0))?;
+    }
+    if coarsened {
+        write!(f, " (later intervals merged)")?;
+    }
+    writeln!(f)
+}
+
 pub(crate) fn millis(t: f64, dir: f64) -> String {
     let ms = t * 1000.0;
     let r = if dir < 0.0 { ms.floor() } else { ms.ceil() };
@@ -259,16 +278,7 @@ impl fmt::Display for PlanReport {
                 c.cell,
                 c.cell_name
             )?;
-            for (k, [lo, hi]) in c.intervals.iter().enumerate() {
-                if k > 0 {
-                    write!(f, ", ")?;
-                }
-                write!(f, "[{}, {}]", millis(*lo, -1.0), millis(*hi, 1.0))?;
-            }
-            if c.coarsened {
-                write!(f, " (later intervals merged)")?;
-            }
-            writeln!(f)?;
+            write_intervals(f, &c.intervals, c.coarsened)?;
         }
         Ok(())
     }

@@ -13,23 +13,7 @@ use corners::detect::checker::{
 use corners::detect::Vect2;
 use nalgebra::{Point2, Point3};
 
-/// xorshift64*, so failures reproduce.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-}
+use crate::rng::Rng;
 
 /// The vehicle: a rectangle 40 wide, 20 high (half-sizes 20, 10), reaching 5 below and above.
 const HW: f64 = 20.0;

@@ -12,6 +12,7 @@ mod program;
 mod readme;
 mod region_oracle;
 mod region_snapshots;
+mod rng;
 mod symbolic;
 mod tools;
 mod verify;
