@@ -556,3 +556,129 @@ proptest! {
         agree_at(&f, &points)?;
     }
 }
+
+/// The formula's verdict at the exact point `(xo, yo)` (the `f64` values as rationals) and the
+/// parameters, decided in rational arithmetic (`compare::decide`); `None` where undecided.
+fn exact_verdict(f: &Formula, params: &[String], values: &[f64], xo: f64, yo: f64) -> Option<bool> {
+    let q = |x: f64| Expr::num(Rational::from_float(x).expect("finite"));
+    let mut pairs = vec![("xo".to_string(), q(xo)), ("yo".to_string(), q(yo))];
+    pairs.extend(params.iter().cloned().zip(values.iter().map(|&v| q(v))));
+    corners::expr::compare::decide(&f.subs_all(&pairs))
+}
+
+/// Conservative evaluation (`Program::eval_conservative`) on every example: within 1e-12 to
+/// 1e-6 of the boundary it is never "safe" where the exact (rational) verdict is "unsafe", nor
+/// where plain evaluation says "unsafe"; away from the boundary it rarely differs from plain
+/// evaluation (the counts are printed, and bounded).
+#[test]
+fn conservative_evaluation_never_misses_near_the_boundary() {
+    use corners::detect::program::Enclosure;
+    let mut rng = Rng(0xc0_5e_7a_71);
+    let (mut near, mut exact_unsafe, mut undecided, mut near_differ) = (0, 0, 0, 0);
+    let (mut away, mut away_differ, mut plain_misses) = (0usize, 0usize, 0usize);
+    for name in &example_names() {
+        let spec = example(name);
+        let region = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let compiled = compile(&region.formula, &region.params).unwrap();
+        let program = compiled.program().unwrap();
+        let params = vec![1.0; region.params.len()];
+        let mut scratch = vec![0.0; program.n_regs()];
+        let mut regs = vec![Enclosure::UNWRITTEN; program.n_regs()];
+        let mut reach = vec![false; program.code().len()];
+        let mut both = |x: f64, y: f64| {
+            let plain = program.eval(&params, x, y, &mut scratch);
+            let cons = program.eval_conservative(&params, x, y, &mut regs, &mut reach);
+            (plain, cons)
+        };
+        // Away from the boundary: uniform points.
+        let (mut unsafe_pts, mut safe_pts) = (Vec::new(), Vec::new());
+        let (mut differ, mut total) = (0, 0);
+        for _ in 0..20_000 {
+            let (x, y) = (rng.uniform(-40.0, 40.0), rng.uniform(-40.0, 40.0));
+            let (plain, cons) = both(x, y);
+            total += 1;
+            differ += usize::from(plain != cons);
+            match plain {
+                Ok(true) => unsafe_pts.push((x, y)),
+                Ok(false) => safe_pts.push((x, y)),
+                Err(_) => {}
+            }
+            assert!(
+                !(plain == Ok(true) && cons == Ok(false)),
+                "{name}: conservative safe where plain is unsafe at ({x:?}, {y:?})"
+            );
+        }
+        // The Root example's transition points are unknown to conservative evaluation.
+        if !compiled.code.iter().any(|op| matches!(op, Op::Root { .. })) {
+            assert!(
+                differ * 200 <= total,
+                "{name}: {differ} of {total} uniform points differ from plain evaluation"
+            );
+        }
+        println!("{name}: {differ} of {total} uniform points differ");
+        away += total;
+        away_differ += differ;
+        assert!(!unsafe_pts.is_empty() && !safe_pts.is_empty(), "{name}");
+        // Near the boundary: bisect unsafe-safe segments, then step off by 1e-12 .. 1e-6.
+        for _ in 0..40 {
+            let u0 = unsafe_pts[(rng.next() % unsafe_pts.len() as u64) as usize];
+            let s0 = safe_pts[(rng.next() % safe_pts.len() as u64) as usize];
+            let (mut u, mut s) = (u0, s0);
+            for _ in 0..200 {
+                let m = (0.5 * (u.0 + s.0), 0.5 * (u.1 + s.1));
+                if m == u || m == s {
+                    break;
+                }
+                match both(m.0, m.1).0 {
+                    Ok(true) => u = m,
+                    Ok(false) => s = m,
+                    Err(_) => break,
+                }
+            }
+            let len = (s0.0 - u0.0).hypot(s0.1 - u0.1);
+            let dir = ((s0.0 - u0.0) / len, (s0.1 - u0.1) / len);
+            // The last unsafe and safe floats of the bisection and their neighbours (where
+            // plain evaluation may err), then points 1e-12 .. 1e-6 off the boundary.
+            let mut pts = vec![u, s, (step(u.0, true), u.1), (u.0, step(u.1, false))];
+            pts.extend((0..8).map(|k| {
+                let d = 10f64.powf(rng.uniform(-12.0, -6.0)) * if k % 2 == 0 { 1.0 } else { -1.0 };
+                (u.0 + d * dir.0, u.1 + d * dir.1)
+            }));
+            for (x, y) in pts {
+                let (plain, cons) = both(x, y);
+                let exact = exact_verdict(&region.formula, &region.params, &params, x, y);
+                near += 1;
+                near_differ += usize::from(plain != cons);
+                match exact {
+                    None => undecided += 1,
+                    Some(true) => {
+                        exact_unsafe += 1;
+                        plain_misses += usize::from(plain == Ok(false));
+                    }
+                    Some(false) => {}
+                }
+                assert!(
+                    !(exact == Some(true) && cons == Ok(false)),
+                    "{name}: conservative safe where the exact verdict is unsafe at ({x:?}, {y:?})"
+                );
+                assert!(
+                    !(plain == Ok(true) && cons == Ok(false)),
+                    "{name}: conservative safe where plain is unsafe at ({x:?}, {y:?})"
+                );
+            }
+        }
+    }
+    println!(
+        "near the boundary: {near} points, {exact_unsafe} exactly unsafe ({plain_misses} of them \
+         safe in plain evaluation), {undecided} undecided exactly, {near_differ} differ from \
+         plain; away: {away_differ} of {away} differ"
+    );
+    assert!(
+        exact_unsafe * 3 >= near,
+        "too few exactly unsafe points: {exact_unsafe} of {near}"
+    );
+    assert!(
+        undecided * 10 <= near,
+        "the exact reference decides too few points: {undecided}"
+    );
+}

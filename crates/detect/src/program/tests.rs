@@ -1,0 +1,500 @@
+extern crate std;
+use super::*;
+use proptest::prelude::*;
+use std::vec;
+
+fn prog<'a>(code: &'a [Op], consts: &'a [f64], n_regs: usize) -> Program<'a> {
+    Program::new(code, consts, n_regs, 0).unwrap()
+}
+
+#[test]
+fn validation_table() {
+    use ProgramError::*;
+    let ret = Op::Ret { value: true };
+    let cases: &[(&[Op], usize, usize, ProgramError)] = &[
+        (&[], 2, 0, Empty),
+        (&[ret], 1, 0, TooFewRegisters),
+        (&[ret], 2, 1, TooFewRegisters),
+        (&[ret], 3, usize::MAX, TooFewRegisters),
+        (&[Op::Neg { dst: 0, a: 1 }], 2, 0, FallsOffEnd),
+        (
+            &[Op::Neg { dst: 2, a: 1 }, ret],
+            2,
+            0,
+            BadRegister { pc: 0, reg: 2 },
+        ),
+        (
+            &[Op::Add { dst: 0, a: 1, b: 9 }, ret],
+            2,
+            0,
+            BadRegister { pc: 0, reg: 9 },
+        ),
+        (
+            &[Op::Const { dst: 0, k: 1 }, ret],
+            2,
+            0,
+            BadConst { pc: 0, k: 1 },
+        ),
+        (
+            &[
+                Op::OddRoot {
+                    dst: 0,
+                    a: 0,
+                    k: 5,
+                    odd: true,
+                },
+                ret,
+            ],
+            2,
+            0,
+            BadConst { pc: 0, k: 5 },
+        ),
+        (
+            &[Op::Jump { to: 2 }, ret],
+            2,
+            0,
+            BadJump { pc: 0, target: 2 },
+        ),
+        (
+            &[ret, Op::Jump { to: 1 }, ret],
+            2,
+            0,
+            BadJump { pc: 1, target: 1 },
+        ),
+        (
+            &[
+                Op::Branch {
+                    a: 0,
+                    cmp: Cmp::Lt,
+                    b: 1,
+                    then: 1,
+                    other: 0,
+                },
+                ret,
+            ],
+            2,
+            0,
+            BadJump { pc: 0, target: 0 },
+        ),
+    ];
+    for (code, n_regs, n_params, err) in cases {
+        assert_eq!(
+            Program::new(code, &[1.0], *n_regs, *n_params),
+            Err(*err),
+            "{code:?} n_regs={n_regs} n_params={n_params}"
+        );
+    }
+}
+
+#[test]
+fn eval_checks_slices() {
+    let code = [Op::Ret { value: false }];
+    let p = Program::new(&code, &[], 3, 1).unwrap();
+    assert_eq!(
+        p.eval(&[], 0.0, 0.0, &mut [0.0; 3]),
+        Err(ProgramError::ParamCount {
+            expected: 1,
+            found: 0
+        })
+    );
+    assert_eq!(
+        p.eval(&[1.0], 0.0, 0.0, &mut [0.0; 2]),
+        Err(ProgramError::ScratchTooSmall {
+            needed: 3,
+            found: 2
+        })
+    );
+    assert_eq!(p.eval(&[1.0], 0.0, 0.0, &mut [0.0; 8]), Ok(false));
+}
+
+/// NaN: a relation is false, its `Ne` true; `Fail` is `NoBranch`.
+#[test]
+fn nan_and_fail() {
+    // r2 = sqrt(xo); if r2 >= yo { ret true } else { fail }
+    let code = [
+        Op::Sqrt { dst: 2, a: 0 },
+        Op::Branch {
+            a: 2,
+            cmp: Cmp::Ge,
+            b: 1,
+            then: 2,
+            other: 3,
+        },
+        Op::Ret { value: true },
+        Op::Fail,
+    ];
+    let p = prog(&code, &[], 3);
+    let mut s = [0.0; 3];
+    assert_eq!(p.eval(&[], 4.0, 1.0, &mut s), Ok(true));
+    assert_eq!(p.eval(&[], -4.0, 1.0, &mut s), Err(ProgramError::NoBranch));
+    for (cmp, nan_holds) in [
+        (Cmp::Lt, false),
+        (Cmp::Le, false),
+        (Cmp::Eq, false),
+        (Cmp::Ne, true),
+        (Cmp::Ge, false),
+        (Cmp::Gt, false),
+    ] {
+        assert_eq!(cmp.holds(f64::NAN, 1.0), nan_holds, "{cmp:?}");
+        assert_eq!(cmp.holds(1.0, f64::NAN), nan_holds, "{cmp:?}");
+    }
+}
+
+/// Each arithmetic instruction against the `f64` operation it stands for.
+#[test]
+fn arithmetic_table() {
+    let x = -8.0f64;
+    let y = 3.0f64;
+    let cases: &[(Op, f64)] = &[
+        (Op::Add { dst: 2, a: 0, b: 1 }, x + y),
+        (Op::Sub { dst: 2, a: 0, b: 1 }, x - y),
+        (Op::Mul { dst: 2, a: 0, b: 1 }, x * y),
+        (Op::Div { dst: 2, a: 0, b: 1 }, x / y),
+        (Op::Neg { dst: 2, a: 0 }, 8.0),
+        (Op::Powi { dst: 2, a: 0, n: 3 }, -512.0),
+        (
+            Op::Powi {
+                dst: 2,
+                a: 0,
+                n: -2,
+            },
+            1.0 / 64.0,
+        ),
+        (
+            Op::OddRoot {
+                dst: 2,
+                a: 0,
+                k: 0,
+                odd: true,
+            },
+            -2.0,
+        ),
+        (
+            Op::OddRoot {
+                dst: 2,
+                a: 0,
+                k: 1,
+                odd: false,
+            },
+            4.0,
+        ),
+        (Op::Abs { dst: 2, a: 0 }, 8.0),
+        (Op::Powf { dst: 2, a: 1, b: 1 }, 27.0),
+    ];
+    let consts = [1.0 / 3.0, 2.0 / 3.0];
+    for (op, want) in cases {
+        let code = [*op, Op::Copy { dst: 0, a: 2 }, Op::Ret { value: true }];
+        let p = prog(&code, &consts, 3);
+        let mut s = [0.0; 3];
+        p.eval(&[], x, y, &mut s).unwrap();
+        let got = s[2];
+        assert!(
+            (got - want).abs() <= 1e-12 * want.abs(),
+            "{op:?}: {got} != {want}"
+        );
+    }
+}
+
+/// `(-0) + (-0)` is `-0`, the tree walk's sum `0 + (-0) + (-0)` is `+0`: `AddZ` matches.
+#[test]
+fn signed_zero_sums() {
+    let code = [
+        Op::AddZ { dst: 2, a: 0, b: 1 },
+        Op::Add { dst: 3, a: 0, b: 1 },
+        Op::Ret { value: true },
+    ];
+    let p = prog(&code, &[], 4);
+    let mut s = [0.0; 4];
+    p.eval(&[], -0.0, -0.0, &mut s).unwrap();
+    assert!(s[2].is_sign_positive() && s[3].is_sign_negative());
+}
+
+#[cfg(feature = "std")]
+#[test]
+fn powi_is_std_powi() {
+    for x in [0.0, -0.0, 1.5, -2.25, 1e-300, 7.0, f64::INFINITY, f64::NAN] {
+        for n in [-7, -1, 0, 1, 2, 3, 8, 31, i32::MIN, i32::MAX] {
+            let code = [Op::Powi { dst: 0, a: 0, n }, Op::Ret { value: true }];
+            let p = prog(&code, &[], 2);
+            let mut s = [0.0; 2];
+            p.eval(&[], x, 0.0, &mut s).unwrap();
+            let want = f64::powi(x, n);
+            assert!(
+                s[0].to_bits() == want.to_bits() || (s[0].is_nan() && want.is_nan()),
+                "{x}^{n}"
+            );
+        }
+    }
+}
+
+fn any_op() -> impl Strategy<Value = Op> {
+    let r = 0u32..12;
+    let t = 0u32..24;
+    prop_oneof![
+        (r.clone(), 0u32..4).prop_map(|(dst, k)| Op::Const { dst, k }),
+        (r.clone(), r.clone()).prop_map(|(dst, a)| Op::Copy { dst, a }),
+        (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::Add { dst, a, b }),
+        (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::SubZ { dst, a, b }),
+        (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::Div { dst, a, b }),
+        (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::Powf { dst, a, b }),
+        (r.clone(), r.clone(), any::<i32>()).prop_map(|(dst, a, n)| Op::Powi { dst, a, n }),
+        (r.clone(), r.clone(), 0u32..4, any::<bool>()).prop_map(|(dst, a, k, odd)| Op::OddRoot {
+            dst,
+            a,
+            k,
+            odd
+        }),
+        (r.clone(), r.clone()).prop_map(|(dst, a)| Op::Log { dst, a }),
+        (r.clone(), r.clone(), t.clone(), t.clone()).prop_map(|(a, b, then, other)| {
+            Op::Branch {
+                a,
+                cmp: Cmp::Le,
+                b,
+                then,
+                other,
+            }
+        }),
+        t.prop_map(|to| Op::Jump { to }),
+        any::<bool>().prop_map(|value| Op::Ret { value }),
+        Just(Op::Fail),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
+    /// Random (mostly malformed) programs: `new` rejects or accepts, and an accepted one
+    /// evaluates without panicking in at most `code.len()` steps (forward jumps only).
+    #[test]
+    fn random_programs_never_panic(
+        code in proptest::collection::vec(any_op(), 0..20),
+        n_regs in 0usize..12,
+        n_consts in 0usize..4,
+        n_params in 0usize..3,
+        xo in -10.0f64..10.0,
+        yo in -10.0f64..10.0,
+    ) {
+        let consts = [0.5, -1.0, 1.0 / 3.0, 2.0];
+        if let Ok(p) = Program::new(&code, &consts[..n_consts], n_regs, n_params) {
+            let mut s = [0.0; 12];
+            let params = [1.0, 2.0, 3.0];
+            let _ = p.eval(&params[..n_params], xo, yo, &mut s);
+            let _ = p.eval(&params[..n_params], f64::NAN, yo, &mut s);
+        }
+    }
+}
+
+mod conservative {
+    use super::*;
+    use crate::program::Enclosure;
+
+    fn both(
+        p: &Program,
+        xo: f64,
+        yo: f64,
+    ) -> (Result<bool, ProgramError>, Result<bool, ProgramError>) {
+        let mut s = vec![0.0; p.n_regs()];
+        let mut regs = vec![Enclosure::UNWRITTEN; p.n_regs()];
+        let mut reach = vec![false; p.code().len()];
+        (
+            p.eval(&[], xo, yo, &mut s),
+            p.eval_conservative(&[], xo, yo, &mut regs, &mut reach),
+        )
+    }
+
+    /// `if xo CMP yo { ret true } else { ret false }`, negated by swapping the targets.
+    fn relation(cmp: Cmp, negated: bool) -> [Op; 3] {
+        let (then, other) = if negated { (2, 1) } else { (1, 2) };
+        [
+            Op::Branch {
+                a: 0,
+                cmp,
+                b: 1,
+                then,
+                other,
+            },
+            Op::Ret { value: true },
+            Op::Ret { value: false },
+        ]
+    }
+
+    /// On exact inputs every comparison is decided, NaN included (`Ne` true, the others
+    /// false), negated or not: conservative evaluation is plain evaluation there.
+    #[test]
+    fn points_decide_like_plain_evaluation() {
+        let values = [-1.0, 0.0, -0.0, 2.5, f64::INFINITY, f64::NAN];
+        for cmp in [Cmp::Lt, Cmp::Le, Cmp::Eq, Cmp::Ne, Cmp::Ge, Cmp::Gt] {
+            for negated in [false, true] {
+                let code = relation(cmp, negated);
+                let p = prog(&code, &[], 2);
+                for x in values {
+                    for y in values {
+                        let (plain, cons) = both(&p, x, y);
+                        assert_eq!(plain, cons, "{cmp:?} negated={negated} ({x}, {y})");
+                    }
+                }
+            }
+        }
+    }
+
+    /// A `piecewise` whose condition is undecided: both branches run and the joined register
+    /// holds their hull; `Fail` reachable gives `NoBranch` unless a path says unsafe.
+    #[test]
+    fn undecided_branches_take_both_paths() {
+        // r3 = 0.1 (widened); r4 = if xo * r3 <= yo { 0 } else { 10 }; unsafe iff r4 <= 5 - ...
+        let code = [
+            Op::Const { dst: 3, k: 0 },
+            Op::Mul { dst: 5, a: 0, b: 3 },
+            Op::Branch {
+                a: 5,
+                cmp: Cmp::Le,
+                b: 1,
+                then: 3,
+                other: 6,
+            },
+            Op::Const { dst: 6, k: 1 },
+            Op::Copy { dst: 4, a: 6 },
+            Op::Jump { to: 8 },
+            Op::Const { dst: 7, k: 2 },
+            Op::Copy { dst: 4, a: 7 },
+            // unsafe iff r4 >= 5
+            Op::Const { dst: 8, k: 3 },
+            Op::Branch {
+                a: 4,
+                cmp: Cmp::Ge,
+                b: 8,
+                then: 10,
+                other: 11,
+            },
+            Op::Ret { value: true },
+            Op::Ret { value: false },
+        ];
+        let consts = [0.1, 0.0, 10.0, 5.0];
+        let p = prog(&code, &consts, 9);
+        // Decided: 3 * 0.1 <= 1 -> r4 = 0 -> safe; 3 * 0.1 > 0.1 -> r4 = 10 -> unsafe.
+        assert_eq!(both(&p, 3.0, 1.0), (Ok(false), Ok(false)));
+        assert_eq!(both(&p, 3.0, 0.1), (Ok(true), Ok(true)));
+        // Undecided (3 * 0.1 rounds above 0.3): r4 in [0, 10], unsafe.
+        let y = 3.0 * 0.1;
+        assert_eq!(both(&p, 3.0, y), (Ok(false), Ok(true)));
+        // Fail on one side of an undecided branch, safe on the other: NoBranch.
+        let code = [
+            Op::Const { dst: 2, k: 0 },
+            Op::Mul { dst: 3, a: 0, b: 2 },
+            Op::Branch {
+                a: 3,
+                cmp: Cmp::Le,
+                b: 1,
+                then: 3,
+                other: 4,
+            },
+            Op::Ret { value: false },
+            Op::Fail,
+        ];
+        let p = prog(&code, &[0.1], 4);
+        assert_eq!(both(&p, 3.0, y).1, Err(ProgramError::NoBranch));
+        assert_eq!(both(&p, 3.0, 1.0).1, Ok(false));
+    }
+
+    /// Partly undefined operands: `sqrt` of `[-u, v]` may be NaN, so `sqrt(..) >= 0` is
+    /// undecided; surely undefined ones decide (`>=` false, `!=` true).
+    #[test]
+    fn undefined_values() {
+        for (cmp, want) in [(Cmp::Ge, Ok(false)), (Cmp::Ne, Ok(true))] {
+            // sqrt(xo - 0.1 * 10) CMP 0
+            let code = [
+                Op::Const { dst: 2, k: 0 },
+                Op::Const { dst: 3, k: 1 },
+                Op::Mul { dst: 4, a: 2, b: 3 },
+                Op::Sub { dst: 5, a: 0, b: 4 },
+                Op::Sqrt { dst: 6, a: 5 },
+                Op::Const { dst: 7, k: 2 },
+                Op::Branch {
+                    a: 6,
+                    cmp,
+                    b: 7,
+                    then: 7 + 1,
+                    other: 9,
+                },
+                Op::Ret { value: true },
+                Op::Ret { value: true },
+                Op::Ret { value: false },
+            ];
+            // (jump targets: the Branch is at 6, then = 8 -> Ret true, other = 9 -> Ret false)
+            let p = prog(&code, &[0.1, 10.0, 0.0], 8);
+            assert_eq!(both(&p, -5.0, 0.0).1, want, "{cmp:?}: surely undefined");
+            assert_eq!(both(&p, 1.0, 0.0).1, Ok(true), "{cmp:?}: maybe undefined");
+            assert_eq!(both(&p, 5.0, 0.0).1, Ok(cmp == Cmp::Ge || cmp == Cmp::Ne));
+        }
+    }
+
+    fn value_op() -> impl Strategy<Value = Op> {
+        let r = 0u32..12;
+        let un = |f: fn(u32, u32) -> Op| (0u32..12, 0u32..12).prop_map(move |(d, a)| f(d, a));
+        prop_oneof![
+            any_op(),
+            (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::Mul { dst, a, b }),
+            (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::Sub { dst, a, b }),
+            (r.clone(), r.clone(), -4i32..5).prop_map(|(dst, a, n)| Op::Powi { dst, a, n }),
+            un(|dst, a| Op::Sqrt { dst, a }),
+            un(|dst, a| Op::Sin { dst, a }),
+            un(|dst, a| Op::Cos { dst, a }),
+            un(|dst, a| Op::Tan { dst, a }),
+            un(|dst, a| Op::Asin { dst, a }),
+            un(|dst, a| Op::Acos { dst, a }),
+            un(|dst, a| Op::Atan { dst, a }),
+            un(|dst, a| Op::Exp { dst, a }),
+            un(|dst, a| Op::Abs { dst, a }),
+            un(|dst, a| Op::Neg { dst, a }),
+            (r.clone(), r.clone(), 0u32..24, 0u32..24).prop_map(|(a, b, then, other)| {
+                Op::Branch {
+                    a,
+                    cmp: Cmp::Gt,
+                    b,
+                    then,
+                    other,
+                }
+            }),
+            (r.clone(), r, 0u32..24, 0u32..24).prop_map(|(a, b, then, other)| {
+                Op::Branch {
+                    a,
+                    cmp: Cmp::Ne,
+                    b,
+                    then,
+                    other,
+                }
+            }),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 4000, ..ProptestConfig::default() })]
+        /// Random programs: every plain `f64` value lies in its enclosure, so conservative
+        /// evaluation is never "safe" where plain evaluation is "unsafe", and never panics.
+        #[test]
+        fn never_safe_where_plain_is_unsafe(
+            code in proptest::collection::vec(value_op(), 1..24),
+            xo in prop_oneof![-10.0f64..10.0, Just(0.0), Just(1.0), Just(f64::NAN)],
+            yo in prop_oneof![-1e3f64..1e3, Just(-1.0), Just(f64::INFINITY)],
+        ) {
+            let consts = [0.5, -1.0, 1.0 / 3.0, 2.0];
+            let mut code = code;
+            let len = code.len() as u32 + 1;
+            for op in &mut code {
+                // Jumps within the program, so that most programs validate.
+                match op {
+                    Op::Branch { then, other, .. } => (*then, *other) = (*then % len, *other % len),
+                    Op::Jump { to } => *to %= len,
+                    _ => {}
+                }
+            }
+            code.push(Op::Ret { value: false });
+            if let Ok(p) = Program::new(&code, &consts, 12, 0) {
+                let (plain, cons) = both(&p, xo, yo);
+                prop_assert!(!(plain == Ok(true) && cons == Ok(false)), "{:?} {:?}", plain, cons);
+                if plain == Err(ProgramError::NoBranch) {
+                    prop_assert_ne!(cons, Ok(false));
+                }
+            }
+        }
+    }
+}
