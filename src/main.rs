@@ -47,6 +47,10 @@ enum Command {
         /// Read points from FILE instead of standard input.
         #[arg(long, value_name = "FILE")]
         points: Option<PathBuf>,
+        /// Outward-rounded evaluation: `safe` only where the formula is false over the reals
+        /// (rounding can only turn safe into unsafe).
+        #[arg(long)]
+        conservative: bool,
     },
     /// Draw the unsafe region, the trajectory, transition points and notches (SVG or PNG).
     Plot {
@@ -122,7 +126,12 @@ fn run(command: Command) -> Result<(), String> {
             standalone,
             output,
         } => region(&spec, &sets, format, stats, standalone, output.as_deref()),
-        Command::Check { spec, sets, points } => check(&spec, &sets, points.as_deref()),
+        Command::Check {
+            spec,
+            sets,
+            points,
+            conservative,
+        } => check(&spec, &sets, points.as_deref(), conservative),
         Command::Plot {
             spec,
             sets,
@@ -235,7 +244,12 @@ fn emit(output: Option<&Path>, text: &str) -> Result<(), String> {
     }
 }
 
-fn check(path: &Path, sets: &[String], points: Option<&Path>) -> Result<(), String> {
+fn check(
+    path: &Path,
+    sets: &[String],
+    points: Option<&Path>,
+    conservative: bool,
+) -> Result<(), String> {
     let sets = parse_sets(sets)?;
     let loaded = load(path, &sets)?;
     if !loaded.params().is_empty() {
@@ -252,6 +266,8 @@ fn check(path: &Path, sets: &[String], points: Option<&Path>) -> Result<(), Stri
         .program()
         .map_err(|e| format!("{}: {e}", path.display()))?;
     let mut scratch = vec![0.0; program.n_regs()];
+    let mut regs = vec![corners::detect::program::Enclosure::UNWRITTEN; program.n_regs()];
+    let mut reach = vec![false; program.code().len()];
     let reader: Box<dyn BufRead> = match points {
         Some(p) => Box::new(std::io::BufReader::new(
             std::fs::File::open(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?,
@@ -272,9 +288,12 @@ fn check(path: &Path, sets: &[String], points: Option<&Path>) -> Result<(), Stri
                 n + 1
             )
         })?;
-        let verdict = program
-            .eval(&[], x, y, &mut scratch)
-            .map_err(|e| format!("{source}:{}: {e}", n + 1))?;
+        let verdict = if conservative {
+            program.eval_conservative(&[], x, y, &mut regs, &mut reach)
+        } else {
+            program.eval(&[], x, y, &mut scratch)
+        };
+        let verdict = verdict.map_err(|e| format!("{source}:{}: {e}", n + 1))?;
         writeln!(out, "{}", if verdict { "unsafe" } else { "safe" }).map_err(|e| e.to_string())?;
     }
     out.flush().map_err(|e| e.to_string())
