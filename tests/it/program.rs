@@ -573,7 +573,7 @@ fn exact_verdict(f: &Formula, params: &[String], values: &[f64], xo: f64, yo: f6
 #[test]
 fn conservative_evaluation_never_misses_near_the_boundary() {
     use corners::detect::program::Enclosure;
-    let mut rng = Rng(0xc0_5e_7a_71);
+    let mut rng = Rng(0xc05e_7a71);
     let (mut near, mut exact_unsafe, mut undecided, mut near_differ) = (0, 0, 0, 0);
     let (mut away, mut away_differ, mut plain_misses) = (0usize, 0usize, 0usize);
     for name in &example_names() {
@@ -681,4 +681,36 @@ fn conservative_evaluation_never_misses_near_the_boundary() {
         undecided * 10 <= near,
         "the exact reference decides too few points: {undecided}"
     );
+}
+
+/// `Program::eval_batch` on every example (20,000 points each, a last partial batch): the
+/// scalar verdicts, bit for bit.
+#[test]
+fn batch_evaluation_is_scalar_evaluation() {
+    use corners::detect::program::{Lanes, LANES};
+    let mut rng = Rng(0x0ba7_c4e5);
+    for name in &example_names() {
+        let spec = example(name);
+        let region = corners::region::generate(&spec).unwrap();
+        let compiled = compile(&region.formula, &region.params).unwrap();
+        let program = compiled.program().unwrap();
+        let params = vec![1.0; region.params.len()];
+        let n = 20_000 + 17;
+        let xo: Vec<f64> = (0..n).map(|_| rng.uniform(-40.0, 40.0)).collect();
+        let yo: Vec<f64> = (0..n).map(|_| rng.uniform(-40.0, 40.0)).collect();
+        let mut out = vec![false; n];
+        let mut regs: Vec<Lanes> = vec![[0.0; LANES]; program.n_regs()];
+        let mut reach = vec![0u64; program.code().len()];
+        program
+            .eval_batch(&params, &xo, &yo, &mut out, &mut regs, &mut reach)
+            .unwrap();
+        let mut scratch = vec![0.0; program.n_regs()];
+        let mut n_unsafe = 0;
+        for i in 0..n {
+            let want = program.eval(&params, xo[i], yo[i], &mut scratch).unwrap();
+            assert_eq!(out[i], want, "{name} at ({:?}, {:?})", xo[i], yo[i]);
+            n_unsafe += usize::from(want);
+        }
+        assert!(n_unsafe > 0, "{name}: no unsafe point");
+    }
 }

@@ -24,6 +24,10 @@
 //! ([`conservative`]): rounding can only turn "safe" into "unsafe", so its "safe" is a proof
 //! over the reals. Away from the boundary its verdict is [`Program::eval`]'s.
 //!
+//! # Batches
+//! [`Program::eval_batch`] evaluates a slice of obstacles [`LANES`] at a time, with the verdicts
+//! of [`Program::eval`] bit for bit.
+//!
 //! # Safety of untrusted programs
 //! A [`Program`] is validated when it is made ([`Program::new`]): every register, constant
 //! and jump target is in range, jumps go forward only, and control cannot run past the last
@@ -49,7 +53,9 @@
 
 use core::fmt;
 
+mod batch;
 pub mod conservative;
+pub use batch::{BatchError, Lanes, LANES};
 pub use conservative::Enclosure;
 
 /// A register index (into the scratch slice).
@@ -389,6 +395,15 @@ pub enum ProgramError {
         /// The length of the slice given.
         found: usize,
     },
+    /// [`Program::eval_batch`] got slices of different lengths.
+    LengthMismatch {
+        /// The length of `xo`.
+        xo: usize,
+        /// The length of `yo`.
+        yo: usize,
+        /// The length of `out`.
+        out: usize,
+    },
     /// The program has no instructions.
     Empty,
     /// `n_regs < 2 + n_params`: no room for `xo`, `yo` and the parameters.
@@ -431,6 +446,10 @@ impl fmt::Display for ProgramError {
                     "the program needs {needed} scratch registers, {found} given"
                 )
             }
+            ProgramError::LengthMismatch { xo, yo, out } => write!(
+                f,
+                "batch slices of different lengths: xo {xo}, yo {yo}, out {out}"
+            ),
             ProgramError::Empty => f.write_str("the program has no instructions"),
             ProgramError::TooFewRegisters => {
                 f.write_str("fewer registers than xo, yo and the parameters need")

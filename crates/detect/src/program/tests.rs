@@ -2,6 +2,7 @@ extern crate std;
 use super::*;
 use proptest::prelude::*;
 use std::vec;
+use std::vec::Vec;
 
 fn prog<'a>(code: &'a [Op], consts: &'a [f64], n_regs: usize) -> Program<'a> {
     Program::new(code, consts, n_regs, 0).unwrap()
@@ -283,7 +284,7 @@ proptest! {
     }
 }
 
-mod conservative {
+mod conservative_ops {
     use super::*;
     use crate::program::Enclosure;
 
@@ -427,7 +428,7 @@ mod conservative {
         }
     }
 
-    fn value_op() -> impl Strategy<Value = Op> {
+    pub(super) fn value_op() -> impl Strategy<Value = Op> {
         let r = 0u32..12;
         let un = |f: fn(u32, u32) -> Op| (0u32..12, 0u32..12).prop_map(move |(d, a)| f(d, a));
         prop_oneof![
@@ -477,17 +478,7 @@ mod conservative {
             yo in prop_oneof![-1e3f64..1e3, Just(-1.0), Just(f64::INFINITY)],
         ) {
             let consts = [0.5, -1.0, 1.0 / 3.0, 2.0];
-            let mut code = code;
-            let len = code.len() as u32 + 1;
-            for op in &mut code {
-                // Jumps within the program, so that most programs validate.
-                match op {
-                    Op::Branch { then, other, .. } => (*then, *other) = (*then % len, *other % len),
-                    Op::Jump { to } => *to %= len,
-                    _ => {}
-                }
-            }
-            code.push(Op::Ret { value: false });
+            let code = with_targets(code);
             if let Ok(p) = Program::new(&code, &consts, 12, 0) {
                 let (plain, cons) = both(&p, xo, yo);
                 prop_assert!(!(plain == Ok(true) && cons == Ok(false)), "{:?} {:?}", plain, cons);
@@ -497,4 +488,133 @@ mod conservative {
             }
         }
     }
+}
+
+mod batch {
+    use super::conservative_ops::value_op;
+    use super::*;
+    use crate::program::{Lanes, LANES};
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
+        /// Random programs on up to 3 batches of random points (NaN, signed zeros): the batch
+        /// verdicts are the scalar ones, and a failing point is the first scalar failure.
+        #[test]
+        fn batch_is_scalar(
+            code in proptest::collection::vec(value_op(), 1..24),
+            pts in proptest::collection::vec(
+                (prop_oneof![-10.0f64..10.0, Just(-0.0), Just(f64::NAN)], -10.0f64..10.0),
+                0..(3 * LANES + 5),
+            ),
+        ) {
+            let consts = [0.5, -1.0, 1.0 / 3.0, 2.0];
+            // Every register written first (a read of a register no instruction on the path
+            // wrote sees stale scratch contents, which differ between evaluators).
+            let prelude = (3..12).map(|dst| Op::Copy { dst, a: dst % 3 });
+            let code = with_targets(prelude.chain(code).collect());
+            if let Ok(p) = Program::new(&code, &consts, 12, 1) {
+                let (xo, yo): (Vec<f64>, Vec<f64>) = pts.iter().copied().unzip();
+                let mut out = vec![false; xo.len()];
+                let mut regs: Vec<Lanes> = vec![[0.0; LANES]; 12];
+                let mut reach = vec![0u64; code.len()];
+                let got = p.eval_batch(&[0.25], &xo, &yo, &mut out, &mut regs, &mut reach);
+                let mut s = [0.0; 12];
+                let scalar: Vec<_> = pts.iter().map(|&(x, y)| p.eval(&[0.25], x, y, &mut s)).collect();
+                match scalar.iter().position(|v| v.is_err()) {
+                    Some(i) => prop_assert_eq!(got, Err(BatchError { index: i, error: ProgramError::NoBranch })),
+                    None => {
+                        prop_assert_eq!(got, Ok(()));
+                        let want: Vec<bool> = scalar.into_iter().map(Result::unwrap).collect();
+                        prop_assert_eq!(out, want);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn batch_checks_its_arguments() {
+        let code = [Op::Ret { value: true }];
+        let p = Program::new(&code, &[], 3, 1).unwrap();
+        let mut regs = vec![[0.0; LANES]; 3];
+        let mut reach = vec![0u64; 1];
+        let mut out = [false; 2];
+        let err = |error| Err(BatchError { index: 0, error });
+        assert_eq!(
+            p.eval_batch(&[], &[0.0; 2], &[0.0; 2], &mut out, &mut regs, &mut reach),
+            err(ProgramError::ParamCount {
+                expected: 1,
+                found: 0
+            })
+        );
+        assert_eq!(
+            p.eval_batch(
+                &[1.0],
+                &[0.0; 2],
+                &[0.0; 3],
+                &mut out,
+                &mut regs,
+                &mut reach
+            ),
+            err(ProgramError::LengthMismatch {
+                xo: 2,
+                yo: 3,
+                out: 2
+            })
+        );
+        assert_eq!(
+            p.eval_batch(
+                &[1.0],
+                &[0.0; 2],
+                &[0.0; 2],
+                &mut out,
+                &mut regs[..2],
+                &mut reach
+            ),
+            err(ProgramError::ScratchTooSmall {
+                needed: 3,
+                found: 2
+            })
+        );
+        assert_eq!(
+            p.eval_batch(&[1.0], &[0.0; 2], &[0.0; 2], &mut out, &mut regs, &mut []),
+            err(ProgramError::ScratchTooSmall {
+                needed: 1,
+                found: 0
+            })
+        );
+        assert_eq!(
+            p.eval_batch(
+                &[1.0],
+                &[0.0; 2],
+                &[0.0; 2],
+                &mut out,
+                &mut regs,
+                &mut reach
+            ),
+            Ok(())
+        );
+        assert_eq!(out, [true, true]);
+    }
+}
+
+/// `code` with its jump targets made forward and in range, and a final `Ret`: random
+/// programs that validate (with registers below 12).
+fn with_targets(mut code: Vec<Op>) -> Vec<Op> {
+    let n = code.len() as u32;
+    for (pc, op) in (0u32..).zip(&mut code) {
+        // A target in pc + 1 ..= n (the final Ret).
+        let forward = |t: u32| pc + 1 + t % (n - pc);
+        match *op {
+            Op::Branch {
+                ref mut then,
+                ref mut other,
+                ..
+            } => (*then, *other) = (forward(*then), forward(*other)),
+            Op::Jump { ref mut to } => *to = forward(*to),
+            _ => {}
+        }
+    }
+    code.push(Op::Ret { value: false });
+    code
 }

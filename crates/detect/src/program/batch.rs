@@ -1,0 +1,310 @@
+//! Batch evaluation: the program run on [`LANES`] obstacles at a time, bit for bit the
+//! verdicts of [`Program::eval`].
+//!
+//! The scalar interpreter pays one dispatch per instruction and point; here each instruction
+//! is dispatched once per batch and applied to all its lanes, so cheap arithmetic runs as a
+//! vectorisable loop. Control flow is tracked per lane by a bit mask of the lanes that reach
+//! each instruction (jumps only go forward, so one pass over the code in order sees every
+//! lane's path): a branch splits its mask between its two targets, `Ret` records the verdict
+//! of its lanes, and an instruction no lane reaches is skipped.
+//!
+//! Each lane computes exactly the operations of [`Program::eval`], in the same order, with the
+//! same elementary functions, so the verdicts are the scalar program's bit for bit. An
+//! instruction that every lane of the batch reaches stores all lanes; one that only some reach
+//! stores only theirs, so a register written on several paths (a `piecewise` value) keeps
+//! each lane's own. Cheap operations are computed for all lanes and the result blended; costly
+//! ones (roots, `sin`, `powf`, ...) run only for the lanes that reach them.
+
+use super::{math, Cmp, Op, Program, ProgramError};
+use crate::roots::{sign_change_root, MAX_DEGREE};
+
+/// Obstacles per batch: one bit of a `u64` mask each.
+pub const LANES: usize = 64;
+
+/// One register of a batch: a value per lane.
+pub type Lanes = [f64; LANES];
+
+/// Reaching lanes up to which an instruction runs lane by lane rather than on the whole batch.
+const SPARSE_MAX: u32 = 12;
+
+/// Why a batch could not be evaluated: the first failing obstacle and why.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BatchError {
+    /// Index of the first obstacle (in input order) whose evaluation fails; 0 for errors of
+    /// the arguments.
+    pub index: usize,
+    /// The scalar program's error there, or the argument error.
+    pub error: ProgramError,
+}
+
+impl Program<'_> {
+    /// `unsafe(xo[i], yo[i])` into `out[i]` for every `i`, as [`Program::eval`] would answer,
+    /// bit for bit. `regs` needs [`Program::n_regs`] entries and `reach` `code().len()`; their
+    /// contents on entry do not matter. Allocation-free.
+    ///
+    /// Errors: [`ProgramError::ParamCount`], [`ProgramError::ScratchTooSmall`],
+    /// [`ProgramError::LengthMismatch`] for the arguments (`index` 0);
+    /// [`ProgramError::NoBranch`] at the first obstacle where the formula is undefined (then
+    /// `out` is written up to that obstacle's batch).
+    ///
+    /// ```
+    /// use corners_detect::program::{Cmp, Lanes, Op, Program, LANES};
+    /// // unsafe(xo, yo) = xo <= yo
+    /// let code = [
+    ///     Op::Branch { a: 0, cmp: Cmp::Le, b: 1, then: 1, other: 2 },
+    ///     Op::Ret { value: true },
+    ///     Op::Ret { value: false },
+    /// ];
+    /// let p = Program::new(&code, &[], 2, 0).unwrap();
+    /// let xo: Vec<f64> = (0..100).map(f64::from).collect();
+    /// let yo = vec![50.0; 100];
+    /// let mut out = vec![false; 100];
+    /// let (mut regs, mut reach) = ([[0.0; LANES]; 2], [0u64; 3]);
+    /// p.eval_batch(&[], &xo, &yo, &mut out, &mut regs, &mut reach).unwrap();
+    /// assert!(out[50] && !out[51]);
+    /// ```
+    pub fn eval_batch(
+        &self,
+        params: &[f64],
+        xo: &[f64],
+        yo: &[f64],
+        out: &mut [bool],
+        regs: &mut [Lanes],
+        reach: &mut [u64],
+    ) -> Result<(), BatchError> {
+        let arg = |error| BatchError { index: 0, error };
+        if params.len() != self.n_params {
+            return Err(arg(ProgramError::ParamCount {
+                expected: self.n_params,
+                found: params.len(),
+            }));
+        }
+        if xo.len() != out.len() || yo.len() != out.len() {
+            return Err(arg(ProgramError::LengthMismatch {
+                xo: xo.len(),
+                yo: yo.len(),
+                out: out.len(),
+            }));
+        }
+        let too_small = |needed, found| arg(ProgramError::ScratchTooSmall { needed, found });
+        let (n_regs, n_code) = (self.n_regs, self.code.len());
+        let found = regs.len();
+        let r = regs.get_mut(..n_regs).ok_or(too_small(n_regs, found))?;
+        let found = reach.len();
+        let reach = reach.get_mut(..n_code).ok_or(too_small(n_code, found))?;
+        for (b, ((x, y), o)) in xo
+            .chunks(LANES)
+            .zip(yo.chunks(LANES))
+            .zip(out.chunks_mut(LANES))
+            .enumerate()
+        {
+            let len = x.len();
+            r[0][..len].copy_from_slice(x);
+            r[1][..len].copy_from_slice(y);
+            r[0][len..].fill(0.0);
+            r[1][len..].fill(0.0);
+            // Every batch, as every scalar evaluation: a program may write these registers.
+            for (p, ri) in params.iter().zip(&mut r[2..]) {
+                *ri = [*p; LANES];
+            }
+            let all = if len == LANES {
+                u64::MAX
+            } else {
+                (1u64 << len) - 1
+            };
+            let (verdicts, failed) = run(self.code, self.consts, r, reach, all);
+            if failed != 0 {
+                return Err(BatchError {
+                    index: b * LANES + failed.trailing_zeros() as usize,
+                    error: ProgramError::NoBranch,
+                });
+            }
+            for (i, v) in o.iter_mut().enumerate() {
+                *v = verdicts >> i & 1 == 1;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One batch: the lanes `all` enter at instruction 0; returns the masks of the lanes that
+/// return `true` and of those that fail.
+fn run(code: &[Op], consts: &[f64], r: &mut [Lanes], reach: &mut [u64], all: u64) -> (u64, u64) {
+    reach.fill(0);
+    let (mut verdicts, mut failed) = (0u64, 0u64);
+    let mut fall = all;
+    for (pc, op) in code.iter().enumerate() {
+        let m = fall | reach[pc];
+        fall = m;
+        if m == 0 {
+            continue;
+        }
+        let w = Write { m, all };
+        match *op {
+            Op::Const { dst, k } => w.put(r, dst, [consts[k as usize]; LANES]),
+            Op::Copy { dst, a } => {
+                let t = r[a as usize];
+                w.put(r, dst, t);
+            }
+            Op::Add { dst, a, b } => w.binary(r, dst, a, b, |x, y| x + y),
+            Op::Sub { dst, a, b } => w.binary(r, dst, a, b, |x, y| x - y),
+            Op::AddZ { dst, a, b } => w.binary(r, dst, a, b, |x, y| (x + y) + 0.0),
+            Op::SubZ { dst, a, b } => w.binary(r, dst, a, b, |x, y| (x - y) + 0.0),
+            Op::Mul { dst, a, b } => w.binary(r, dst, a, b, |x, y| x * y),
+            Op::Div { dst, a, b } => w.binary(r, dst, a, b, |x, y| x / y),
+            Op::Neg { dst, a } => w.unary(r, dst, a, |x| -x),
+            Op::Abs { dst, a } => w.unary(r, dst, a, math::abs),
+            Op::Sqrt { dst, a } => w.unary(r, dst, a, math::sqrt),
+            Op::Powi { dst, a, n } => sparse(r, dst, m, |r, i| math::powi(r[a as usize][i], n)),
+            Op::OddRoot { dst, a, k, odd } => {
+                let q = consts[k as usize];
+                sparse(r, dst, m, |r, i| {
+                    let x = r[a as usize][i];
+                    let v = math::powf(math::abs(x), q);
+                    if x < 0.0 && odd {
+                        -v
+                    } else {
+                        v
+                    }
+                })
+            }
+            Op::Root { dst, a, n, index } => {
+                let mut c = [0.0; MAX_DEGREE + 1];
+                let c = &mut c[..n as usize];
+                sparse(r, dst, m, |r, i| {
+                    for (j, cj) in c.iter_mut().enumerate() {
+                        *cj = r[a as usize + j][i];
+                    }
+                    sign_change_root(c, index)
+                })
+            }
+            Op::Powf { dst, a, b } => sparse(r, dst, m, |r, i| {
+                math::powf(r[a as usize][i], r[b as usize][i])
+            }),
+            Op::Sin { dst, a } => sparse(r, dst, m, |r, i| math::sin(r[a as usize][i])),
+            Op::Cos { dst, a } => sparse(r, dst, m, |r, i| math::cos(r[a as usize][i])),
+            Op::Tan { dst, a } => sparse(r, dst, m, |r, i| math::tan(r[a as usize][i])),
+            Op::Asin { dst, a } => sparse(r, dst, m, |r, i| math::asin(r[a as usize][i])),
+            Op::Acos { dst, a } => sparse(r, dst, m, |r, i| math::acos(r[a as usize][i])),
+            Op::Atan { dst, a } => sparse(r, dst, m, |r, i| math::atan(r[a as usize][i])),
+            Op::Exp { dst, a } => sparse(r, dst, m, |r, i| math::exp(r[a as usize][i])),
+            Op::Log { dst, a } => sparse(r, dst, m, |r, i| math::ln(r[a as usize][i])),
+            Op::Branch {
+                a,
+                cmp,
+                b,
+                then,
+                other,
+            } => {
+                let holds = compare(&r[a as usize], cmp, &r[b as usize]) & m;
+                reach[then as usize] |= holds;
+                reach[other as usize] |= m & !holds;
+                fall = 0;
+            }
+            Op::Jump { to } => {
+                reach[to as usize] |= m;
+                fall = 0;
+            }
+            Op::Ret { value } => {
+                if value {
+                    verdicts |= m;
+                }
+                fall = 0;
+            }
+            Op::Fail => {
+                failed |= m;
+                fall = 0;
+            }
+        }
+    }
+    (verdicts, failed)
+}
+
+/// How an instruction stores: `m` the lanes that reach it, `all` the lanes of the batch.
+#[derive(Clone, Copy)]
+struct Write {
+    m: u64,
+    all: u64,
+}
+
+impl Write {
+    /// `r[dst] = t` for the reaching lanes (every lane when all of the batch's reach it).
+    #[inline(always)]
+    fn put(self, r: &mut [Lanes], dst: u32, t: Lanes) {
+        let d = &mut r[dst as usize];
+        if self.m == self.all {
+            *d = t;
+        } else {
+            for (i, (di, ti)) in d.iter_mut().zip(t).enumerate() {
+                *di = if self.m >> i & 1 == 1 { ti } else { *di };
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn unary(self, r: &mut [Lanes], dst: u32, a: u32, f: impl Fn(f64) -> f64) {
+        let (d, a) = (dst as usize, a as usize);
+        if self.m.count_ones() <= SPARSE_MAX {
+            sparse(r, dst, self.m, |r, i| f(r[a][i]));
+        } else if self.m == self.all && d > a {
+            // In place (the common case: a fresh register computed from older ones).
+            let (lo, hi) = r.split_at_mut(d);
+            for (o, x) in hi[0].iter_mut().zip(&lo[a]) {
+                *o = f(*x);
+            }
+        } else {
+            let a = &r[a];
+            let t = core::array::from_fn(|i| f(a[i]));
+            self.put(r, dst, t);
+        }
+    }
+
+    #[inline(always)]
+    fn binary(self, r: &mut [Lanes], dst: u32, a: u32, b: u32, f: impl Fn(f64, f64) -> f64) {
+        let (d, a, b) = (dst as usize, a as usize, b as usize);
+        if self.m.count_ones() <= SPARSE_MAX {
+            sparse(r, dst, self.m, |r, i| f(r[a][i], r[b][i]));
+        } else if self.m == self.all && d > a && d > b {
+            let (lo, hi) = r.split_at_mut(d);
+            for ((o, x), y) in hi[0].iter_mut().zip(&lo[a]).zip(&lo[b]) {
+                *o = f(*x, *y);
+            }
+        } else {
+            let (a, b) = (&r[a], &r[b]);
+            let t = core::array::from_fn(|i| f(a[i], b[i]));
+            self.put(r, dst, t);
+        }
+    }
+}
+
+/// `r[dst][i] = f(r, i)` for the lanes of `m` only.
+#[inline(always)]
+fn sparse(r: &mut [Lanes], dst: u32, mut m: u64, mut f: impl FnMut(&[Lanes], usize) -> f64) {
+    while m != 0 {
+        let i = m.trailing_zeros() as usize;
+        let v = f(r, i);
+        r[dst as usize][i] = v;
+        m &= m - 1;
+    }
+}
+
+/// The mask of the lanes where `a[i] CMP b[i]` holds ([`Cmp::holds`]).
+#[inline(always)]
+fn compare(a: &Lanes, cmp: Cmp, b: &Lanes) -> u64 {
+    #[inline(always)]
+    fn bits(a: &Lanes, b: &Lanes, f: impl Fn(f64, f64) -> bool) -> u64 {
+        let mut out = 0u64;
+        for i in 0..LANES {
+            out |= (f(a[i], b[i]) as u64) << i;
+        }
+        out
+    }
+    match cmp {
+        Cmp::Lt => bits(a, b, |x, y| x < y),
+        Cmp::Le => bits(a, b, |x, y| x <= y),
+        Cmp::Eq => bits(a, b, |x, y| x == y),
+        Cmp::Ne => bits(a, b, |x, y| x != y),
+        Cmp::Ge => bits(a, b, |x, y| x >= y),
+        Cmp::Gt => bits(a, b, |x, y| x > y),
+    }
+}
