@@ -5,6 +5,10 @@
 //! Each iteration classifies the same 1024 points: uniform in the bounding box of the unsafe
 //! region enlarged by 30 % (about half unsafe), so both short-circuit exits are exercised.
 //!
+//! The group `region_modes` compares, on uav and dubins, plain evaluation (`program`) with
+//! conservative evaluation (`Program::eval_conservative`, outward-rounded enclosures) and
+//! batch evaluation (`Program::eval_batch`, 64 points per pass), on the same points.
+//!
 //!     cargo bench --bench region_eval
 
 // criterion_group! defines an undocumented public function.
@@ -18,7 +22,7 @@ const EXAMPLES: [&str; 4] = ["figure1", "uav", "dubins", "acasx"];
 const POINTS: usize = 1024;
 
 fn formula(name: &str) -> Formula {
-    let path = format!("{}/examples/{name}.corners", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../examples/{name}.corners", env!("CARGO_MANIFEST_DIR"));
     let src = std::fs::read_to_string(&path).unwrap();
     let spec = corners::lang::parse(&src, &path).unwrap();
     corners::region::generate(&spec).unwrap().formula
@@ -90,5 +94,59 @@ fn region_eval(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, region_eval);
+fn region_modes(c: &mut Criterion) {
+    use corners::detect::program::{Enclosure, Lanes, LANES};
+    let mut group = c.benchmark_group("region_modes");
+    group.throughput(Throughput::Elements(POINTS as u64));
+    for name in ["uav", "dubins"] {
+        let f = formula(name);
+        let pts = points(&f);
+        let (xs, ys): (Vec<f64>, Vec<f64>) = pts.iter().copied().unzip();
+        let compiled = compile(&f, &[]).unwrap();
+        let program = compiled.program().unwrap();
+        let mut scratch = vec![0.0; program.n_regs()];
+        let mut regs = vec![Enclosure::UNWRITTEN; program.n_regs()];
+        let mut reach = vec![false; program.conservative_reach_len()];
+        let mut lanes: Vec<Lanes> = vec![[0.0; LANES]; program.n_regs()];
+        let mut masks = vec![0u64; program.batch_reach_len()];
+        let mut out = vec![false; POINTS];
+        group.bench_function(BenchmarkId::new("program", name), |b| {
+            b.iter(|| {
+                let mut n = 0usize;
+                for &(x, y) in &pts {
+                    let v = program.eval(&[], black_box(x), black_box(y), &mut scratch);
+                    n += v.unwrap_or(true) as usize;
+                }
+                n
+            })
+        });
+        group.bench_function(BenchmarkId::new("conservative", name), |b| {
+            b.iter(|| {
+                let mut n = 0usize;
+                for &(x, y) in &pts {
+                    let v = program.eval_conservative(
+                        &[],
+                        black_box(x),
+                        black_box(y),
+                        &mut regs,
+                        &mut reach,
+                    );
+                    n += v.unwrap_or(true) as usize;
+                }
+                n
+            })
+        });
+        group.bench_function(BenchmarkId::new("batch", name), |b| {
+            b.iter(|| {
+                program
+                    .eval_batch(&[], black_box(&xs), &ys, &mut out, &mut lanes, &mut masks)
+                    .unwrap();
+                out.iter().filter(|&&v| v).count()
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, region_eval, region_modes);
 criterion_main!(benches);

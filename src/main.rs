@@ -267,7 +267,7 @@ fn check(
         .map_err(|e| format!("{}: {e}", path.display()))?;
     let mut scratch = vec![0.0; program.n_regs()];
     let mut regs = vec![corners::detect::program::Enclosure::UNWRITTEN; program.n_regs()];
-    let mut reach = vec![false; program.code().len()];
+    let mut reach = vec![false; program.conservative_reach_len()];
     let reader: Box<dyn BufRead> = match points {
         Some(p) => Box::new(std::io::BufReader::new(
             std::fs::File::open(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?,

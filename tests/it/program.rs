@@ -584,7 +584,7 @@ fn conservative_evaluation_never_misses_near_the_boundary() {
         let params = vec![1.0; region.params.len()];
         let mut scratch = vec![0.0; program.n_regs()];
         let mut regs = vec![Enclosure::UNWRITTEN; program.n_regs()];
-        let mut reach = vec![false; program.code().len()];
+        let mut reach = vec![false; program.conservative_reach_len()];
         let mut both = |x: f64, y: f64| {
             let plain = program.eval(&params, x, y, &mut scratch);
             let cons = program.eval_conservative(&params, x, y, &mut regs, &mut reach);
@@ -700,7 +700,7 @@ fn batch_evaluation_is_scalar_evaluation() {
         let yo: Vec<f64> = (0..n).map(|_| rng.uniform(-40.0, 40.0)).collect();
         let mut out = vec![false; n];
         let mut regs: Vec<Lanes> = vec![[0.0; LANES]; program.n_regs()];
-        let mut reach = vec![0u64; program.code().len()];
+        let mut reach = vec![0u64; program.batch_reach_len()];
         program
             .eval_batch(&params, &xo, &yo, &mut out, &mut regs, &mut reach)
             .unwrap();

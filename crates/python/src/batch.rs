@@ -99,7 +99,7 @@ impl<'p> Batch<'p> {
         offset: usize,
     ) -> Result<(), BatchError> {
         let mut regs: Vec<Lanes> = vec![[0.0; LANES]; self.program.n_regs()];
-        let mut reach = vec![0u64; self.program.code().len()];
+        let mut reach = vec![0u64; self.program.batch_reach_len()];
         self.program
             .eval_batch(params, xo, yo, out, &mut regs, &mut reach)
             .map_err(|e| BatchError {

@@ -9,11 +9,13 @@
 //! of its lanes, and an instruction no lane reaches is skipped.
 //!
 //! Each lane computes exactly the operations of [`Program::eval`], in the same order, with the
-//! same elementary functions, so the verdicts are the scalar program's bit for bit. An
-//! instruction that every lane of the batch reaches stores all lanes; one that only some reach
-//! stores only theirs, so a register written on several paths (a `piecewise` value) keeps
-//! each lane's own. Cheap operations are computed for all lanes and the result blended; costly
-//! ones (roots, `sin`, `powf`, ...) run only for the lanes that reach them.
+//! same elementary functions, so the verdicts are the scalar program's bit for bit. Cheap
+//! operations are computed for all lanes, the lanes that do not reach them included; this
+//! changes no verdict because a lane only reads a register whose writer it ran: a register
+//! written by one instruction holds, for every lane that ran it, that lane's value; a register
+//! written by several (the value of a `piecewise`, the inputs) is stored only for the lanes
+//! that reach the writer. Constants in registers of their own are loaded once per call. Costly
+//! operations (roots, `sin`, `powf`, ...) run only for the lanes that reach them.
 
 use super::{math, Cmp, Op, Program, ProgramError};
 use crate::roots::{sign_change_root, MAX_DEGREE};
@@ -39,8 +41,8 @@ pub struct BatchError {
 
 impl Program<'_> {
     /// `unsafe(xo[i], yo[i])` into `out[i]` for every `i`, as [`Program::eval`] would answer,
-    /// bit for bit. `regs` needs [`Program::n_regs`] entries and `reach` `code().len()`; their
-    /// contents on entry do not matter. Allocation-free.
+    /// bit for bit. `regs` needs [`Program::n_regs`] entries and `reach`
+    /// [`Program::batch_reach_len`]; their contents on entry do not matter. Allocation-free.
     ///
     /// Errors: [`ProgramError::ParamCount`], [`ProgramError::ScratchTooSmall`],
     /// [`ProgramError::LengthMismatch`] for the arguments (`index` 0);
@@ -59,7 +61,7 @@ impl Program<'_> {
     /// let xo: Vec<f64> = (0..100).map(f64::from).collect();
     /// let yo = vec![50.0; 100];
     /// let mut out = vec![false; 100];
-    /// let (mut regs, mut reach) = ([[0.0; LANES]; 2], [0u64; 3]);
+    /// let (mut regs, mut reach) = ([[0.0; LANES]; 2], [0u64; 3 + 2]);
     /// p.eval_batch(&[], &xo, &yo, &mut out, &mut regs, &mut reach).unwrap();
     /// assert!(out[50] && !out[51]);
     /// ```
@@ -87,11 +89,32 @@ impl Program<'_> {
             }));
         }
         let too_small = |needed, found| arg(ProgramError::ScratchTooSmall { needed, found });
-        let (n_regs, n_code) = (self.n_regs, self.code.len());
+        let (n_regs, n_reach) = (self.n_regs, self.batch_reach_len());
         let found = regs.len();
         let r = regs.get_mut(..n_regs).ok_or(too_small(n_regs, found))?;
         let found = reach.len();
-        let reach = reach.get_mut(..n_code).ok_or(too_small(n_code, found))?;
+        let (reach, shared) = reach
+            .get_mut(..n_reach)
+            .ok_or(too_small(n_reach, found))?
+            .split_at_mut(self.code.len());
+        // Writers per register (the inputs count as one), then 1 for "more than one".
+        shared.fill(0);
+        shared[..2 + self.n_params].fill(1);
+        for op in self.code {
+            if let (Some(d), _) = op.regs() {
+                shared[d as usize] += 1;
+            }
+        }
+        for w in shared.iter_mut() {
+            *w = u64::from(*w > 1);
+        }
+        for op in self.code {
+            if let Op::Const { dst, k } = *op {
+                if shared[dst as usize] == 0 {
+                    r[dst as usize] = [self.consts[k as usize]; LANES];
+                }
+            }
+        }
         for (b, ((x, y), o)) in xo
             .chunks(LANES)
             .zip(yo.chunks(LANES))
@@ -112,7 +135,7 @@ impl Program<'_> {
             } else {
                 (1u64 << len) - 1
             };
-            let (verdicts, failed) = run(self.code, self.consts, r, reach, all);
+            let (verdicts, failed) = run(self.code, self.consts, r, reach, shared, all);
             if failed != 0 {
                 return Err(BatchError {
                     index: b * LANES + failed.trailing_zeros() as usize,
@@ -125,11 +148,24 @@ impl Program<'_> {
         }
         Ok(())
     }
+
+    /// The length [`Program::eval_batch`] needs of its `reach` slice: a mask per instruction
+    /// and a flag per register.
+    pub fn batch_reach_len(&self) -> usize {
+        self.code.len() + self.n_regs
+    }
 }
 
 /// One batch: the lanes `all` enter at instruction 0; returns the masks of the lanes that
 /// return `true` and of those that fail.
-fn run(code: &[Op], consts: &[f64], r: &mut [Lanes], reach: &mut [u64], all: u64) -> (u64, u64) {
+fn run(
+    code: &[Op],
+    consts: &[f64],
+    r: &mut [Lanes],
+    reach: &mut [u64],
+    shared: &[u64],
+    all: u64,
+) -> (u64, u64) {
     reach.fill(0);
     let (mut verdicts, mut failed) = (0u64, 0u64);
     let mut fall = all;
@@ -139,8 +175,10 @@ fn run(code: &[Op], consts: &[f64], r: &mut [Lanes], reach: &mut [u64], all: u64
         if m == 0 {
             continue;
         }
-        let w = Write { m, all };
+        let w = Write { m, shared };
         match *op {
+            // A constant in a register of its own is loaded once, before the first batch.
+            Op::Const { dst, .. } if shared[dst as usize] == 0 => {}
             Op::Const { dst, k } => w.put(r, dst, [consts[k as usize]; LANES]),
             Op::Copy { dst, a } => {
                 let t = r[a as usize];
@@ -220,19 +258,25 @@ fn run(code: &[Op], consts: &[f64], r: &mut [Lanes], reach: &mut [u64], all: u64
     (verdicts, failed)
 }
 
-/// How an instruction stores: `m` the lanes that reach it, `all` the lanes of the batch.
+/// How an instruction stores: `m` the lanes that reach it, `shared[r]` 1 for a register
+/// written by several instructions.
 #[derive(Clone, Copy)]
-struct Write {
+struct Write<'s> {
     m: u64,
-    all: u64,
+    shared: &'s [u64],
 }
 
-impl Write {
-    /// `r[dst] = t` for the reaching lanes (every lane when all of the batch's reach it).
+impl Write<'_> {
+    #[inline(always)]
+    fn shared(self, d: usize) -> bool {
+        self.shared[d] != 0
+    }
+
+    /// `r[dst] = t` for every lane, or only for the lanes of `m` when `dst` is shared.
     #[inline(always)]
     fn put(self, r: &mut [Lanes], dst: u32, t: Lanes) {
         let d = &mut r[dst as usize];
-        if self.m == self.all {
+        if !self.shared(dst as usize) {
             *d = t;
         } else {
             for (i, (di, ti)) in d.iter_mut().zip(t).enumerate() {
@@ -246,7 +290,7 @@ impl Write {
         let (d, a) = (dst as usize, a as usize);
         if self.m.count_ones() <= SPARSE_MAX {
             sparse(r, dst, self.m, |r, i| f(r[a][i]));
-        } else if self.m == self.all && d > a {
+        } else if !self.shared(d) && d > a {
             // In place (the common case: a fresh register computed from older ones).
             let (lo, hi) = r.split_at_mut(d);
             for (o, x) in hi[0].iter_mut().zip(&lo[a]) {
@@ -264,7 +308,7 @@ impl Write {
         let (d, a, b) = (dst as usize, a as usize, b as usize);
         if self.m.count_ones() <= SPARSE_MAX {
             sparse(r, dst, self.m, |r, i| f(r[a][i], r[b][i]));
-        } else if self.m == self.all && d > a && d > b {
+        } else if !self.shared(d) && d > a && d > b {
             let (lo, hi) = r.split_at_mut(d);
             for ((o, x), y) in hi[0].iter_mut().zip(&lo[a]).zip(&lo[b]) {
                 *o = f(*x, *y);

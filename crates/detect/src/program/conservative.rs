@@ -46,9 +46,10 @@
 //!
 //! # Cost
 //! No allocation; the registers live in a caller's `&mut [Enclosure]`, the reach flags of the
-//! undecided case in a `&mut [bool]`. Each instruction costs a few more floating-point
-//! operations than plain evaluation (a product takes four, a bound's widening three) and each
-//! evaluation first clears the temporaries; see `BENCHMARKS.md` for the measured ratio.
+//! undecided case in a `&mut [bool]`. While every branch is decided, each instruction costs a
+//! few more floating-point operations than plain evaluation (a product takes four, a bound's
+//! widening three); an undecided branch adds two passes over the code. See `BENCHMARKS.md`
+//! for the measured ratio.
 
 use super::{Cmp, Op, Program, ProgramError};
 
@@ -210,8 +211,10 @@ pub(crate) fn decide(x: Enclosure, cmp: Cmp, y: Enclosure) -> Option<bool> {
 impl Program<'_> {
     /// Evaluate `unsafe(xo, yo)` conservatively (see [`conservative`](crate::program::conservative)):
     /// `Ok(false)` only where the formula is false at the exact point over the reals.
-    /// `regs` needs [`Program::n_regs`] entries, `reach` `code().len()`; their contents on
-    /// entry do not matter. Allocation-free; at most `code.len()` instructions run.
+    /// `regs` needs [`Program::n_regs`] entries, `reach`
+    /// [`Program::conservative_reach_len`]; their contents on entry do not matter (for
+    /// programs that write every register before reading it, as `compile`'s do).
+    /// Allocation-free; at most `code.len()` instructions run.
     ///
     /// Errors: as [`Program::eval`]; [`ProgramError::NoBranch`] where no path says unsafe
     /// but one may reach [`Op::Fail`].
@@ -227,7 +230,7 @@ impl Program<'_> {
     ///     Op::Ret { value: false },
     /// ];
     /// let p = Program::new(&code, &[0.1], 4, 0).unwrap();
-    /// let (mut regs, mut reach) = ([Enclosure::UNWRITTEN; 4], [false; 5]);
+    /// let (mut regs, mut reach) = ([Enclosure::UNWRITTEN; 4], [false; 5 + 4]);
     /// // 3 * 0.1 rounds to 0.30000000000000004, but 3 * (1/10) = 0.3 exactly: undecided, unsafe.
     /// assert_eq!(p.eval(&[], 3.0, 0.30000000000000004, &mut [0.0; 4]), Ok(true));
     /// assert_eq!(p.eval_conservative(&[], 3.0, 0.30000000000000004, &mut regs, &mut reach), Ok(true));
@@ -249,7 +252,7 @@ impl Program<'_> {
         }
         let too_small =
             |needed: usize, found: usize| ProgramError::ScratchTooSmall { needed, found };
-        let (n_regs, n_code) = (self.n_regs, self.code.len());
+        let (n_regs, n_code) = (self.n_regs, self.conservative_reach_len());
         let found = regs.len();
         let r = regs.get_mut(..n_regs).ok_or(too_small(n_regs, found))?;
         let found = reach.len();
@@ -259,8 +262,13 @@ impl Program<'_> {
         for (ri, &p) in r[2..].iter_mut().zip(params) {
             *ri = Enclosure::point(p);
         }
-        r[2 + params.len()..].fill(Enclosure::UNWRITTEN);
         run(self.code, self.consts, r, reach)
+    }
+
+    /// The length [`Program::eval_conservative`] needs of its `reach` slice: a flag per
+    /// instruction and per register.
+    pub fn conservative_reach_len(&self) -> usize {
+        self.code.len() + self.n_regs
     }
 }
 
@@ -284,7 +292,7 @@ fn run(
             } => match decide(get(r, a), cmp, get(r, b)) {
                 Some(taken) => pc = if taken { then } else { other } as usize,
                 None => {
-                    reach[pc + 1..].fill(false);
+                    fork(code, r, reach, pc);
                     reach[then as usize] = true;
                     reach[other as usize] = true;
                     return all_paths(code, consts, r, reach, pc + 1);
@@ -297,6 +305,29 @@ fn run(
                 let (dst, v) = step(op, consts, r);
                 r[dst as usize] = v;
                 pc += 1;
+            }
+        }
+    }
+}
+
+/// Prepare the pass over all paths after the undecided branch at `pc`: no instruction after
+/// it reached yet, and every register that only later instructions write set to
+/// [`Enclosure::UNWRITTEN`] (so that their writes hull nothing older; a register also written
+/// before keeps its value, which its later writes then hull: sound, if loose). `reach` holds
+/// a flag per instruction, then one per register.
+fn fork(code: &[Op], r: &mut [Enclosure], reach: &mut [bool], pc: usize) {
+    let (flags, written) = reach.split_at_mut(code.len());
+    flags[pc + 1..].fill(false);
+    written.fill(false);
+    for op in &code[..=pc] {
+        if let (Some(d), _) = op.regs() {
+            written[d as usize] = true;
+        }
+    }
+    for op in &code[pc + 1..] {
+        if let (Some(d), _) = op.regs() {
+            if !written[d as usize] {
+                r[d as usize] = Enclosure::UNWRITTEN;
             }
         }
     }

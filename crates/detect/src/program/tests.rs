@@ -295,7 +295,7 @@ mod conservative_ops {
     ) -> (Result<bool, ProgramError>, Result<bool, ProgramError>) {
         let mut s = vec![0.0; p.n_regs()];
         let mut regs = vec![Enclosure::UNWRITTEN; p.n_regs()];
-        let mut reach = vec![false; p.code().len()];
+        let mut reach = vec![false; p.conservative_reach_len()];
         (
             p.eval(&[], xo, yo, &mut s),
             p.eval_conservative(&[], xo, yo, &mut regs, &mut reach),
@@ -516,7 +516,7 @@ mod batch {
                 let (xo, yo): (Vec<f64>, Vec<f64>) = pts.iter().copied().unzip();
                 let mut out = vec![false; xo.len()];
                 let mut regs: Vec<Lanes> = vec![[0.0; LANES]; 12];
-                let mut reach = vec![0u64; code.len()];
+                let mut reach = vec![0u64; p.batch_reach_len()];
                 let got = p.eval_batch(&[0.25], &xo, &yo, &mut out, &mut regs, &mut reach);
                 let mut s = [0.0; 12];
                 let scalar: Vec<_> = pts.iter().map(|&(x, y)| p.eval(&[0.25], x, y, &mut s)).collect();
@@ -537,7 +537,7 @@ mod batch {
         let code = [Op::Ret { value: true }];
         let p = Program::new(&code, &[], 3, 1).unwrap();
         let mut regs = vec![[0.0; LANES]; 3];
-        let mut reach = vec![0u64; 1];
+        let mut reach = vec![0u64; p.batch_reach_len()];
         let mut out = [false; 2];
         let err = |error| Err(BatchError { index: 0, error });
         assert_eq!(
@@ -579,7 +579,7 @@ mod batch {
         assert_eq!(
             p.eval_batch(&[1.0], &[0.0; 2], &[0.0; 2], &mut out, &mut regs, &mut []),
             err(ProgramError::ScratchTooSmall {
-                needed: 1,
+                needed: 4,
                 found: 0
             })
         );
