@@ -19,6 +19,15 @@
 //! so the verdicts agree bit for bit with `Formula::eval`; without it they are `libm`'s, which
 //! may differ from the platform's in the last unit in the last place.
 //!
+//! # Conservative evaluation
+//! [`Program::eval_conservative`] runs the same program on outward-rounded enclosures
+//! ([`conservative`]): rounding can only turn "safe" into "unsafe", so its "safe" is a proof
+//! over the reals. Away from the boundary its verdict is [`Program::eval`]'s.
+//!
+//! # Batches
+//! [`Program::eval_batch`] evaluates a slice of obstacles [`LANES`] at a time, with the verdicts
+//! of [`Program::eval`] bit for bit.
+//!
 //! # Safety of untrusted programs
 //! A [`Program`] is validated when it is made ([`Program::new`]): every register, constant
 //! and jump target is in range, jumps go forward only, and control cannot run past the last
@@ -43,6 +52,11 @@
 //! ```
 
 use core::fmt;
+
+mod batch;
+pub mod conservative;
+pub use batch::{BatchError, Lanes, LANES};
+pub use conservative::Enclosure;
 
 /// A register index (into the scratch slice).
 pub type Reg = u32;
@@ -381,6 +395,15 @@ pub enum ProgramError {
         /// The length of the slice given.
         found: usize,
     },
+    /// [`Program::eval_batch`] got slices of different lengths.
+    LengthMismatch {
+        /// The length of `xo`.
+        xo: usize,
+        /// The length of `yo`.
+        yo: usize,
+        /// The length of `out`.
+        out: usize,
+    },
     /// The program has no instructions.
     Empty,
     /// `n_regs < 2 + n_params`: no room for `xo`, `yo` and the parameters.
@@ -423,6 +446,10 @@ impl fmt::Display for ProgramError {
                     "the program needs {needed} scratch registers, {found} given"
                 )
             }
+            ProgramError::LengthMismatch { xo, yo, out } => write!(
+                f,
+                "batch slices of different lengths: xo {xo}, yo {yo}, out {out}"
+            ),
             ProgramError::Empty => f.write_str("the program has no instructions"),
             ProgramError::TooFewRegisters => {
                 f.write_str("fewer registers than xo, yo and the parameters need")
@@ -648,359 +675,8 @@ fn run(code: &[Op], consts: &[f64], r: &mut [f64]) -> Result<bool, ProgramError>
     }
 }
 
-/// The elementary functions: std's with the `std` feature (bit-identical to the tree walk of
-/// `corners-expr`), `libm`'s without.
-#[cfg(feature = "std")]
-mod math {
-    extern crate std;
-
-    pub fn powi(x: f64, n: i32) -> f64 {
-        x.powi(n)
-    }
-    pub fn sqrt(x: f64) -> f64 {
-        x.sqrt()
-    }
-    pub fn powf(x: f64, y: f64) -> f64 {
-        x.powf(y)
-    }
-    pub fn abs(x: f64) -> f64 {
-        x.abs()
-    }
-    pub fn sin(x: f64) -> f64 {
-        x.sin()
-    }
-    pub fn cos(x: f64) -> f64 {
-        x.cos()
-    }
-    pub fn tan(x: f64) -> f64 {
-        x.tan()
-    }
-    pub fn asin(x: f64) -> f64 {
-        x.asin()
-    }
-    pub fn acos(x: f64) -> f64 {
-        x.acos()
-    }
-    pub fn atan(x: f64) -> f64 {
-        x.atan()
-    }
-    pub fn exp(x: f64) -> f64 {
-        x.exp()
-    }
-    pub fn ln(x: f64) -> f64 {
-        x.ln()
-    }
-}
-
-#[cfg(not(feature = "std"))]
-mod math {
-    pub use libm::{
-        acos, asin, atan, cos, exp, fabs as abs, log as ln, pow as powf, sin, sqrt, tan,
-    };
-
-    /// `x^n` by repeated squaring, the algorithm of compiler-rt's `__powidf2` (which std's
-    /// `f64::powi` calls), so the results agree with it.
-    pub fn powi(mut x: f64, n: i32) -> f64 {
-        let mut m = n.unsigned_abs();
-        let mut acc = 1.0;
-        loop {
-            if m & 1 == 1 {
-                acc *= x;
-            }
-            m >>= 1;
-            if m == 0 {
-                break;
-            }
-            x *= x;
-        }
-        if n < 0 {
-            1.0 / acc
-        } else {
-            acc
-        }
-    }
-}
+/// The elementary functions: std's with the `std` feature, `libm`'s without.
+mod math;
 
 #[cfg(test)]
-mod tests {
-    extern crate std;
-    use super::*;
-    use proptest::prelude::*;
-    use std::vec;
-
-    fn prog<'a>(code: &'a [Op], consts: &'a [f64], n_regs: usize) -> Program<'a> {
-        Program::new(code, consts, n_regs, 0).unwrap()
-    }
-
-    #[test]
-    fn validation_table() {
-        use ProgramError::*;
-        let ret = Op::Ret { value: true };
-        let cases: &[(&[Op], usize, usize, ProgramError)] = &[
-            (&[], 2, 0, Empty),
-            (&[ret], 1, 0, TooFewRegisters),
-            (&[ret], 2, 1, TooFewRegisters),
-            (&[ret], 3, usize::MAX, TooFewRegisters),
-            (&[Op::Neg { dst: 0, a: 1 }], 2, 0, FallsOffEnd),
-            (
-                &[Op::Neg { dst: 2, a: 1 }, ret],
-                2,
-                0,
-                BadRegister { pc: 0, reg: 2 },
-            ),
-            (
-                &[Op::Add { dst: 0, a: 1, b: 9 }, ret],
-                2,
-                0,
-                BadRegister { pc: 0, reg: 9 },
-            ),
-            (
-                &[Op::Const { dst: 0, k: 1 }, ret],
-                2,
-                0,
-                BadConst { pc: 0, k: 1 },
-            ),
-            (
-                &[
-                    Op::OddRoot {
-                        dst: 0,
-                        a: 0,
-                        k: 5,
-                        odd: true,
-                    },
-                    ret,
-                ],
-                2,
-                0,
-                BadConst { pc: 0, k: 5 },
-            ),
-            (
-                &[Op::Jump { to: 2 }, ret],
-                2,
-                0,
-                BadJump { pc: 0, target: 2 },
-            ),
-            (
-                &[ret, Op::Jump { to: 1 }, ret],
-                2,
-                0,
-                BadJump { pc: 1, target: 1 },
-            ),
-            (
-                &[
-                    Op::Branch {
-                        a: 0,
-                        cmp: Cmp::Lt,
-                        b: 1,
-                        then: 1,
-                        other: 0,
-                    },
-                    ret,
-                ],
-                2,
-                0,
-                BadJump { pc: 0, target: 0 },
-            ),
-        ];
-        for (code, n_regs, n_params, err) in cases {
-            assert_eq!(
-                Program::new(code, &[1.0], *n_regs, *n_params),
-                Err(*err),
-                "{code:?} n_regs={n_regs} n_params={n_params}"
-            );
-        }
-    }
-
-    #[test]
-    fn eval_checks_slices() {
-        let code = [Op::Ret { value: false }];
-        let p = Program::new(&code, &[], 3, 1).unwrap();
-        assert_eq!(
-            p.eval(&[], 0.0, 0.0, &mut [0.0; 3]),
-            Err(ProgramError::ParamCount {
-                expected: 1,
-                found: 0
-            })
-        );
-        assert_eq!(
-            p.eval(&[1.0], 0.0, 0.0, &mut [0.0; 2]),
-            Err(ProgramError::ScratchTooSmall {
-                needed: 3,
-                found: 2
-            })
-        );
-        assert_eq!(p.eval(&[1.0], 0.0, 0.0, &mut [0.0; 8]), Ok(false));
-    }
-
-    /// NaN: a relation is false, its `Ne` true; `Fail` is `NoBranch`.
-    #[test]
-    fn nan_and_fail() {
-        // r2 = sqrt(xo); if r2 >= yo { ret true } else { fail }
-        let code = [
-            Op::Sqrt { dst: 2, a: 0 },
-            Op::Branch {
-                a: 2,
-                cmp: Cmp::Ge,
-                b: 1,
-                then: 2,
-                other: 3,
-            },
-            Op::Ret { value: true },
-            Op::Fail,
-        ];
-        let p = prog(&code, &[], 3);
-        let mut s = [0.0; 3];
-        assert_eq!(p.eval(&[], 4.0, 1.0, &mut s), Ok(true));
-        assert_eq!(p.eval(&[], -4.0, 1.0, &mut s), Err(ProgramError::NoBranch));
-        for (cmp, nan_holds) in [
-            (Cmp::Lt, false),
-            (Cmp::Le, false),
-            (Cmp::Eq, false),
-            (Cmp::Ne, true),
-            (Cmp::Ge, false),
-            (Cmp::Gt, false),
-        ] {
-            assert_eq!(cmp.holds(f64::NAN, 1.0), nan_holds, "{cmp:?}");
-            assert_eq!(cmp.holds(1.0, f64::NAN), nan_holds, "{cmp:?}");
-        }
-    }
-
-    /// Each arithmetic instruction against the `f64` operation it stands for.
-    #[test]
-    fn arithmetic_table() {
-        let x = -8.0f64;
-        let y = 3.0f64;
-        let cases: &[(Op, f64)] = &[
-            (Op::Add { dst: 2, a: 0, b: 1 }, x + y),
-            (Op::Sub { dst: 2, a: 0, b: 1 }, x - y),
-            (Op::Mul { dst: 2, a: 0, b: 1 }, x * y),
-            (Op::Div { dst: 2, a: 0, b: 1 }, x / y),
-            (Op::Neg { dst: 2, a: 0 }, 8.0),
-            (Op::Powi { dst: 2, a: 0, n: 3 }, -512.0),
-            (
-                Op::Powi {
-                    dst: 2,
-                    a: 0,
-                    n: -2,
-                },
-                1.0 / 64.0,
-            ),
-            (
-                Op::OddRoot {
-                    dst: 2,
-                    a: 0,
-                    k: 0,
-                    odd: true,
-                },
-                -2.0,
-            ),
-            (
-                Op::OddRoot {
-                    dst: 2,
-                    a: 0,
-                    k: 1,
-                    odd: false,
-                },
-                4.0,
-            ),
-            (Op::Abs { dst: 2, a: 0 }, 8.0),
-            (Op::Powf { dst: 2, a: 1, b: 1 }, 27.0),
-        ];
-        let consts = [1.0 / 3.0, 2.0 / 3.0];
-        for (op, want) in cases {
-            let code = [*op, Op::Copy { dst: 0, a: 2 }, Op::Ret { value: true }];
-            let p = prog(&code, &consts, 3);
-            let mut s = [0.0; 3];
-            p.eval(&[], x, y, &mut s).unwrap();
-            let got = s[2];
-            assert!(
-                (got - want).abs() <= 1e-12 * want.abs(),
-                "{op:?}: {got} != {want}"
-            );
-        }
-    }
-
-    /// `(-0) + (-0)` is `-0`, the tree walk's sum `0 + (-0) + (-0)` is `+0`: `AddZ` matches.
-    #[test]
-    fn signed_zero_sums() {
-        let code = [
-            Op::AddZ { dst: 2, a: 0, b: 1 },
-            Op::Add { dst: 3, a: 0, b: 1 },
-            Op::Ret { value: true },
-        ];
-        let p = prog(&code, &[], 4);
-        let mut s = [0.0; 4];
-        p.eval(&[], -0.0, -0.0, &mut s).unwrap();
-        assert!(s[2].is_sign_positive() && s[3].is_sign_negative());
-    }
-
-    #[cfg(feature = "std")]
-    #[test]
-    fn powi_is_std_powi() {
-        for x in [0.0, -0.0, 1.5, -2.25, 1e-300, 7.0, f64::INFINITY, f64::NAN] {
-            for n in [-7, -1, 0, 1, 2, 3, 8, 31, i32::MIN, i32::MAX] {
-                let code = [Op::Powi { dst: 0, a: 0, n }, Op::Ret { value: true }];
-                let p = prog(&code, &[], 2);
-                let mut s = [0.0; 2];
-                p.eval(&[], x, 0.0, &mut s).unwrap();
-                let want = f64::powi(x, n);
-                assert!(
-                    s[0].to_bits() == want.to_bits() || (s[0].is_nan() && want.is_nan()),
-                    "{x}^{n}"
-                );
-            }
-        }
-    }
-
-    fn any_op() -> impl Strategy<Value = Op> {
-        let r = 0u32..12;
-        let t = 0u32..24;
-        prop_oneof![
-            (r.clone(), 0u32..4).prop_map(|(dst, k)| Op::Const { dst, k }),
-            (r.clone(), r.clone()).prop_map(|(dst, a)| Op::Copy { dst, a }),
-            (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::Add { dst, a, b }),
-            (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::SubZ { dst, a, b }),
-            (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::Div { dst, a, b }),
-            (r.clone(), r.clone(), r.clone()).prop_map(|(dst, a, b)| Op::Powf { dst, a, b }),
-            (r.clone(), r.clone(), any::<i32>()).prop_map(|(dst, a, n)| Op::Powi { dst, a, n }),
-            (r.clone(), r.clone(), 0u32..4, any::<bool>())
-                .prop_map(|(dst, a, k, odd)| Op::OddRoot { dst, a, k, odd }),
-            (r.clone(), r.clone()).prop_map(|(dst, a)| Op::Log { dst, a }),
-            (r.clone(), r.clone(), t.clone(), t.clone()).prop_map(|(a, b, then, other)| {
-                Op::Branch {
-                    a,
-                    cmp: Cmp::Le,
-                    b,
-                    then,
-                    other,
-                }
-            }),
-            t.prop_map(|to| Op::Jump { to }),
-            any::<bool>().prop_map(|value| Op::Ret { value }),
-            Just(Op::Fail),
-        ]
-    }
-
-    proptest! {
-        #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
-        /// Random (mostly malformed) programs: `new` rejects or accepts, and an accepted one
-        /// evaluates without panicking in at most `code.len()` steps (forward jumps only).
-        #[test]
-        fn random_programs_never_panic(
-            code in proptest::collection::vec(any_op(), 0..20),
-            n_regs in 0usize..12,
-            n_consts in 0usize..4,
-            n_params in 0usize..3,
-            xo in -10.0f64..10.0,
-            yo in -10.0f64..10.0,
-        ) {
-            let consts = [0.5, -1.0, 1.0 / 3.0, 2.0];
-            if let Ok(p) = Program::new(&code, &consts[..n_consts], n_regs, n_params) {
-                let mut s = [0.0; 12];
-                let params = [1.0, 2.0, 3.0];
-                let _ = p.eval(&params[..n_params], xo, yo, &mut s);
-                let _ = p.eval(&params[..n_params], f64::NAN, yo, &mut s);
-            }
-        }
-    }
-}
+mod tests;
