@@ -405,9 +405,10 @@ impl Formula {
 
     /// The serde form (`--format json`), which `corners.load` and every CLI subcommand read.
     fn json(&self) -> PyResult<String> {
-        serde_json::to_string_pretty(&self.state.file)
+        // The CLI's writer: the formula, and the spec it came from (read back by plot/verify).
+        corners::load::to_json(&self.state.file, self.state.spec.as_ref())
             .map(|s| s + "\n")
-            .map_err(|e| PyValueError::new_err(e.to_string()))
+            .map_err(PyValueError::new_err)
     }
 
     /// The compiled register program (`--format program`).
