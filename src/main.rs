@@ -72,11 +72,15 @@ enum Command {
         /// Write the SMT-LIB queries to DIR (and run no solver).
         #[arg(long, value_name = "DIR")]
         emit: Option<PathBuf>,
-        /// The solver to run.
+        /// Check this formula (JSON, as `region --format json` writes it) against the spec's
+        /// implicit formulation, instead of the generated one.
+        #[arg(long, value_name = "FILE.json")]
+        formula: Option<PathBuf>,
+        /// The solver to run: z3, cvc5, yices, or all (every installed one).
         #[arg(long, default_value = "z3")]
         solver: String,
-        /// Seconds per query.
-        #[arg(long, default_value_t = 60.0)]
+        /// Seconds per query (at most 1000000).
+        #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
         timeout: f64,
     },
     /// Check a flight plan of straight segments against moving weather cells.
@@ -137,10 +141,14 @@ fn run(command: Command) -> Result<(), String> {
             spec,
             sets,
             emit: dir,
+            formula,
             solver,
             timeout,
         } => {
-            let (spec, region) = spec_and_region(&spec, &sets)?;
+            let (spec, mut region) = spec_and_region(&spec, &sets)?;
+            if let Some(path) = formula {
+                region.formula = formula_file(&path, &sets)?;
+            }
             if let Some(dir) = dir {
                 let queries =
                     corners::verify::smt_queries(&spec, &region).map_err(|e| e.to_string())?;
@@ -149,18 +157,25 @@ fn run(command: Command) -> Result<(), String> {
                 }
                 return Ok(());
             }
-            let solver: corners::verify::Solver = solver.parse()?;
-            if !(timeout.is_finite() && timeout > 0.0) {
-                return Err("--timeout: expected a positive number of seconds".into());
+            let timeout = verify_timeout(timeout)?;
+            // Exit 0 only when every query is proved; the report (standard output) says which
+            // query was refuted or unknown, and why.
+            let (text, proved, failures) = if solver == "all" {
+                let r = corners::verify::verify_all(&spec, &region, timeout)
+                    .map_err(|e| e.to_string())?;
+                (r.to_string(), r.proved(), r.summary())
+            } else {
+                let solver: corners::verify::Solver = solver.parse()?;
+                let r = corners::verify::verify(&spec, &region, solver, timeout)
+                    .map_err(|e| e.to_string())?;
+                (r.to_string(), r.proved(), r.failures())
+            };
+            emit(None, &format!("{text}\n"))?;
+            if proved {
+                Ok(())
+            } else {
+                Err(format!("not verified: {}", failures.join("; ")))
             }
-            let report = corners::verify::verify(
-                &spec,
-                &region,
-                solver,
-                std::time::Duration::from_secs_f64(timeout),
-            )
-            .map_err(|e| e.to_string())?;
-            emit(None, &format!("{report}\n"))
         }
         Command::Plan { plan, json } => {
             let text = std::fs::read_to_string(&plan)
@@ -211,6 +226,43 @@ fn region(
         }
     }
     emit(output, &text)
+}
+
+/// The formula of a JSON formula file (`verify --formula`), instantiated with the `--set`
+/// values of the parameters it has, with no parameter left.
+fn formula_file(path: &Path, sets: &[String]) -> Result<corners::expr::Formula, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let file: corners::load::FormulaFile = serde_json::from_str(&text)
+        .map_err(|e| format!("{}: not a corners formula: {e}", path.display()))?;
+    let mut formula = file.formula;
+    let mut unset = Vec::new();
+    let sets = parse_sets(sets)?;
+    for p in &file.params {
+        match sets.iter().find(|(n, _)| n == p) {
+            Some((_, v)) => formula = formula.subs(p, v).simplify(),
+            None => unset.push(p.clone()),
+        }
+    }
+    if !unset.is_empty() {
+        return Err(format!(
+            "{}: unset parameters: {} (use --set NAME=VALUE)",
+            path.display(),
+            unset.join(", ")
+        ));
+    }
+    Ok(formula)
+}
+
+/// `--timeout` seconds as a `Duration`: positive, finite, at most 1000000 (11.6 days).
+fn verify_timeout(seconds: f64) -> Result<std::time::Duration, String> {
+    const MAX: f64 = 1e6;
+    if !(seconds.is_finite() && seconds > 0.0 && seconds <= MAX) {
+        return Err(format!(
+            "--timeout {seconds}: expected a positive number of seconds, at most {MAX}"
+        ));
+    }
+    Ok(std::time::Duration::from_secs_f64(seconds))
 }
 
 /// A spec with its region (subcommands that need the trajectory; a JSON formula through the

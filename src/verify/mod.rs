@@ -39,15 +39,22 @@
 //! # Running a solver
 //!
 //! [`run_solver`] runs `z3`, `cvc5` or `yices-smt2` from `PATH` on one query with a time limit
-//! (for z3, when no `z3` executable is found, the `z3` Python module — PyPI `z3-solver` — is
-//! driven through `python3`). [`verify`] runs both queries and gives a [`VerifyReport`]:
+//! (z3 and cvc5 without an executable: their Python modules, PyPI `z3-solver` and `cvc5`,
+//! driven through `python3`; yices never on the quantified query: it has no quantifiers).
+//! [`verify`] runs both queries and gives a [`VerifyReport`] with one line per query:
 //!
-//! - `verified`: both queries are `unsat`;
-//! - `counterexample: xo=.. yo=..`: a model, followed by the formula's value there and a
-//!   brute-force check of the implicit formulation (dense sampling of every piece, exact
-//!   geometry in `f64`), so a reader sees whether the point really is a missed point or a
-//!   false alarm;
-//! - `unknown (timeout)` or `unknown (REASON)`: the solver gave no answer.
+//! - `verified`: both queries are `unsat` (the only outcome `corners verify` exits 0 for);
+//! - `counterexample: xo=.. yo=..`: a model, read exactly (rationals and real algebraic
+//!   numbers), then confirmed or refuted in exact arithmetic ([`confirm`]) before it is
+//!   reported; the formula's `f64` value and a brute-force sampling are shown beside it, for
+//!   information only;
+//! - `unknown (QUERY: timeout)` or `unknown (QUERY: REASON)`: the solver gave no answer.
+//!
+//! [`verify_all`] runs every installed solver and says which proved what.
+//!
+//! A real algebraic root `root_k(p)` with rational coefficients (an exact transition point of
+//! degree >= 3, [`crate::expr::isolate`]) is an auxiliary `r` with `p(r) = 0` and `lo < r <
+//! hi`, its isolating interval.
 //!
 //! ```
 //! use corners::verify::{smt_queries, QueryKind};
@@ -59,11 +66,15 @@
 //! ```
 
 mod brute;
+mod confirm;
 mod sexpr;
 mod smt;
 mod solver;
 
 pub use brute::{brute_force, BruteForce};
+pub use confirm::{confirm, Confirmation};
+pub use sexpr::ModelValue;
+use smt::point_query;
 pub use smt::{emit, smt_queries};
 pub use solver::{run_solver, z3_available};
 
@@ -156,6 +167,9 @@ impl std::str::FromStr for Solver {
 }
 
 impl Solver {
+    /// Every supported solver.
+    pub const ALL: [Solver; 3] = [Solver::Z3, Solver::Cvc5, Solver::Yices];
+
     /// Its name on the command line.
     pub fn name(self) -> &'static str {
         match self {
@@ -166,17 +180,30 @@ impl Solver {
     }
 }
 
+/// A solver's model: the obstacle point, and the trajectory parameter for soundness.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// `xo`.
+    pub xo: ModelValue,
+    /// `yo`.
+    pub yo: ModelValue,
+    /// `t` (the soundness query's witness on the trajectory).
+    pub t: Option<ModelValue>,
+}
+
 /// What a solver said about one query.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SolverAnswer {
     /// No model: this half holds.
     Unsat,
-    /// A model: the values of `xo`, `yo` (and `t` for soundness), NaN when unreadable.
+    /// A model: the values of `xo`, `yo` (NaN when unreadable), and the model as printed.
     Sat {
-        /// `xo`.
+        /// `xo`, nearest `f64`.
         xo: f64,
-        /// `yo`.
+        /// `yo`, nearest `f64`.
         yo: f64,
+        /// The model, exact where the solver printed it exactly.
+        model: Box<Model>,
     },
     /// No answer: `timeout`, or the solver's reason.
     Unknown(String),
@@ -189,10 +216,21 @@ pub struct QueryOutcome {
     pub kind: QueryKind,
     /// The solver's answer.
     pub answer: SolverAnswer,
-    /// For a model: the formula's value there (`None` when it cannot be evaluated).
+    /// For a model: the formula's value there in `f64` (`None` when it cannot be evaluated).
     pub formula: Option<bool>,
-    /// For a model: the brute-force check there.
+    /// For a model: the brute-force check there (`f64` sampling; informative only).
     pub brute: Option<BruteForce>,
+    /// For a model: the check in exact arithmetic ([`confirm`]).
+    pub exact: Option<Confirmation>,
+    /// Wall-clock seconds the query took.
+    pub seconds: f64,
+}
+
+impl QueryOutcome {
+    /// Whether the query is proved (`unsat`).
+    pub fn proved(&self) -> bool {
+        self.answer == SolverAnswer::Unsat
+    }
 }
 
 /// The overall verdict.
@@ -222,36 +260,108 @@ pub struct VerifyReport {
     pub verdict: Verdict,
 }
 
+impl VerifyReport {
+    /// Whether every query is proved: the only outcome `corners verify` exits 0 for.
+    pub fn proved(&self) -> bool {
+        self.verdict == Verdict::Verified
+    }
+
+    /// One line per query not proved: `soundness (z3): unknown (timeout)`.
+    pub fn failures(&self) -> Vec<String> {
+        self.outcomes
+            .iter()
+            .filter(|o| !o.proved())
+            .map(|o| {
+                format!(
+                    "{} ({}): {}",
+                    o.kind.name(),
+                    self.solver.name(),
+                    answer_text(o)
+                )
+            })
+            .collect()
+    }
+}
+
+fn answer_text(o: &QueryOutcome) -> String {
+    match &o.answer {
+        SolverAnswer::Unsat => "unsat".to_string(),
+        SolverAnswer::Sat { .. } => format!("sat ({})", o.kind.meaning()),
+        SolverAnswer::Unknown(r) => format!("unknown ({r})"),
+    }
+}
+
 impl fmt::Display for VerifyReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match &self.verdict {
             Verdict::Verified => writeln!(f, "verified")?,
-            Verdict::Counterexample { xo, yo } => writeln!(f, "counterexample: xo={xo} yo={yo}")?,
+            Verdict::Counterexample { xo, yo } => {
+                write!(f, "counterexample: xo={xo} yo={yo}")?;
+                let exact = self.outcomes.iter().find_map(|o| o.exact.as_ref());
+                match exact {
+                    Some(Confirmation::Confirmed(_)) => {
+                        writeln!(f, " (confirmed in exact arithmetic)")?
+                    }
+                    Some(Confirmation::Spurious(_)) => {
+                        writeln!(f, " (spurious: exact arithmetic refutes the model)")?
+                    }
+                    _ => writeln!(f, " (not confirmed in exact arithmetic)")?,
+                }
+            }
             Verdict::Unknown(r) => writeln!(f, "unknown ({r})")?,
         }
         for o in &self.outcomes {
-            let answer = match &o.answer {
-                SolverAnswer::Unsat => "unsat".to_string(),
-                SolverAnswer::Sat { .. } => format!("sat ({})", o.kind.meaning()),
-                SolverAnswer::Unknown(r) => format!("unknown ({r})"),
+            writeln!(
+                f,
+                "  {} ({}): {} [{:.2} s]",
+                o.kind.name(),
+                self.solver.name(),
+                answer_text(o),
+                o.seconds
+            )?;
+            let SolverAnswer::Sat { model, .. } = &o.answer else {
+                continue;
             };
-            writeln!(f, "  {} ({}): {answer}", o.kind.name(), self.solver.name())?;
+            let show = |v: &ModelValue| match &v.exact {
+                Some(e) if e.to_string().len() <= 60 => format!("{e}"),
+                Some(_) => format!("{} (exact value held)", v.approx),
+                None => format!("{} (approximate)", v.approx),
+            };
+            write!(
+                f,
+                "    model: xo = {}, yo = {}",
+                show(&model.xo),
+                show(&model.yo)
+            )?;
+            if let Some(t) = &model.t {
+                write!(f, ", t = {}", show(t))?;
+            }
+            writeln!(f)?;
+            if let Some(c) = &o.exact {
+                writeln!(f, "    exact check: {c}")?;
+            }
             if let Some(v) = o.formula {
                 writeln!(
                     f,
-                    "    formula there: {}",
+                    "    formula there (f64): {}",
                     if v { "unsafe" } else { "safe" }
                 )?;
-            } else if matches!(o.answer, SolverAnswer::Sat { .. }) {
-                writeln!(f, "    formula there: cannot be evaluated")?;
+            } else {
+                writeln!(f, "    formula there (f64): cannot be evaluated")?;
             }
             if let Some(b) = o.brute {
+                let decided = matches!(
+                    o.exact,
+                    Some(Confirmation::Confirmed(_) | Confirmation::Spurious(_))
+                );
                 let what = if b.is_unsafe(1e-9) {
                     "unsafe"
                 } else if b.is_safe(1e-9) {
                     "safe"
+                } else if decided {
+                    "too close to the boundary for f64 sampling (the exact check decides)"
                 } else {
-                    "on the boundary"
+                    "too close to the boundary for f64 sampling to tell"
                 };
                 write!(f, "    brute force there: {what} (depth {:.3e}", b.depth)?;
                 if let Some((k, t)) = b.at {
@@ -264,8 +374,8 @@ impl fmt::Display for VerifyReport {
     }
 }
 
-/// `corners verify`: builds both queries, runs `solver` on each (soundness first, stopping at
-/// the first model) and checks a model by evaluating the formula and by brute force.
+/// `corners verify`: builds both queries, runs `solver` on each, and checks a model in exact
+/// arithmetic ([`confirm`]), by evaluating the formula in `f64` and by brute force.
 pub fn verify(
     spec: &Spec,
     region: &Region,
@@ -276,31 +386,34 @@ pub fn verify(
     let mut outcomes = Vec::new();
     let mut verdict = Verdict::Verified;
     for q in &queries {
+        let start = Instant::now();
         let answer = run_solver(q, solver, timeout)?;
-        let (mut formula, mut brute) = (None, None);
+        let seconds = start.elapsed().as_secs_f64();
+        let (mut formula, mut brute, mut exact) = (None, None, None);
         match &answer {
             SolverAnswer::Unsat => {}
-            SolverAnswer::Sat { xo, yo } => {
+            SolverAnswer::Sat { xo, yo, model } => {
                 formula = region.formula.eval(&[("xo", *xo), ("yo", *yo)]).ok();
                 brute = Some(brute_force(spec, region, *xo, *yo, 200_000));
-                verdict = Verdict::Counterexample { xo: *xo, yo: *yo };
+                exact = Some(confirm(spec, region, q.kind, model, solver, timeout));
+                if !matches!(verdict, Verdict::Counterexample { .. }) {
+                    verdict = Verdict::Counterexample { xo: *xo, yo: *yo };
+                }
             }
             SolverAnswer::Unknown(r) => {
                 if verdict == Verdict::Verified {
-                    verdict = Verdict::Unknown(r.clone());
+                    verdict = Verdict::Unknown(format!("{}: {r}", q.kind.name()));
                 }
             }
         }
-        let stop = matches!(answer, SolverAnswer::Sat { .. });
         outcomes.push(QueryOutcome {
             kind: q.kind,
             answer,
             formula,
             brute,
+            exact,
+            seconds,
         });
-        if stop {
-            break;
-        }
     }
     Ok(VerifyReport {
         solver,
@@ -309,31 +422,156 @@ pub fn verify(
     })
 }
 
+/// [`verify`] with every installed solver ([`Solver::available`]), one report each.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MultiReport {
+    /// One report per installed solver.
+    pub reports: Vec<VerifyReport>,
+}
+
+impl MultiReport {
+    /// Every query proved by some solver and refuted by none.
+    pub fn proved(&self) -> bool {
+        !self.reports.is_empty()
+            && [QueryKind::Soundness, QueryKind::Completeness]
+                .iter()
+                .all(|&k| {
+                    let of = |r: &VerifyReport| r.outcomes.iter().find(|o| o.kind == k).cloned();
+                    let all: Vec<QueryOutcome> = self.reports.iter().filter_map(of).collect();
+                    all.iter().any(QueryOutcome::proved)
+                        && !all
+                            .iter()
+                            .any(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
+                })
+    }
+
+    /// `soundness: proved by z3, yices; unknown with cvc5 (timeout)`, per query.
+    pub fn summary(&self) -> Vec<String> {
+        [QueryKind::Soundness, QueryKind::Completeness]
+            .iter()
+            .map(|&k| {
+                let (mut proved, mut refuted, mut unknown) = (Vec::new(), Vec::new(), Vec::new());
+                for r in &self.reports {
+                    for o in r.outcomes.iter().filter(|o| o.kind == k) {
+                        let name = r.solver.name();
+                        match &o.answer {
+                            SolverAnswer::Unsat => proved.push(name.to_string()),
+                            SolverAnswer::Sat { .. } => refuted.push(name.to_string()),
+                            SolverAnswer::Unknown(why) => unknown.push(format!("{name} ({why})")),
+                        }
+                    }
+                }
+                let mut parts = Vec::new();
+                for (what, who) in [
+                    ("proved by", proved),
+                    ("refuted by", refuted),
+                    ("unknown with", unknown),
+                ] {
+                    if !who.is_empty() {
+                        parts.push(format!("{what} {}", who.join(", ")));
+                    }
+                }
+                format!("{}: {}", k.name(), parts.join("; "))
+            })
+            .collect()
+    }
+}
+
+impl fmt::Display for MultiReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{}",
+            if self.proved() {
+                "verified"
+            } else {
+                "not verified"
+            }
+        )?;
+        for line in self.summary() {
+            writeln!(f, "  {line}")?;
+        }
+        for r in &self.reports {
+            writeln!(f, "\n{}:", r.solver.name())?;
+            write!(f, "{r}")?;
+        }
+        Ok(())
+    }
+}
+
+/// [`verify`] with each installed solver; an error when none is installed.
+pub fn verify_all(
+    spec: &Spec,
+    region: &Region,
+    timeout: Duration,
+) -> Result<MultiReport, VerifyError> {
+    let installed: Vec<Solver> = Solver::ALL.into_iter().filter(|s| s.available()).collect();
+    if installed.is_empty() {
+        return Err(VerifyError::Solver(
+            "no solver installed (z3, cvc5 or yices: see .ci/verify-deps.sh)".into(),
+        ));
+    }
+    let reports = installed
+        .into_iter()
+        .map(|s| verify(spec, region, s, timeout))
+        .collect::<Result<_, _>>()?;
+    Ok(MultiReport { reports })
+}
+
 #[cfg(test)]
 mod tests {
     use super::smt::{power, real};
     use super::solver::parse_answer;
     use super::*;
 
+    fn model(out: &str, solver: Solver) -> Model {
+        match parse_answer(out, solver) {
+            SolverAnswer::Sat { model, .. } => *model,
+            other => panic!("no model: {other:?}"),
+        }
+    }
+
     #[test]
     fn reads_models() {
-        assert_eq!(
-            parse_answer("sat\n((xo 1.5)\n (yo (- 2.25)))\n"),
-            SolverAnswer::Sat { xo: 1.5, yo: -2.25 }
+        let m = model("sat\n((xo 1.5)\n (yo (- 2.25)))\n", Solver::Z3);
+        assert_eq!((m.xo.approx, m.yo.approx), (1.5, -2.25));
+        assert_eq!(m.yo.exact, Some(Expr::rat(-9, 4)));
+        // z3's exact forms: a rational, and an algebraic number (the 2nd root of x^2 - 2).
+        let m = model(
+            "sat\n((xo (/ 1.0 4.0)) (yo (root-obj (+ (^ x 2) (- 2)) 2)) (t (- (/ 3.0 1000000000000000000000.0))))",
+            Solver::Z3,
         );
+        assert_eq!(m.xo.exact, Some(Expr::rat(1, 4)));
+        let yo = m.yo.exact.clone().expect("exact");
+        assert_eq!(yo.to_string(), "root_2(t^2 - 2)");
+        assert!((m.yo.approx - std::f64::consts::SQRT_2).abs() < 1e-15);
         assert_eq!(
-            parse_answer("sat\n((xo (/ 1.0 4.0)) (yo 1.73205?))"),
-            SolverAnswer::Sat {
-                xo: 0.25,
-                yo: 1.73205
-            }
+            m.t.and_then(|t| t.exact),
+            Some(Expr::num(Rational::new(
+                (-3).into(),
+                num_bigint::BigInt::from(10u32).pow(21)
+            )))
         );
+        // cvc5: an algebraic number with its isolating interval.
+        let m = model(
+            "sat\n((xo (_ real_algebraic_number <1*x^2 + (-2), (5/4, 3/2)>)) (yo (/ 1 3)))",
+            Solver::Cvc5,
+        );
+        assert_eq!(m.yo.exact, Some(Expr::rat(1, 3)));
+        let xo = m.xo.exact.expect("exact");
+        assert_eq!(xo.to_string(), "sqrt(2)");
+        // yices rounds irrational values: a decimal is only an approximation.
+        let m = model("sat\n((xo 1.414215)\n (yo (/ 1 3)))", Solver::Yices);
+        assert_eq!((m.xo.exact, m.xo.approx), (None, 1.414215));
+        assert_eq!(m.yo.exact, Some(Expr::rat(1, 3)));
+        let m = model("sat\n((xo 1.73205?) (yo 2))", Solver::Z3);
+        assert_eq!((m.xo.exact, m.xo.approx), (None, 1.73205));
         assert_eq!(
-            parse_answer("unsat\n(error \"model not available\")"),
+            parse_answer("unsat\n(error \"model not available\")", Solver::Z3),
             SolverAnswer::Unsat
         );
         assert_eq!(
-            parse_answer("unknown\n(:reason-unknown \"canceled\")"),
+            parse_answer("unknown\n(:reason-unknown \"canceled\")", Solver::Z3),
             SolverAnswer::Unknown("timeout".into())
         );
     }

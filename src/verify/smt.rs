@@ -1,6 +1,7 @@
 //! Encoding the soundness and completeness obligations of a region as SMT-LIB queries.
 
 use super::*;
+use num_traits::Zero;
 
 /// Terms under construction: symbol names, and the auxiliaries introduced so far.
 pub(super) struct Enc<'a> {
@@ -120,11 +121,7 @@ impl Enc<'_> {
                 format!("(ite (>= {a} 0.0) {a} (- {a}))")
             }
             Expr::Func(f, _) => return Err(VerifyError::Unsupported(f.name().into())),
-            Expr::Root { .. } => {
-                return Err(VerifyError::Unsupported(
-                    "a real algebraic root (root_k, a symbolic transition point)".into(),
-                ))
-            }
+            Expr::Root { coeffs, index } => self.algebraic(e, coeffs, *index)?,
             Expr::Piecewise(bs) => {
                 let mut out = match bs.last() {
                     Some((v, Formula::True)) => self.expr(v)?,
@@ -142,6 +139,53 @@ impl Enc<'_> {
                 out
             }
         })
+    }
+
+    /// `root_k(p)` with rational coefficients: the rational itself, or an auxiliary `r` with
+    /// `p(r) = 0` and `lo < r < hi`, an isolating interval of the `k`-th sign change of `p`
+    /// (exact: `p` has no other root there, so `r` is determined).
+    fn algebraic(&mut self, e: &Expr, coeffs: &[Expr], k: u32) -> Result<String, VerifyError> {
+        let key = e.to_string();
+        if let Some((_, _, name)) = self.roots.iter().find(|(b, d, _)| *b == key && *d == 0) {
+            return Ok(name.clone());
+        }
+        let unsupported = || {
+            VerifyError::Unsupported(
+                "a real algebraic root with symbolic coefficients (root_k, a symbolic transition point)"
+                    .into(),
+            )
+        };
+        let p: Vec<Rational> = coeffs
+            .iter()
+            .map(|c| c.as_rational().cloned())
+            .collect::<Option<_>>()
+            .ok_or_else(unsupported)?;
+        let roots = crate::expr::isolate::odd_roots(&p);
+        let r = roots.get(k as usize - 1).ok_or_else(|| {
+            VerifyError::Unsupported(format!("{e}: fewer than {k} real roots (-infinity)"))
+        })?;
+        if let Some(q) = &r.exact {
+            return Ok(real(q));
+        }
+        let name = self.fresh("alg");
+        let q = crate::expr::isolate::primitive(&crate::expr::isolate::square_free(&p));
+        let terms: Vec<String> = q
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| !c.is_zero())
+            .map(|(i, c)| match i {
+                0 => real(c),
+                _ => format!("(* {} {})", real(c), power(&name, i as u32)),
+            })
+            .collect();
+        self.defs.push(format!(
+            "(and (= (+ {}) 0.0) (< {} {name}) (< {name} {}))",
+            terms.join(" "),
+            real(&r.lo),
+            real(&r.hi)
+        ));
+        self.roots.push((key, 0, name.clone()));
+        Ok(name)
     }
 
     fn formula(&mut self, f: &Formula) -> Result<String, VerifyError> {
@@ -258,8 +302,9 @@ pub(super) fn header(out: &mut String, kind: QueryKind, logic: &str) {
             "; z3: corners runs it with (check-sat-using (then elim-term-ite nlqsat)) in place of (check-sat)."
         );
     }
-    let _ = writeln!(out, "(set-logic {logic})");
+    // Options before the logic: yices (and the standard) reject `set-option` after it.
     let _ = writeln!(out, "(set-option :produce-models true)");
+    let _ = writeln!(out, "(set-logic {logic})");
     let _ = writeln!(out, "(declare-const xo Real)");
     let _ = writeln!(out, "(declare-const yo Real)");
 }
@@ -347,6 +392,41 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
         smt2: q,
     });
     Ok(queries)
+}
+
+/// `exists t: O - c(t) in P` with the obstacle fixed at the constant point `(xo, yo)`: `unsat`
+/// means no trajectory point reaches it (the check of a false alarm, [`super::confirm`]).
+pub(super) fn point_query(
+    spec: &Spec,
+    region: &Region,
+    xo: &Expr,
+    yo: &Expr,
+) -> Result<SmtQuery, VerifyError> {
+    let mut enc = Enc {
+        syms: &[],
+        prefix: "p_",
+        aux: Vec::new(),
+        defs: Vec::new(),
+        roots: Vec::new(),
+    };
+    let (x, y) = (enc.expr(xo)?, enc.expr(yo)?);
+    let hits = piece_hits(spec, region, &mut enc)?;
+    for h in &hits {
+        enc.aux.extend(h.aux.iter().cloned());
+        enc.defs.extend(h.defs.iter().cloned());
+    }
+    let any: Vec<&str> = hits.iter().map(|h| h.hit.as_str()).collect();
+    let mut q = String::new();
+    header(&mut q, QueryKind::Soundness, "QF_NRA");
+    let _ = writeln!(q, "(declare-const t Real)");
+    declare(&mut q, &enc);
+    let _ = writeln!(q, "(assert (= xo {x}))\n(assert (= yo {y}))");
+    let _ = writeln!(q, "(assert (or false {}))", any.join(" "));
+    let _ = writeln!(q, "(check-sat)\n(get-value (xo yo t))\n(exit)");
+    Ok(SmtQuery {
+        kind: QueryKind::Soundness,
+        smt2: q,
+    })
 }
 
 /// Writes each query to `DIR/<kind>.smt2` (creating `DIR`); returns the paths.

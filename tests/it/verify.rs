@@ -9,9 +9,10 @@ use corners::expr::{Expr, Formula};
 use corners::lang::Spec;
 use corners::region::Region;
 use corners::verify::{
-    brute_force, smt_queries, verify, z3_available, QueryKind, Solver, SolverAnswer, Verdict,
-    VerifyError,
+    brute_force, smt_queries, verify, z3_available, Confirmation, QueryKind, Solver, SolverAnswer,
+    Verdict, VerifyError,
 };
+use std::process::Command;
 use std::time::Duration;
 
 fn load(name: &str) -> (Spec, Region) {
@@ -144,6 +145,11 @@ fn a_dropped_clause_is_a_real_missed_point() {
         // (the model may lie on the boundary of P: closed, so depth 0 counts), and the
         // complete formula says unsafe.
         assert_eq!(o.formula, Some(false), "{name}: {r}");
+        assert!(
+            matches!(o.exact, Some(Confirmation::Confirmed(_))),
+            "{name}: the missed point is confirmed exactly: {r}"
+        );
+        assert!(!r.to_string().contains("on the boundary"), "{r}");
         let brute = brute_force(&spec, &region, xo, yo, 200_000);
         assert!(
             brute.depth > -1e-6,
@@ -199,4 +205,286 @@ fn a_spurious_clause_is_a_real_false_alarm() {
         "{r}"
     );
     assert!(r.to_string().contains("brute force there: safe"), "{r}");
+    assert!(
+        matches!(o.exact, Some(Confirmation::Confirmed(_))),
+        "the false alarm is confirmed exactly: {r}"
+    );
+}
+
+/// `corners verify ARGS`: exit code, standard output, standard error.
+fn cli(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_corners"))
+        .arg("verify")
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn bad_timeouts_are_errors_not_panics() {
+    for t in ["1e20", "-1", "NaN", "0", "inf"] {
+        let (code, _, err) = cli(&["examples/figure1.corners", "--timeout", t]);
+        assert_eq!(code, 1, "--timeout {t}: {err}");
+        assert!(
+            err.contains("--timeout") && !err.contains("panicked"),
+            "{t}: {err}"
+        );
+    }
+}
+
+#[test]
+fn options_come_before_the_logic() {
+    let (spec, region) = load("figure1");
+    for q in smt_queries(&spec, &region).expect("encodes") {
+        let opt = q
+            .smt2
+            .find("(set-option :produce-models true)")
+            .expect("option");
+        let logic = q.smt2.find("(set-logic").expect("logic");
+        assert!(opt < logic, "{}", q.smt2);
+    }
+}
+
+#[test]
+fn exit_codes_say_whether_everything_was_proved() {
+    if !z3() {
+        return;
+    }
+    let (code, out, _) = cli(&["examples/figure1.corners", "--timeout", "20"]);
+    assert_eq!(code, 0, "{out}");
+    assert!(out.starts_with("verified\n"), "{out}");
+    // Unknown (a timeout far too short to finish) exits 1 and says which query.
+    let (code, out, err) = cli(&["examples/acasx.corners", "--timeout", "0.001"]);
+    assert_eq!(code, 1, "{out}");
+    assert!(
+        out.starts_with("unknown (") && out.contains("timeout"),
+        "{out}"
+    );
+    assert!(
+        err.contains("not verified:") && err.contains("timeout"),
+        "{err}"
+    );
+}
+
+#[test]
+fn every_installed_solver_runs() {
+    let (spec, region) = load("figure1");
+    for solver in [Solver::Cvc5, Solver::Yices] {
+        if !crate::tools::available(solver.name(), solver.available(), ".ci/verify-deps.sh") {
+            continue;
+        }
+        let r = verify(&spec, &region, solver, TIMEOUT).expect("runs");
+        assert!(r.outcomes[0].proved(), "{}: {r}", solver.name());
+        if solver == Solver::Yices {
+            // No quantifiers: the completeness query is not run, so it is not proved.
+            assert!(!r.proved(), "{r}");
+            assert!(r.to_string().contains("yices has no quantifiers"), "{r}");
+        } else {
+            assert!(r.proved(), "{}: {r}", solver.name());
+        }
+    }
+    if !z3() {
+        return;
+    }
+    let (code, out, _) = cli(&[
+        "examples/figure1.corners",
+        "--solver",
+        "all",
+        "--timeout",
+        "20",
+    ]);
+    assert!(out.contains("soundness: proved by z3"), "{out}");
+    assert!(out.contains("completeness: proved by z3"), "{out}");
+    assert_eq!(code, 0, "{out}");
+}
+
+#[test]
+fn quartic_transition_points_are_exact() {
+    // 8t^3 - 4t = 0 at a = b = 1: the transition points 0 and -+sqrt(2)/2, exactly (once a
+    // bisected float, and z3 found the real missed point (0, 1/4 - 3e-123)).
+    let path = "examples/quartic_symbolic.corners";
+    let src = std::fs::read_to_string(path).expect("example");
+    let spec = corners::lang::parse(&src, path).expect("parses");
+    let spec = spec
+        .instantiate(&[("a".into(), Expr::int(1)), ("b".into(), Expr::int(1))])
+        .expect("sets a, b");
+    let region = corners::region::generate(&spec).expect("generates");
+    let text = region.formula.to_string();
+    assert!(text.contains("sqrt(2)/2") && !text.contains("e-"), "{text}");
+    if !z3() {
+        return;
+    }
+    let r = verify(&spec, &region, Solver::Z3, TIMEOUT).expect("runs");
+    assert!(r.outcomes[0].proved(), "soundness: {r}");
+    assert!(
+        !matches!(r.verdict, Verdict::Counterexample { .. }),
+        "no counterexample: {r}"
+    );
+}
+
+/// A deliberately wrong (or equivalent) formula.
+#[derive(Clone, Copy, Debug)]
+enum Mutation {
+    /// The `k`-th non-strict relation of the clause structure made strict.
+    Strict(usize),
+    /// The `k`-th top-level clause dropped (the last ones are notches).
+    Drop(usize),
+    /// The `k`-th number of a relation changed by 1e-3.
+    Shift(usize),
+    /// The `k`-th piecewise guard negated.
+    Negate(usize),
+}
+
+fn mutate_expr(e: &Expr, m: Mutation, k: &mut usize) -> Expr {
+    match (e, m) {
+        (Expr::Num(q), Mutation::Shift(_)) => {
+            let hit = *k == 0;
+            *k = k.wrapping_sub(1);
+            if hit {
+                Expr::num(q.clone() + corners::expr::Rational::new(1.into(), 1000.into()))
+            } else {
+                e.clone()
+            }
+        }
+        (Expr::Add(ts), _) => Expr::Add(ts.iter().map(|t| mutate_expr(t, m, k)).collect()),
+        (Expr::Mul(ts), _) => Expr::Mul(ts.iter().map(|t| mutate_expr(t, m, k)).collect()),
+        (Expr::Pow(b, x), _) => Expr::Pow(Box::new(mutate_expr(b, m, k)), x.clone()),
+        (Expr::Piecewise(bs), _) => Expr::Piecewise(
+            bs.iter()
+                .map(|(v, c)| {
+                    let c = match (m, c) {
+                        (Mutation::Negate(_), Formula::Rel(..)) => {
+                            let hit = *k == 0;
+                            *k = k.wrapping_sub(1);
+                            if hit {
+                                c.clone().not()
+                            } else {
+                                c.clone()
+                            }
+                        }
+                        _ => c.clone(),
+                    };
+                    (mutate_expr(v, m, k), c)
+                })
+                .collect(),
+        ),
+        _ => e.clone(),
+    }
+}
+
+fn mutate(f: &Formula, m: Mutation, k: &mut usize) -> Formula {
+    use corners::expr::Rel;
+    match f {
+        Formula::Rel(a, r, b) => {
+            let (a, b) = (mutate_expr(a, m, k), mutate_expr(b, m, k));
+            let r = match (m, r) {
+                (Mutation::Strict(_), Rel::Le | Rel::Ge) => {
+                    let hit = *k == 0;
+                    *k = k.wrapping_sub(1);
+                    match (hit, r) {
+                        (true, Rel::Le) => Rel::Lt,
+                        (true, _) => Rel::Gt,
+                        _ => *r,
+                    }
+                }
+                _ => *r,
+            };
+            Formula::Rel(a, r, b)
+        }
+        Formula::And(ps) => Formula::And(ps.iter().map(|p| mutate(p, m, k)).collect()),
+        Formula::Or(ps) => Formula::Or(ps.iter().map(|p| mutate(p, m, k)).collect()),
+        Formula::Not(p) => Formula::Not(Box::new(mutate(p, m, k))),
+        _ => f.clone(),
+    }
+}
+
+fn mutant(region: &Region, m: Mutation) -> Option<Formula> {
+    let Formula::Or(cs) = &region.formula else {
+        return None;
+    };
+    let f = match m {
+        Mutation::Drop(i) => {
+            let mut cs = cs.clone();
+            (i < cs.len()).then(|| cs.remove(i))?;
+            Formula::Or(cs)
+        }
+        Mutation::Strict(i) | Mutation::Shift(i) | Mutation::Negate(i) => {
+            let mut k = i;
+            let f = mutate(&region.formula, m, &mut k);
+            (f != region.formula).then_some(f)?
+        }
+    };
+    Some(f)
+}
+
+#[test]
+fn mutants_are_refuted_with_confirmed_counterexamples() {
+    if !z3() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("corners-mutants-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let (mut refuted, mut equivalent) = (Vec::new(), Vec::new());
+    for name in ["figure1", "acasx", "asymmetric", "xofy"] {
+        let (_, region) = load(name);
+        let n = match &region.formula {
+            Formula::Or(cs) => cs.len(),
+            _ => 1,
+        };
+        let ms = [
+            Mutation::Strict(0),
+            Mutation::Strict(2),
+            Mutation::Strict(3),
+            Mutation::Drop(0),
+            Mutation::Drop(1),
+            Mutation::Drop(n - 1),
+            Mutation::Shift(0),
+            Mutation::Shift(2),
+            Mutation::Shift(5),
+            Mutation::Negate(0),
+            Mutation::Negate(1),
+        ];
+        for m in ms {
+            let Some(f) = mutant(&region, m) else {
+                continue;
+            };
+            let file = corners::load::FormulaFile {
+                params: Vec::new(),
+                formula: f,
+            };
+            let path = dir.join(format!("{name}-{m:?}.json"));
+            std::fs::write(&path, serde_json::to_string(&file).expect("json")).expect("writes");
+            let spec = format!("examples/{name}.corners");
+            let json = path.display().to_string();
+            let (code, out, err) = cli(&[&spec, "--formula", &json, "--timeout", "20"]);
+            if code == 0 {
+                assert!(out.starts_with("verified\n"), "{name} {m:?}: {out}");
+                equivalent.push(format!("{name} {m:?}"));
+                continue;
+            }
+            // Wrong: a counterexample that exact arithmetic confirms; never unknown.
+            assert!(
+                out.starts_with("counterexample: ")
+                    && out.contains("(confirmed in exact arithmetic)"),
+                "{name} {m:?}: exit {code}\n{out}{err}"
+            );
+            refuted.push(format!("{name} {m:?}"));
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    crate::tools::notice(&format!(
+        "mutants: {} refuted, {} equivalent (verified): {equivalent:?}",
+        refuted.len(),
+        equivalent.len()
+    ));
+    assert!(
+        refuted.len() >= 20,
+        "only {} refuted: {refuted:?}",
+        refuted.len()
+    );
 }

@@ -351,6 +351,17 @@ pub fn enclose(e: &Expr, bits: u32) -> Option<RatInterval> {
             }?;
             RatInterval::of_f64(&y)?
         }
+        // A root with rational coefficients: its exact isolating interval, narrowed.
+        Expr::Root { coeffs, index } if coeffs.iter().all(|c| c.as_rational().is_some()) => {
+            let p: Vec<Rational> = coeffs
+                .iter()
+                .filter_map(|c| c.as_rational().cloned())
+                .collect();
+            let roots = crate::isolate::odd_roots(&p);
+            let r = roots.get((*index as usize).checked_sub(1)?)?;
+            let (lo, hi) = crate::isolate::narrow(&p, r, bits);
+            RatInterval { lo, hi }
+        }
         Expr::Piecewise(_) | Expr::Root { .. } => {
             RatInterval::of_f64(&e.eval_interval(&|_| None)?)?
         }

@@ -34,6 +34,7 @@ mod facts;
 pub mod formula;
 pub mod func;
 pub mod interval;
+pub mod isolate;
 pub mod number;
 pub mod piecewise;
 pub mod poly;

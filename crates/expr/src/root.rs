@@ -22,7 +22,7 @@
 //! [`crate::print::sympy::ROOT_HELPER`]); Rust `corners_roots::sign_change_root(&[c0, ..], k)`
 //! with the helper module emitted once. JSON (serde, stable): `{"root": {"coeffs": [c0, ...,
 //! cn], "index": k}}`, coefficients lowest degree first, `index` from 1. SMT export
-//! (`corners verify`) does not support roots.
+//! (`corners verify`) supports numeric roots with rational coefficients (an isolating interval).
 //!
 //! **Why `-infinity` is sound, and where it flows.**
 //! - *Guards.* The first comparison the generator makes with a candidate is against the

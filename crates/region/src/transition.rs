@@ -139,20 +139,38 @@ fn polynomial_roots(
         2 => vec![d.simplify(-c[0].clone() / c[1].clone())],
         3 => quadratic_roots(&c[0], &c[1], &c[2], d)?,
         _ if !c.iter().all(Expr::is_constant) => symbolic_roots(piece, c, d)?,
-        _ => {
-            // Exact isolation needs rational coefficients; radicals (a hexagon's sqrt(3)) fall
-            // back to sign-change isolation on a bounded window holding every real root.
-            let bound = cauchy_bound(&c);
-            let phi = Expr::add_all(
-                c.iter()
-                    .enumerate()
-                    .map(|(k, ck)| ck.clone() * Expr::sym(piece.var.name()).powi(k as i64)),
-            );
-            let (lo, hi) = piece.approx_domain();
-            sign_changes_on(piece, &phi, lo.max(-bound), hi.min(bound))?
+        _ if c.iter().all(|k| k.as_rational().is_some()) => {
+            // Rational coefficients: exact isolation (Sturm); each sign change is a rational or
+            // a real algebraic root, exactly (crate::isolate), never a rounded float.
+            let p: Vec<Rational> = c.iter().filter_map(|k| k.as_rational().cloned()).collect();
+            let roots = corners_expr::isolate::odd_roots(&p);
+            match roots
+                .iter()
+                .map(|r| corners_expr::isolate::root_expr(&p, r))
+                .collect::<Option<Vec<_>>>()
+            {
+                Some(exact) => exact,
+                None => float_roots(piece, &c)?,
+            }
         }
+        _ => float_roots(piece, &c)?,
     })
 }
+
+/// Sign changes of the constant polynomial `c` by `f64` interval isolation: for coefficients
+/// that are not all rational, or an exact root of degree beyond the evaluators' limit.
+fn float_roots(piece: &LocalPiece, c: &[Expr]) -> Result<Vec<Expr>, RegionError> {
+    // Sign-change isolation on a bounded window holding every real root.
+    let bound = cauchy_bound(c);
+    let phi = Expr::add_all(
+        c.iter()
+            .enumerate()
+            .map(|(k, ck)| ck.clone() * Expr::sym(piece.var.name()).powi(k as i64)),
+    );
+    let (lo, hi) = piece.approx_domain();
+    sign_changes_on(piece, &phi, lo.max(-bound), hi.min(bound))
+}
+
 /// Degree >= 3 with symbolic coefficients: the candidates `root_1(phi), ..., root_n(phi)`
 /// ([`Expr::Root`]: the k-th sign change of `phi`, `-inf` where there are fewer).
 ///
