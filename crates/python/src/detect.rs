@@ -178,21 +178,23 @@ fn conflict_intervals(
     buff: &Bound<'_, PyAny>,
     f: &Bound<'_, PyAny>,
 ) -> PyResult<Vec<(f64, f64)>> {
-    let l: IntervalList<MAX_INTERVALS> = d::conflict_intervals(
-        num(t, "t")?,
-        vect(s, "s")?,
-        vect(v, "v")?,
-        num(sz, "sz")?,
-        num(vz, "vz")?,
-        &vects(poly, "poly")?,
-        &vects(vels, "vels")?,
+    // As `corners call` does it (the same checks in the same order, so the same messages):
+    // the polygon first, then the query.
+    let (t, s, v) = (num(t, "t")?, vect(s, "s")?, vect(v, "v")?);
+    let (sz, vz) = (num(sz, "sz")?, num(vz, "vz")?);
+    let (poly, vels) = (vects(poly, "poly")?, vects(vels, "vels")?);
+    let p = d::Polygon3d::new(
+        &poly,
+        &vels,
         num(pmin, "pmin")?,
         num(pmax, "pmax")?,
         num(vsp, "vsp")?,
         num(buff, "buff")?,
         num(f, "f")?,
+        t,
     )
     .map_err(de)?;
+    let l: IntervalList<MAX_INTERVALS> = p.conflict_intervals(t, s, v, sz, vz).map_err(de)?;
     Ok(l.as_slice().iter().map(|i| (i.lo, i.hi)).collect())
 }
 
