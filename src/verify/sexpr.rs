@@ -64,24 +64,25 @@ fn exact_atom(a: &str) -> Option<Rational> {
 }
 
 /// The exact rational value of a term, if it is one.
-fn sx_rational(s: &Sx) -> Option<Rational> {
+/// `dx`: whether decimals are exact (yices rounds irrational values to decimals).
+fn sx_rational(s: &Sx, dx: bool) -> Option<Rational> {
     match s {
-        Sx::Atom(a) if a.contains('.') && !DECIMALS_EXACT.get() => None,
+        Sx::Atom(a) if a.contains('.') && !dx => None,
         Sx::Atom(a) => exact_atom(a),
         Sx::List(items) => match items.as_slice() {
-            [Sx::Atom(op), x] if op == "-" => Some(-sx_rational(x)?),
+            [Sx::Atom(op), x] if op == "-" => Some(-sx_rational(x, dx)?),
             [Sx::Atom(op), x, y] if op == "/" => {
-                let d = sx_rational(y)?;
-                (!d.is_zero()).then(|| sx_rational(x).map(|n| n / d))?
+                let d = sx_rational(y, dx)?;
+                (!d.is_zero()).then(|| sx_rational(x, dx).map(|n| n / d))?
             }
-            [Sx::Atom(op), x, y] if op == "-" => Some(sx_rational(x)? - sx_rational(y)?),
+            [Sx::Atom(op), x, y] if op == "-" => Some(sx_rational(x, dx)? - sx_rational(y, dx)?),
             _ => None,
         },
     }
 }
 
 /// A polynomial in `x` (coefficients lowest degree first) from z3's s-expression form.
-fn sx_poly(s: &Sx) -> Option<Vec<Rational>> {
+fn sx_poly(s: &Sx, dx: bool) -> Option<Vec<Rational>> {
     fn add(a: Vec<Rational>, b: Vec<Rational>) -> Vec<Rational> {
         let n = a.len().max(b.len());
         (0..n)
@@ -100,7 +101,7 @@ fn sx_poly(s: &Sx) -> Option<Vec<Rational>> {
         }
         out
     }
-    if let Some(q) = sx_rational(s) {
+    if let Some(q) = sx_rational(s, dx) {
         return Some(vec![q]);
     }
     match s {
@@ -109,20 +110,22 @@ fn sx_poly(s: &Sx) -> Option<Vec<Rational>> {
         Sx::List(items) => match items.as_slice() {
             [Sx::Atom(op), rest @ ..] if op == "+" => rest
                 .iter()
-                .try_fold(Vec::new(), |acc, t| Some(add(acc, sx_poly(t)?))),
-            [Sx::Atom(op), x] if op == "-" => Some(sx_poly(x)?.into_iter().map(|c| -c).collect()),
+                .try_fold(Vec::new(), |acc, t| Some(add(acc, sx_poly(t, dx)?))),
+            [Sx::Atom(op), x] if op == "-" => {
+                Some(sx_poly(x, dx)?.into_iter().map(|c| -c).collect())
+            }
             [Sx::Atom(op), x, y] if op == "-" => {
-                let y = sx_poly(y)?.into_iter().map(|c| -c).collect();
-                Some(add(sx_poly(x)?, y))
+                let y = sx_poly(y, dx)?.into_iter().map(|c| -c).collect();
+                Some(add(sx_poly(x, dx)?, y))
             }
             [Sx::Atom(op), rest @ ..] if op == "*" => {
                 rest.iter().try_fold(vec![Rational::one()], |acc, t| {
-                    Some(mul(&acc, &sx_poly(t)?))
+                    Some(mul(&acc, &sx_poly(t, dx)?))
                 })
             }
             [Sx::Atom(op), b, Sx::Atom(n)] if op == "^" => {
                 let n: u32 = exact_atom(n)?.to_integer().try_into().ok()?;
-                let b = sx_poly(b)?;
+                let b = sx_poly(b, dx)?;
                 Some((0..n).fold(vec![Rational::one()], |acc, _| mul(&acc, &b)))
             }
             _ => None,
@@ -135,8 +138,8 @@ fn constant(coeffs: Vec<Rational>) -> Vec<Expr> {
 }
 
 /// The value of a model term.
-fn sx_value(s: &Sx) -> ModelValue {
-    if let Some(q) = sx_rational(s) {
+fn sx_value(s: &Sx, dx: bool) -> ModelValue {
+    if let Some(q) = sx_rational(s, dx) {
         let approx = Expr::num(q.clone()).eval(&[]).unwrap_or(f64::NAN);
         return ModelValue {
             approx,
@@ -148,7 +151,7 @@ fn sx_value(s: &Sx) -> ModelValue {
         Sx::List(items) => match items.as_slice() {
             [Sx::Atom(op), p, Sx::Atom(k)] if op == "root-obj" => {
                 let k: u32 = k.parse().unwrap_or(0);
-                sx_poly(p)
+                sx_poly(p, dx)
                     .filter(|_| k >= 1)
                     .map(|c| Expr::root(constant(c), k))
             }
@@ -235,15 +238,9 @@ fn cvc5_algebraic(text: &str) -> String {
     out
 }
 
-thread_local! {
-    /// Whether decimals in the answer being read are exact (yices rounds irrational values).
-    static DECIMALS_EXACT: std::cell::Cell<bool> = const { std::cell::Cell::new(true) };
-}
-
 /// The value of `name` in a `get-value` answer `((xo 1.5) (yo (- 2.0)))`; decimals count as
 /// exact only when `decimals_exact`.
 pub(super) fn value_of(text: &str, name: &str, decimals_exact: bool) -> Option<ModelValue> {
-    DECIMALS_EXACT.set(decimals_exact);
     let text = cvc5_algebraic(text);
     let spaced = text.replace('(', " ( ").replace(')', " ) ");
     let tokens: Vec<String> = spaced
@@ -255,14 +252,14 @@ pub(super) fn value_of(text: &str, name: &str, decimals_exact: bool) -> Option<M
     while it.peek().is_some() {
         all.push(sx_parse(&mut it)?);
     }
-    fn find(s: &Sx, name: &str) -> Option<ModelValue> {
+    fn find(s: &Sx, name: &str, dx: bool) -> Option<ModelValue> {
         match s {
             Sx::List(items) => match items.as_slice() {
-                [Sx::Atom(n), v] if n == name => Some(sx_value(v)),
-                _ => items.iter().find_map(|i| find(i, name)),
+                [Sx::Atom(n), v] if n == name => Some(sx_value(v, dx)),
+                _ => items.iter().find_map(|i| find(i, name, dx)),
             },
             Sx::Atom(_) => None,
         }
     }
-    all.iter().find_map(|s| find(s, name))
+    all.iter().find_map(|s| find(s, name, decimals_exact))
 }
