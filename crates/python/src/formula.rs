@@ -55,11 +55,16 @@ impl Formula {
         Formula::new(state)
     }
 
-    /// A formula read back from JSON.
-    pub fn from_file(_py: Python<'_>, file: FormulaFile, name: &str) -> PyResult<Formula> {
+    /// A formula read back from JSON (with the spec it embeds, if any).
+    pub fn from_file(
+        _py: Python<'_>,
+        file: FormulaFile,
+        name: &str,
+        spec: Option<Spec>,
+    ) -> PyResult<Formula> {
         Formula::new(State {
             name: name.to_string(),
-            spec: None,
+            spec,
             source: String::new(),
             region: None,
             file,

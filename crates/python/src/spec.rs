@@ -146,7 +146,15 @@ pub fn load(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Py<PyAny>> {
     if path.extension().is_some_and(|e| e == "json") {
         let file: FormulaFile = serde_json::from_str(&text)
             .map_err(|e| located(py, format!("{name}: not a corners formula: {e}"), None))?;
-        let f = Formula::from_file(py, file, &name)?;
+        // The spec the CLI embeds (`"spec"`), kept so that json() writes the file back as read.
+        let embedded = serde_json::from_str::<serde_json::Value>(&text)
+            .ok()
+            .and_then(|v| v.get(corners::load::SPEC_KEY)?.as_str().map(str::to_string));
+        let spec = match embedded {
+            Some(src) => Some(corners::lang::parse(&src, &name).map_err(|e| spec_error(py, &e))?),
+            None => None,
+        };
+        let f = Formula::from_file(py, file, &name, spec)?;
         return Ok(Py::new(py, f)?.into_any());
     }
     let spec = parse_spec(py, &text, &name)?;
