@@ -9,7 +9,7 @@ use corners::lang::Spec;
 use corners::load::{FormulaFile, Loaded};
 use corners::region::Region;
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyNotImplementedError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt};
 use serde::{Deserialize, Serialize};
@@ -131,6 +131,78 @@ impl Formula {
             )));
         }
         Ok(values)
+    }
+
+    /// `is_unsafe(..., conservative=True)`: floats or arrays, point by point with
+    /// [`corners::detect::program::Program::eval_conservative`].
+    fn eval_conservative(
+        &self,
+        py: Python<'_>,
+        xo: &Bound<'_, PyAny>,
+        yo: &Bound<'_, PyAny>,
+        params: &[f64],
+    ) -> PyResult<Py<PyAny>> {
+        use corners::detect::program::Enclosure;
+        let program = self
+            .compiled
+            .program()
+            .map_err(|e| RegionError::new_err(e.to_string()))?;
+        let scalar = is_scalar(xo) && is_scalar(yo);
+        let (xs, ys, shape): (Vec<f64>, Vec<f64>, Vec<usize>) = if scalar {
+            let x: f64 = xo
+                .extract()
+                .map_err(|_| PyTypeError::new_err("xo must be a float"))?;
+            let y: f64 = yo
+                .extract()
+                .map_err(|_| PyTypeError::new_err("yo must be a float"))?;
+            (vec![x], vec![y], Vec::new())
+        } else {
+            let (xa, ya) = (float_array(xo, "xo")?, float_array(yo, "yo")?);
+            if xa.shape() != ya.shape() {
+                return Err(PyValueError::new_err(format!(
+                    "xo and yo must have the same shape, got {:?} and {:?}",
+                    xa.shape(),
+                    ya.shape()
+                )));
+            }
+            let shape = xa.shape().to_vec();
+            let (xr, yr) = (xa.readonly(), ya.readonly());
+            let xv = c_order(&xr, xa.is_c_contiguous()).to_vec();
+            let yv = c_order(&yr, ya.is_c_contiguous()).to_vec();
+            (xv, yv, shape)
+        };
+        let result = py.detach(|| -> Result<Vec<bool>, String> {
+            let mut regs = vec![Enclosure::UNWRITTEN; program.n_regs()];
+            let mut reach = vec![false; program.conservative_reach_len()];
+            xs.iter()
+                .zip(&ys)
+                .map(|(&x, &y)| {
+                    if !(x.is_finite() && y.is_finite()) {
+                        return Err(format!(
+                            "expected a point of two finite numbers, got (xo, yo) = ({x}, {y})"
+                        ));
+                    }
+                    program
+                        .eval_conservative(params, x, y, &mut regs, &mut reach)
+                        .map_err(|e| format!("(xo, yo) = ({x}, {y}): {e}"))
+                })
+                .collect()
+        });
+        let out = result.map_err(|e| {
+            if e.starts_with("expected") {
+                PyValueError::new_err(e)
+            } else {
+                RegionError::new_err(e)
+            }
+        })?;
+        if scalar {
+            return Ok(pyo3::types::PyBool::new(py, out[0])
+                .to_owned()
+                .into_any()
+                .unbind());
+        }
+        let arr = numpy::PyArray1::from_vec(py, out);
+        Ok(arr.reshape(shape)?.into_any().unbind())
     }
 
     fn eval_arrays(
@@ -262,8 +334,10 @@ impl Formula {
     /// (the result is a bool array of that shape, computed with the GIL released, in batches,
     /// over `threads` threads, all cores by default). Symbolic parameters are given as keyword
     /// arguments. The verdicts are those of `corners check`, bit for bit. Non-finite points
-    /// raise `ValueError`. `conservative=True` (rounding-sound evaluation) raises
-    /// `NotImplementedError` until the runtime has it.
+    /// raise `ValueError`. `conservative=True` evaluates every atom with outward-rounded
+    /// intervals (`corners check --conservative`): a `False` is then a proof over the reals that
+    /// the point is safe, and rounding can only turn safe into unsafe (about 3x the cost; arrays
+    /// are evaluated on one thread, point by point).
     #[pyo3(signature = (xo, yo, *, conservative = false, threads = None, **params))]
     fn is_unsafe(
         &self,
@@ -274,12 +348,10 @@ impl Formula {
         threads: Option<usize>,
         params: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Py<PyAny>> {
-        if conservative {
-            return Err(PyNotImplementedError::new_err(
-                "is_unsafe(conservative=True): the rounding-sound evaluation of compiled regions is not in corners_detect yet; the plain evaluation is exactly `corners check`'s",
-            ));
-        }
         let values = self.param_values(params)?;
+        if conservative {
+            return self.eval_conservative(py, xo, yo, &values);
+        }
         if !(is_scalar(xo) && is_scalar(yo))
             && (xo.cast::<PyUntypedArray>().is_ok() || yo.cast::<PyUntypedArray>().is_ok())
         {

@@ -104,8 +104,21 @@ def test_dtype_shape_and_value_errors_are_clear():
         f.is_unsafe(float("nan"), 0.0)
     with pytest.raises(TypeError, match="xo must be a float"):
         f.is_unsafe("1", 0.0)
-    with pytest.raises(NotImplementedError, match="conservative"):
-        f.is_unsafe(x, x, conservative=True)
+
+
+
+def test_conservative_is_never_safe_where_plain_is_unsafe_and_agrees_away_from_the_boundary():
+    f = corners.load(EXAMPLES / "uav.corners").region()
+    rng = np.random.default_rng(7)
+    x, y = rng.uniform(-15, 15, 4000), rng.uniform(-5, 15, 4000)
+    plain, cons = f.is_unsafe(x, y), f.is_unsafe(x, y, conservative=True)
+    assert cons.shape == plain.shape and cons.dtype == np.bool_
+    assert not np.any(plain & ~cons), "conservative said safe where plain says unsafe"
+    assert 0 < plain.sum() < len(x) and np.mean(plain != cons) < 0.01
+    assert f.is_unsafe(0.0, 10.0, conservative=True) is True
+    assert f.is_unsafe(-15.0, -5.0, conservative=True) is False
+    with pytest.raises(ValueError, match="finite"):
+        f.is_unsafe(float("nan"), 0.0, conservative=True)
 
 
 def test_undefined_points_raise_region_error_at_the_first(tmp_path, cli):
