@@ -170,16 +170,10 @@ impl Gen {
             ENode::Pow(b, x) => (self.power(*b, *x, indent), P::Atom),
             ENode::Func(f, a) => {
                 let arg = self.emit_at(*a, indent, P::Method);
+                // f64's method names are the spec language's, but for the natural logarithm.
                 let m = match f {
-                    Func::Abs => "abs",
-                    Func::Sin => "sin",
-                    Func::Cos => "cos",
-                    Func::Tan => "tan",
-                    Func::Asin => "asin",
-                    Func::Acos => "acos",
-                    Func::Atan => "atan",
-                    Func::Exp => "exp",
                     Func::Log => "ln",
+                    f => f.name(),
                 };
                 (format!("{arg}.{m}()"), P::Atom)
             }
