@@ -150,9 +150,13 @@ fn polynomial_roots(
         2 => vec![d.simplify(-c[0].clone() / c[1].clone())],
         3 => quadratic_roots(&c[0], &c[1], &c[2], d)?,
         _ if !c.iter().all(Expr::is_constant) => symbolic_roots(piece, c, d)?,
-        _ if c.iter().all(|k| k.as_rational().is_some()) => {
-            // Rational coefficients: exact isolation (Sturm); each sign change is a rational or
-            // a real algebraic root, exactly (crate::isolate), never a rounded float.
+        // Rational coefficients up to the root evaluators' degree: exact isolation (Sturm);
+        // each sign change is a rational or a real algebraic root, exactly (crate::isolate),
+        // never a rounded float. Beyond it (a Sturm chain of degree 2000 takes minutes) the
+        // sign changes are isolated in f64 intervals as before.
+        _ if c.len() - 1 <= corners_expr::root::MAX_DEGREE
+            && c.iter().all(|k| k.as_rational().is_some()) =>
+        {
             let p: Vec<Rational> = c.iter().filter_map(|k| k.as_rational().cloned()).collect();
             let roots = corners_expr::isolate::odd_roots(&p);
             match roots
