@@ -86,6 +86,16 @@ enum Command {
         /// Seconds per query (at most 1000000).
         #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
         timeout: f64,
+        /// Prove by interval branch and bound instead of SMT (the default for specs with
+        /// sin, exp, pi, ...).
+        #[arg(long)]
+        certificate: bool,
+        /// Certificate: cells may stay undecided only within this distance of the boundary.
+        #[arg(long, value_name = "DELTA", allow_negative_numbers = true)]
+        delta: Option<f64>,
+        /// Certificate: the window of obstacle positions (default: the plot's).
+        #[arg(long, num_args = 4, value_names = ["XMIN", "XMAX", "YMIN", "YMAX"], allow_negative_numbers = true)]
+        window: Option<Vec<f64>>,
     },
     /// Check a flight plan of straight segments against moving weather cells.
     Plan {
@@ -153,10 +163,32 @@ fn run(command: Command) -> Result<(), String> {
             formula,
             solver,
             timeout,
+            certificate,
+            delta,
+            window,
         } => {
             let (spec, mut region) = spec_and_region(&spec, &sets)?;
             if let Some(path) = formula {
                 region.formula = formula_file(&path, &sets)?;
+            }
+            let smt_unsupported = matches!(
+                corners::verify::smt_queries(&spec, &region),
+                Err(corners::verify::VerifyError::Unsupported(_))
+            );
+            if certificate || (smt_unsupported && dir.is_none()) {
+                let opts = corners::verify::CertificateOptions {
+                    window: window.map(|w| [w[0], w[1], w[2], w[3]]),
+                    delta,
+                    ..Default::default()
+                };
+                let cert =
+                    corners::verify::certify(&spec, &region, &opts).map_err(|e| e.to_string())?;
+                emit(None, &format!("{cert}\n"))?;
+                return if cert.passed() {
+                    Ok(())
+                } else {
+                    Err("not verified: the interval certificate does not hold".into())
+                };
             }
             if let Some(dir) = dir {
                 let queries =

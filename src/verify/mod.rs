@@ -66,12 +66,14 @@
 //! ```
 
 mod brute;
+mod certificate;
 mod confirm;
 mod sexpr;
 mod smt;
 mod solver;
 
 pub use brute::{brute_force, BruteForce};
+pub use certificate::{certify, Certificate, CertificateOptions, Disagreement};
 pub use confirm::{confirm, Confirmation};
 pub use sexpr::ModelValue;
 use smt::point_query;
@@ -102,6 +104,9 @@ pub enum VerifyError {
     /// Writing the `.smt2` files failed.
     #[error("{0}")]
     Io(String),
+    /// The interval certificate cannot be run as asked (its window, its delta, its polygon).
+    #[error("certificate: {0}")]
+    Certificate(String),
 }
 
 /// Which half of the equivalence a query checks.

@@ -3,6 +3,7 @@
 //! --test it MODULE::` runs one of them, e.g. `cargo test --test it region_oracle::`.
 
 mod call;
+mod certificate;
 mod checker;
 mod cli;
 mod clients;

@@ -212,7 +212,7 @@ fn a_spurious_clause_is_a_real_false_alarm() {
 }
 
 /// `corners verify ARGS`: exit code, standard output, standard error.
-fn cli(args: &[&str]) -> (i32, String, String) {
+pub(crate) fn cli(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_corners"))
         .arg("verify")
         .args(args)
@@ -329,7 +329,7 @@ fn quartic_transition_points_are_exact() {
 
 /// A deliberately wrong (or equivalent) formula.
 #[derive(Clone, Copy, Debug)]
-enum Mutation {
+pub(crate) enum Mutation {
     /// The `k`-th non-strict relation of the clause structure made strict.
     Strict(usize),
     /// The `k`-th top-level clause dropped (the last ones are notches).
@@ -403,7 +403,7 @@ fn mutate(f: &Formula, m: Mutation, k: &mut usize) -> Formula {
     }
 }
 
-fn mutant(region: &Region, m: Mutation) -> Option<Formula> {
+pub(crate) fn mutant(region: &Region, m: Mutation) -> Option<Formula> {
     let Formula::Or(cs) = &region.formula else {
         return None;
     };

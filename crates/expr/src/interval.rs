@@ -249,6 +249,11 @@ impl Interval {
         )
     }
 
+    /// An upper bound of `log` over the interval (`hi > 0`).
+    fn log_of_upper(&self) -> Option<f64> {
+        (self.hi > 0.0).then(|| up_by(self.hi.ln(), LIBM_ULPS))
+    }
+
     /// `sin(self)`.
     pub fn sin(&self) -> Option<Interval> {
         periodic(self, f64::sin, std::f64::consts::FRAC_PI_2)
@@ -431,10 +436,91 @@ fn decide(yes: bool, no: bool) -> Option<bool> {
     }
 }
 
+/// Where an enclosure may leave out the points at which a function is applied outside its
+/// real domain (`sqrt` of a negative, `log` of a nonpositive, `asin` beyond 1, ...): `None`
+/// gives no enclosure when the box may reach such a point; `Some(flag)` encloses the values at
+/// the points where the expression is defined and sets `flag` when it left some out.
+type Partial<'a> = Option<&'a std::cell::Cell<bool>>;
+
+/// `x` intersected with `[lo, hi]` in the partial mode (setting its flag when it cuts), `x`
+/// itself when it lies inside, `None` otherwise.
+fn restrict(x: Interval, lo: f64, hi: f64, partial: Partial) -> Option<Interval> {
+    if x.lo >= lo && x.hi <= hi {
+        return Some(x);
+    }
+    let flag = partial?;
+    flag.set(true);
+    Interval::new(x.lo.max(lo), x.hi.min(hi))
+}
+
+/// The last bound `narrowed` holds for `s`.
+fn lookup(narrowed: &[(&str, Interval)], s: &str) -> Option<Interval> {
+    narrowed
+        .iter()
+        .rev()
+        .find(|(n, _)| *n == s)
+        .map(|(_, i)| *i)
+}
+
+/// Where `cond` is `holds` and it bounds one symbol by a constant (`x <= c`, `c < x`, ...),
+/// pushes that symbol's interval narrowed by the bound; `false` when nothing is left of it.
+fn narrow<'a>(
+    cond: &'a Formula,
+    holds: bool,
+    env: &dyn Fn(&str) -> Option<Interval>,
+    narrowed: &mut Vec<(&'a str, Interval)>,
+) -> bool {
+    let Formula::Rel(a, r, b) = cond else {
+        return true;
+    };
+    let (s, r, k) = match (a, b) {
+        (Expr::Sym(s), k) => (s, *r, k),
+        (k, Expr::Sym(s)) => (s, r.flip(), k),
+        _ => return true,
+    };
+    let (Some(x), Some(k)) = (env(s), k.eval_interval(env)) else {
+        return true;
+    };
+    let r = if holds { r } else { r.negate() };
+    let (lo, hi) = match r {
+        Rel::Lt | Rel::Le => (x.lo, x.hi.min(k.hi)),
+        Rel::Gt | Rel::Ge => (x.lo.max(k.lo), x.hi),
+        Rel::Eq | Rel::Ne => return true,
+    };
+    match Interval::new(lo, hi) {
+        Some(i) => {
+            narrowed.push((s.as_str(), i));
+            true
+        }
+        None => false,
+    }
+}
+
 impl Expr {
     /// A sound enclosure of the value when every symbol lies in the interval `env` gives it;
     /// `None` when none can be given (unset symbol, possible domain violation).
     pub fn eval_interval(&self, env: &dyn Fn(&str) -> Option<Interval>) -> Option<Interval> {
+        self.enclose(env, None)
+    }
+
+    /// A sound enclosure of the value at the points of the box where the expression is defined
+    /// (where [`Expr::eval`] is not NaN for a domain violation); `left_out` is set when the box
+    /// may contain points where it is not, which the enclosure leaves out.
+    pub fn eval_interval_where_defined(
+        &self,
+        env: &dyn Fn(&str) -> Option<Interval>,
+        left_out: &std::cell::Cell<bool>,
+    ) -> Option<Interval> {
+        self.enclose(env, Some(left_out))
+    }
+
+    fn enclose(
+        &self,
+        env: &dyn Fn(&str) -> Option<Interval>,
+        partial: Partial,
+    ) -> Option<Interval> {
+        let eval_interval =
+            |e: &Expr, env: &dyn Fn(&str) -> Option<Interval>| e.enclose(env, partial);
         match self {
             Expr::Num(q) => Interval::of_rational(q),
             Expr::Pi => Some(Interval::pi()),
@@ -442,56 +528,87 @@ impl Expr {
             Expr::Add(ts) => {
                 let mut acc = Interval::point(0.0)?;
                 for t in ts {
-                    acc = acc.add(&t.eval_interval(env)?)?;
+                    acc = acc.add(&eval_interval(t, env)?)?;
                 }
                 Some(acc)
             }
             Expr::Mul(fs) => {
                 let mut acc = Interval::point(1.0)?;
                 for f in fs {
-                    acc = acc.mul(&f.eval_interval(env)?)?;
+                    acc = acc.mul(&eval_interval(f, env)?)?;
                 }
                 Some(acc)
             }
             Expr::Pow(b, e) => {
-                let base = b.eval_interval(env)?;
+                let base = eval_interval(b, env)?;
                 match e.as_rational() {
-                    Some(q) => base.pow_rational(q),
+                    Some(q) => {
+                        let even = q.denom().to_u64().is_some_and(|d| d % 2 == 0);
+                        let base = if even {
+                            restrict(base, 0.0, f64::INFINITY, partial)?
+                        } else {
+                            base
+                        };
+                        base.pow_rational(q)
+                    }
                     None => {
                         if base.lo <= 0.0 {
                             return None;
                         }
-                        e.eval_interval(env)?.mul(&base.log()?)?.exp()
+                        eval_interval(e, env)?.mul(&base.log()?)?.exp()
                     }
                 }
             }
             Expr::Func(f, a) => {
-                let x = a.eval_interval(env)?;
+                let x = eval_interval(a, env)?;
                 match f {
                     Func::Abs => Some(x.abs()),
                     Func::Sin => x.sin(),
                     Func::Cos => x.cos(),
                     Func::Tan => x.tan(),
-                    Func::Asin => x.asin(),
-                    Func::Acos => x.acos(),
+                    Func::Asin => restrict(x, -1.0, 1.0, partial)?.asin(),
+                    Func::Acos => restrict(x, -1.0, 1.0, partial)?.acos(),
                     Func::Atan => x.atan(),
                     Func::Exp => x.exp(),
+                    Func::Log if x.lo <= 0.0 && x.hi > 0.0 && partial.is_some() => {
+                        // Near 0 the logarithm is unbounded below.
+                        restrict(x, f64::MIN_POSITIVE, f64::INFINITY, partial)?;
+                        Interval::new(f64::NEG_INFINITY, x.log_of_upper()?)
+                    }
                     Func::Log => x.log(),
                 }
             }
             Expr::Piecewise(branches) => {
                 let mut acc: Option<Interval> = None;
+                // In the partial mode, the bounds on single symbols that hold where the branch
+                // at hand applies (earlier guards false, its own true): a branch is enclosed
+                // only where it is taken, so `sqrt(100 - x^2)` behind `x >= 10` is defined.
+                let mut excluded: Vec<(&str, Interval)> = Vec::new();
                 for (value, cond) in branches {
-                    match cond.eval_interval(env) {
+                    let here = |s: &str| lookup(&excluded, s).or_else(|| env(s));
+                    match cond.decide(&here, partial) {
                         Some(false) => continue,
                         decided => {
-                            let v = value.eval_interval(env)?;
+                            let mut taken = excluded.clone();
+                            if partial.is_some() && !narrow(cond, true, &here, &mut taken) {
+                                continue;
+                            }
+                            let v = value
+                                .enclose(&|s| lookup(&taken, s).or_else(|| env(s)), partial)?;
                             acc = Some(match acc {
                                 Some(a) => a.hull(&v),
                                 None => v,
                             });
                             if decided == Some(true) {
                                 return acc;
+                            }
+                            if partial.is_some() {
+                                let mut rest = excluded.clone();
+                                if !narrow(cond, false, &here, &mut rest) {
+                                    // The later branches never apply.
+                                    return acc;
+                                }
+                                excluded = rest;
                             }
                         }
                     }
@@ -502,7 +619,7 @@ impl Expr {
             Expr::Root { coeffs, index } => {
                 let c = coeffs
                     .iter()
-                    .map(|k| k.eval_interval(env))
+                    .map(|k| eval_interval(k, env))
                     .collect::<Option<Vec<_>>>()?;
                 crate::root::enclose_root(&c, *index)
             }
@@ -514,17 +631,46 @@ impl Formula {
     /// The truth value when every symbol lies in the interval `env` gives it: `Some(b)` when
     /// decided for every such point, `None` when unknown.
     pub fn eval_interval(&self, env: &dyn Fn(&str) -> Option<Interval>) -> Option<bool> {
+        self.decide(env, None)
+    }
+
+    /// The truth value, as [`Formula::eval`] defines it, when every symbol lies in the interval
+    /// `env` gives it, also where a function is applied outside its domain on part of the box:
+    /// a relation with an undefined side is false there (NaN compares false; `!=` true).
+    pub fn eval_interval_where_defined(
+        &self,
+        env: &dyn Fn(&str) -> Option<Interval>,
+    ) -> Option<bool> {
+        let flag = std::cell::Cell::new(false);
+        self.decide(env, Some(&flag))
+    }
+
+    fn decide(&self, env: &dyn Fn(&str) -> Option<Interval>, partial: Partial) -> Option<bool> {
+        let eval_interval =
+            |p: &Formula, env: &dyn Fn(&str) -> Option<Interval>| p.decide(env, partial);
         match self {
             Formula::True => Some(true),
             Formula::False => Some(false),
             Formula::Rel(a, r, b) => {
-                let d = a.eval_interval(env)?.sub(&b.eval_interval(env)?)?;
-                rel_interval(&d, *r)
+                let Some(flag) = partial else {
+                    let d = a.eval_interval(env)?.sub(&b.eval_interval(env)?)?;
+                    return rel_interval(&d, *r);
+                };
+                let outer = flag.replace(false);
+                let d = a.enclose(env, partial).zip(b.enclose(env, partial));
+                let left_out = flag.replace(outer);
+                let value = rel_interval(&d.and_then(|(a, b)| a.sub(&b))?, *r);
+                // Where a side is undefined the relation is `*r == Ne`.
+                match (left_out, value) {
+                    (false, v) => v,
+                    (true, Some(v)) if v == (*r == Rel::Ne) => Some(v),
+                    _ => None,
+                }
             }
             Formula::And(ps) => {
                 let mut all = Some(true);
                 for p in ps {
-                    match p.eval_interval(env) {
+                    match eval_interval(p, env) {
                         Some(false) => return Some(false),
                         Some(true) => {}
                         None => all = None,
@@ -535,7 +681,7 @@ impl Formula {
             Formula::Or(ps) => {
                 let mut any = Some(false);
                 for p in ps {
-                    match p.eval_interval(env) {
+                    match eval_interval(p, env) {
                         Some(true) => return Some(true),
                         Some(false) => {}
                         None => any = None,
@@ -543,7 +689,7 @@ impl Formula {
                 }
                 any
             }
-            Formula::Not(p) => p.eval_interval(env).map(|b| !b),
+            Formula::Not(p) => eval_interval(p, env).map(|b| !b),
         }
     }
 }

@@ -1,0 +1,693 @@
+//! The interval certificate: a rigorous branch and bound that the formula is the implicit
+//! formulation over a window, for the pieces no SMT solver expresses (`sin`, `exp`, `pi`, ...).
+//!
+//! The implicit formulation (DESIGN.md) is `unsafe(O) <=> exists k, t in dom_k: O - c_k(t) in P`,
+//! with `c_k(t) = (t, f_k(t))` for `y = f(x)` and `(f_k(t), t)` for `x = f(y)`, `P` the closed
+//! effective polygon. Over a window `W` of obstacle positions, cells are halved (across the
+//! longer side) until each is decided or its sides are at most `h = delta / (3 sqrt 2)`:
+//!
+//! - the **formula** is decided on a cell when its outward-rounded interval evaluation
+//!   ([`Formula::eval_interval`]) gives one truth value for every point of the cell;
+//! - the **implicit formulation** is decided *unsafe* on a cell `C` when one trajectory point
+//!   `c(t0)`, `t0` an `f64` proved inside the piece's domain, has `C - c(t0)` inside `P` (every
+//!   edge's cross product bounded below by 0 in interval arithmetic: the cross product is linear
+//!   in the point, so the box's enclosure is tight up to rounding), and *safe* when, for every
+//!   piece and every `t` of its closed domain that can reach `C`, `C - c(t)` misses `P`: the
+//!   `t` range is bisected until each sub-range `T` has a separating axis, an edge of `P` with
+//!   `C - c(T)` strictly outside it or a coordinate axis (the separating axis theorem: the box
+//!   and `P` are convex, so these axes suffice);
+//! - a cell where both are decided and agree is **proved**; where both are decided and differ
+//!   it is a **refutation**: every point of the cell is a counterexample, proved by the same
+//!   interval arithmetic, so no further confirmation is needed;
+//! - a cell of side at most `h` still undecided is **near the boundary** when, on the 3 x 3
+//!   grid of points of the cell grown by `h` on every side, two points get different point
+//!   verdicts from the formula or from the implicit formulation: a boundary point of one of the
+//!   two unsafe sets lies in the grown cell, whose diameter is `3 sqrt(2) h = delta`; it is
+//!   **near a seam** when two grid points get different verdicts from one atom (relation) of
+//!   the formula: interval evaluation cannot see that two clauses meet without a gap where
+//!   their guards change (`xo <= 8 and ..` beside `xo >= 8 and ..`). Otherwise
+//!   it is halved further, down to `h / 64`, and what is still undecided there is
+//!   **unexplained**.
+//!
+//! The certificate **passes** when no cell is refuted or unexplained. Its statement: at every
+//! point of `W` outside the near-boundary and near-seam cells the formula and the implicit
+//! formulation agree, and every such cell lies within `delta` of the boundary of the formula's
+//! unsafe set or of the implicit one, or of a seam of the formula (the report counts both). It says nothing outside `W` and nothing finer than `delta`: a wrong
+//! formula whose error stays within `delta` of the boundary (a relation made strict, a constant
+//! off by much less than `delta`) passes.
+//!
+//! Rounding: every enclosure is outward-rounded ([`crate::expr::interval`]: one ulp per
+//! arithmetic operation, [`crate::expr::interval::LIBM_ULPS`] per transcendental function),
+//! the cells' bounds and the witnesses `t0` are exact `f64` values, so each decision above
+//! holds over the reals.
+
+use super::VerifyError;
+use crate::expr::{Child, Expr, Formula, Interval};
+use crate::lang::{Axis, Spec};
+use crate::region::Region;
+use std::fmt;
+use std::time::Instant;
+
+/// Options of [`certify`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CertificateOptions {
+    /// The window `[xmin, xmax, ymin, ymax]` of obstacle positions (default: the plot's window).
+    pub window: Option<[f64; 4]>,
+    /// The distance to the boundary within which a cell may stay undecided (default: the
+    /// window's longer side / 200).
+    pub delta: Option<f64>,
+    /// The most cells examined before giving up (the certificate then fails).
+    pub max_cells: usize,
+}
+
+impl Default for CertificateOptions {
+    fn default() -> Self {
+        CertificateOptions {
+            window: None,
+            delta: None,
+            max_cells: 4_000_000,
+        }
+    }
+}
+
+/// Which way a refuted cell is wrong.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Disagreement {
+    /// The formula says safe; the trajectory reaches every point of the cell.
+    MissedDetection,
+    /// The formula says unsafe; no trajectory point reaches any point of the cell.
+    FalseAlarm,
+}
+
+/// The result of [`certify`]; its `Display` starts with the verdict line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Certificate {
+    /// The window `[xmin, xmax, ymin, ymax]`.
+    pub window: [f64; 4],
+    /// The stated distance to the boundary.
+    pub delta: f64,
+    /// Cells where both sets are decided and agree.
+    pub proved: usize,
+    /// Their share of the window's area.
+    pub proved_area: f64,
+    /// Small undecided cells within `delta` of the boundary of one of the two unsafe sets.
+    pub near_boundary: usize,
+    /// Small undecided cells within `delta` of a seam of the formula (where one of its atoms
+    /// changes truth value), with no boundary found near them.
+    pub near_seam: usize,
+    /// The share of the window's area of the cells near a boundary or a seam.
+    pub near_area: f64,
+    /// Smallest undecided cells with no boundary found near them (at most 16 listed).
+    pub unexplained: Vec<[f64; 4]>,
+    /// How many unexplained cells there are.
+    pub unexplained_count: usize,
+    /// A cell every point of which is a counterexample, and which way.
+    pub refuted: Option<([f64; 4], Disagreement)>,
+    /// Whether the cell budget ran out.
+    pub exhausted: bool,
+    /// Cells examined.
+    pub cells: usize,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+}
+
+impl Certificate {
+    /// Whether the certificate holds: nothing refuted, unexplained or left unexamined.
+    pub fn passed(&self) -> bool {
+        self.refuted.is_none() && self.unexplained_count == 0 && !self.exhausted
+    }
+
+    /// The counterexample point (the centre of the refuted cell).
+    pub fn counterexample(&self) -> Option<(f64, f64)> {
+        self.refuted
+            .map(|(c, _)| (0.5 * (c[0] + c[1]), 0.5 * (c[2] + c[3])))
+    }
+}
+
+impl fmt::Display for Certificate {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let [x0, x1, y0, y1] = self.window;
+        if let (Some((c, kind)), Some((xo, yo))) = (self.refuted, self.counterexample()) {
+            let what = match kind {
+                Disagreement::MissedDetection => {
+                    "missed detection: the formula says safe, the trajectory reaches every point of"
+                }
+                Disagreement::FalseAlarm => {
+                    "false alarm: the formula says unsafe, no trajectory point reaches any point of"
+                }
+            };
+            writeln!(
+                f,
+                "counterexample: xo={xo:e} yo={yo:e} (proved by interval arithmetic)\n  {what} the cell [{:e}, {:e}] x [{:e}, {:e}]",
+                c[0], c[1], c[2], c[3]
+            )?;
+        } else if self.passed() {
+            writeln!(
+                f,
+                "certified: the formula is the implicit formulation on [{x0}, {x1}] x [{y0}, {y1}] except within delta = {:e} of the boundary or a seam",
+                self.delta
+            )?;
+        } else if self.exhausted {
+            writeln!(
+                f,
+                "unknown (certificate: the budget of {} cells ran out)",
+                self.cells
+            )?;
+        } else {
+            writeln!(
+                f,
+                "unknown (certificate: {} cells undecided with no boundary within delta = {:e})",
+                self.unexplained_count, self.delta
+            )?;
+            for c in &self.unexplained {
+                writeln!(
+                    f,
+                    "  undecided: [{:e}, {:e}] x [{:e}, {:e}]",
+                    c[0], c[1], c[2], c[3]
+                )?;
+            }
+        }
+        write!(
+            f,
+            "  interval branch and bound over [{x0}, {x1}] x [{y0}, {y1}]: {} cells proved ({:.2} % of the area), {} within delta of the boundary and {} of a seam ({:.2} %), {} unexplained; {} cells examined in {:.2} s",
+            self.proved,
+            100.0 * self.proved_area,
+            self.near_boundary,
+            self.near_seam,
+            100.0 * self.near_area,
+            self.unexplained_count,
+            self.cells,
+            self.seconds
+        )
+    }
+}
+
+/// Certifies, by interval branch and bound, that `region.formula` is the implicit formulation
+/// of `spec` on a window (see the module documentation for the statement).
+pub fn certify(
+    spec: &Spec,
+    region: &Region,
+    opts: &CertificateOptions,
+) -> Result<Certificate, VerifyError> {
+    let problem = Problem::new(spec, region)?;
+    let window = match opts.window {
+        Some(w) => w,
+        None => crate::plot::default_window(spec, region),
+    };
+    let [x0, x1, y0, y1] = window;
+    if !(window.iter().all(|v| v.is_finite()) && x0 < x1 && y0 < y1) {
+        return Err(VerifyError::Certificate(format!(
+            "the window {window:?} must be finite with xmin < xmax and ymin < ymax"
+        )));
+    }
+    let delta = opts.delta.unwrap_or_else(|| (x1 - x0).max(y1 - y0) / 200.0);
+    if !(delta.is_finite() && delta > 0.0) {
+        return Err(VerifyError::Certificate(format!(
+            "delta must be positive and finite, not {delta}"
+        )));
+    }
+    let started = Instant::now();
+    let h = delta / (3.0 * std::f64::consts::SQRT_2);
+    let area = (x1 - x0) * (y1 - y0);
+    let mut cert = Certificate {
+        window,
+        delta,
+        proved: 0,
+        proved_area: 0.0,
+        near_boundary: 0,
+        near_seam: 0,
+        near_area: 0.0,
+        unexplained: Vec::new(),
+        unexplained_count: 0,
+        refuted: None,
+        exhausted: false,
+        cells: 0,
+        seconds: 0.0,
+    };
+    let mut stack = vec![window];
+    while let Some(cell) = stack.pop() {
+        cert.cells += 1;
+        if cert.cells > opts.max_cells {
+            cert.exhausted = true;
+            break;
+        }
+        let share = (cell[1] - cell[0]) * (cell[3] - cell[2]) / area;
+        let side = (cell[1] - cell[0]).max(cell[3] - cell[2]);
+        let smallest = side <= h;
+        let formula = problem.formula_on(cell);
+        if formula.is_some() || smallest {
+            match (formula, problem.implicit_on(cell, formula)) {
+                (Some(a), Some(b)) if a == b => {
+                    cert.proved += 1;
+                    cert.proved_area += share;
+                    continue;
+                }
+                (Some(a), Some(_)) => {
+                    let kind = if a {
+                        Disagreement::FalseAlarm
+                    } else {
+                        Disagreement::MissedDetection
+                    };
+                    cert.refuted = Some((cell, kind));
+                    break;
+                }
+                _ => {}
+            }
+        }
+        if smallest {
+            if problem.boundary_near(cell, h) {
+                cert.near_boundary += 1;
+                cert.near_area += share;
+            } else if problem.seam_near(cell, h) {
+                cert.near_seam += 1;
+                cert.near_area += share;
+            } else if side > h / FINER {
+                // No boundary in sight: the cell may still be decided in smaller parts.
+                split(cell, &mut stack);
+            } else {
+                cert.unexplained_count += 1;
+                if cert.unexplained.len() < 16 {
+                    cert.unexplained.push(cell);
+                }
+            }
+            continue;
+        }
+        split(cell, &mut stack);
+    }
+    cert.seconds = started.elapsed().as_secs_f64();
+    Ok(cert)
+}
+
+/// Pushes the relations of `f`, and the guards of the piecewise expressions in them, onto
+/// `atoms`.
+fn collect_atoms<'a>(f: &'a Formula, atoms: &mut Vec<&'a Formula>) {
+    fn in_expr<'a>(e: &'a Expr, atoms: &mut Vec<&'a Formula>) {
+        for c in e.children() {
+            match c {
+                Child::Expr(e) => in_expr(e, atoms),
+                Child::Formula(f) => collect_atoms(f, atoms),
+            }
+        }
+    }
+    if matches!(f, Formula::Rel(..)) {
+        atoms.push(f);
+    }
+    for c in f.children() {
+        match c {
+            Child::Expr(e) => in_expr(e, atoms),
+            Child::Formula(f) => collect_atoms(f, atoms),
+        }
+    }
+}
+
+/// How much smaller than `h` an undecided cell with no boundary near it is split before it
+/// counts as unexplained.
+const FINER: f64 = 64.0;
+
+/// Pushes the two halves of `cell` across its longer side.
+fn split(cell: [f64; 4], stack: &mut Vec<[f64; 4]>) {
+    let [a, b, c, d] = cell;
+    if b - a >= d - c {
+        let m = 0.5 * (a + b);
+        stack.push([m, b, c, d]);
+        stack.push([a, m, c, d]);
+    } else {
+        let m = 0.5 * (c + d);
+        stack.push([a, b, m, d]);
+        stack.push([a, b, c, m]);
+    }
+}
+
+/// A domain end of a piece: its enclosure and whether it belongs to the domain.
+#[derive(Clone, Copy, Debug)]
+struct End {
+    value: Interval,
+    inclusive: bool,
+}
+
+/// One piece, ready for interval evaluation.
+struct PieceIv<'a> {
+    var: Axis,
+    name: &'static str,
+    f: &'a Expr,
+    lo: Option<End>,
+    hi: Option<End>,
+}
+
+/// The spec and formula in the form the branch and bound evaluates.
+struct Problem<'a> {
+    formula: &'a Formula,
+    /// The formula's atoms (relations).
+    atoms: Vec<&'a Formula>,
+    pieces: Vec<PieceIv<'a>>,
+    /// The effective polygon's vertices (enclosures), counterclockwise.
+    poly: Vec<[Interval; 2]>,
+    /// Its extent `[xmin, xmax, ymin, ymax]`, rounded outward.
+    extent: [f64; 4],
+}
+
+/// The most sub-ranges of the trajectory parameter examined for one safe decision.
+const T_BUDGET: usize = 2048;
+/// Trajectory samples per piece when looking for a witness.
+const WITNESS_SAMPLES: usize = 48;
+
+fn iv(lo: f64, hi: f64) -> Interval {
+    Interval { lo, hi }
+}
+
+impl<'a> Problem<'a> {
+    fn new(spec: &'a Spec, region: &'a Region) -> Result<Problem<'a>, VerifyError> {
+        let free = |e: &Expr| e.free_symbols().into_iter().next();
+        let constant = |e: &Expr| -> Result<Interval, VerifyError> {
+            if let Some(s) = free(e) {
+                return Err(VerifyError::Unset(s));
+            }
+            e.eval_interval(&|_| None).ok_or_else(|| {
+                VerifyError::Certificate(format!("no enclosure of the constant {e}"))
+            })
+        };
+        let mut poly = Vec::with_capacity(region.polygon.len());
+        for (x, y) in &region.polygon {
+            poly.push([constant(x)?, constant(y)?]);
+        }
+        if poly.len() < 3 {
+            return Err(VerifyError::Certificate(
+                "the effective polygon needs at least 3 vertices".into(),
+            ));
+        }
+        // Orientation from the midpoints (the generator gives counterclockwise vertices).
+        let mid = |p: &[Interval; 2]| (0.5 * (p[0].lo + p[0].hi), 0.5 * (p[1].lo + p[1].hi));
+        let twice_area: f64 = (0..poly.len())
+            .map(|i| {
+                let (a, b) = (mid(&poly[i]), mid(&poly[(i + 1) % poly.len()]));
+                a.0 * b.1 - a.1 * b.0
+            })
+            .sum();
+        if twice_area < 0.0 {
+            poly.reverse();
+        }
+        let extent = [
+            poly.iter().map(|p| p[0].lo).fold(f64::INFINITY, f64::min),
+            poly.iter()
+                .map(|p| p[0].hi)
+                .fold(f64::NEG_INFINITY, f64::max),
+            poly.iter().map(|p| p[1].lo).fold(f64::INFINITY, f64::min),
+            poly.iter()
+                .map(|p| p[1].hi)
+                .fold(f64::NEG_INFINITY, f64::max),
+        ];
+        let mut pieces = Vec::with_capacity(spec.pieces.len());
+        for p in &spec.pieces {
+            let name = p.var.name();
+            if let Some(s) = p.f.free_symbols().into_iter().find(|s| s != name) {
+                return Err(VerifyError::Unset(s));
+            }
+            let end = |b: &Option<crate::lang::Bound>| -> Result<Option<End>, VerifyError> {
+                b.as_ref()
+                    .map(|b| {
+                        Ok(End {
+                            value: constant(&b.value)?,
+                            inclusive: b.inclusive,
+                        })
+                    })
+                    .transpose()
+            };
+            pieces.push(PieceIv {
+                var: p.var,
+                name,
+                f: &p.f,
+                lo: end(&p.lo)?,
+                hi: end(&p.hi)?,
+            });
+        }
+        if let Some(s) = region
+            .formula
+            .free_symbols()
+            .into_iter()
+            .find(|s| s != "xo" && s != "yo")
+        {
+            return Err(VerifyError::Unset(s));
+        }
+        let mut atoms = Vec::new();
+        collect_atoms(&region.formula, &mut atoms);
+        Ok(Problem {
+            formula: &region.formula,
+            atoms,
+            pieces,
+            poly,
+            extent,
+        })
+    }
+
+    /// The formula's value on every point of the cell, if one.
+    fn formula_on(&self, cell: [f64; 4]) -> Option<bool> {
+        let (x, y) = (iv(cell[0], cell[1]), iv(cell[2], cell[3]));
+        self.formula.eval_interval_where_defined(&|s| match s {
+            "xo" => Some(x),
+            "yo" => Some(y),
+            _ => None,
+        })
+    }
+
+    /// The implicit formulation's value on every point of the cell, if proved; `hint` (the
+    /// formula's value) says which proof to try first.
+    fn implicit_on(&self, cell: [f64; 4], hint: Option<bool>) -> Option<bool> {
+        if hint == Some(false) {
+            if self.safe(cell) {
+                return Some(false);
+            }
+            return self.witness(cell).then_some(true);
+        }
+        if self.witness(cell) {
+            return Some(true);
+        }
+        self.safe(cell).then_some(false)
+    }
+
+    /// The range of a piece's variable that can bring the polygon over the cell, within the
+    /// piece's closed domain (enclosed outward), or `None` when empty.
+    fn reach(&self, p: &PieceIv, cell: [f64; 4]) -> Option<Interval> {
+        let (c, e) = match p.var {
+            Axis::X => (iv(cell[0], cell[1]), iv(self.extent[0], self.extent[1])),
+            Axis::Y => (iv(cell[2], cell[3]), iv(self.extent[2], self.extent[3])),
+        };
+        // t in c - e: from c.lo - e.hi to c.hi - e.lo.
+        let mut r = c.sub(&e)?;
+        if let Some(lo) = p.lo {
+            r.lo = r.lo.max(lo.value.lo);
+        }
+        if let Some(hi) = p.hi {
+            r.hi = r.hi.min(hi.value.hi);
+        }
+        (r.lo <= r.hi).then_some(r)
+    }
+
+    /// `cell - c(t)` for `t` in `t`, as two intervals: over the points of `t` where the piece
+    /// is defined (`where_defined`; the others are no trajectory points), or over all of `t`
+    /// (`None` unless it is defined everywhere on `t`).
+    fn offset(
+        &self,
+        p: &PieceIv,
+        cell: [f64; 4],
+        t: Interval,
+        where_defined: bool,
+    ) -> Option<[Interval; 2]> {
+        let env = |s: &str| (s == p.name).then_some(t);
+        let v = if where_defined {
+            p.f.eval_interval_where_defined(&env, &std::cell::Cell::new(false))?
+        } else {
+            p.f.eval_interval(&env)?
+        };
+        let (cx, cy) = match p.var {
+            Axis::X => (t, v),
+            Axis::Y => (v, t),
+        };
+        Some([
+            iv(cell[0], cell[1]).sub(&cx)?,
+            iv(cell[2], cell[3]).sub(&cy)?,
+        ])
+    }
+
+    /// Enclosures of the edges' cross products `e_i x (q - p_i)` over the box `q` (positive
+    /// inside: the polygon is counterclockwise).
+    fn crosses(&self, q: &[Interval; 2]) -> impl Iterator<Item = Option<Interval>> + '_ {
+        let n = self.poly.len();
+        let q = *q;
+        (0..n).map(move |i| {
+            let (a, b) = (self.poly[i], self.poly[(i + 1) % n]);
+            let ex = b[0].sub(&a[0])?;
+            let ey = b[1].sub(&a[1])?;
+            let dx = q[0].sub(&a[0])?;
+            let dy = q[1].sub(&a[1])?;
+            ex.mul(&dy)?.sub(&ey.mul(&dx)?)
+        })
+    }
+
+    /// Whether every point of the box `q` is in the closed polygon.
+    fn inside(&self, q: &[Interval; 2]) -> bool {
+        self.crosses(q).all(|c| c.is_some_and(|c| c.lo >= 0.0))
+    }
+
+    /// Whether no point of the box `q` is in the closed polygon (a separating axis).
+    fn outside(&self, q: &[Interval; 2]) -> bool {
+        let e = self.extent;
+        q[0].hi < e[0]
+            || q[0].lo > e[1]
+            || q[1].hi < e[2]
+            || q[1].lo > e[3]
+            || self.crosses(q).any(|c| c.is_some_and(|c| c.hi < 0.0))
+    }
+
+    /// Whether `t0` is proved to lie in the piece's domain.
+    fn in_domain(p: &PieceIv, t0: f64) -> bool {
+        let above = p.lo.is_none_or(|lo| {
+            if lo.inclusive {
+                t0 >= lo.value.hi
+            } else {
+                t0 > lo.value.hi
+            }
+        });
+        let below = p.hi.is_none_or(|hi| {
+            if hi.inclusive {
+                t0 <= hi.value.lo
+            } else {
+                t0 < hi.value.lo
+            }
+        });
+        above && below
+    }
+
+    /// Whether one trajectory point puts the polygon over the whole cell (the cell is unsafe).
+    fn witness(&self, cell: [f64; 4]) -> bool {
+        let centre = [0.5 * (cell[0] + cell[1]), 0.5 * (cell[2] + cell[3])];
+        for p in &self.pieces {
+            let Some(r) = self.reach(p, cell) else {
+                continue;
+            };
+            // The deepest samples of the cell's centre, refined locally, then proved.
+            let depth = |t: f64| -> f64 {
+                let Some(q) = self.offset(
+                    p,
+                    [centre[0], centre[0], centre[1], centre[1]],
+                    iv(t, t),
+                    false,
+                ) else {
+                    return f64::NEG_INFINITY;
+                };
+                self.crosses(&q)
+                    .map(|c| c.map_or(f64::NEG_INFINITY, |c| c.lo))
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let n = WITNESS_SAMPLES;
+            let ts: Vec<f64> = (0..=n)
+                .map(|k| r.lo + (r.hi - r.lo) * (k as f64) / (n as f64))
+                .collect();
+            let mut best: Vec<(f64, f64)> = ts.iter().map(|&t| (depth(t), t)).collect();
+            best.sort_by(|a, b| b.0.total_cmp(&a.0));
+            let step = (r.hi - r.lo) / (n as f64);
+            for &(_, t) in best.iter().take(3) {
+                // Golden-section refinement of the depth around the sample.
+                let (mut a, mut b) = ((t - step).max(r.lo), (t + step).min(r.hi));
+                for _ in 0..24 {
+                    let (m1, m2) = (a + 0.382 * (b - a), a + 0.618 * (b - a));
+                    if depth(m1) < depth(m2) {
+                        a = m1;
+                    } else {
+                        b = m2;
+                    }
+                }
+                for t0 in [0.5 * (a + b), t] {
+                    if Self::in_domain(p, t0)
+                        && self
+                            .offset(p, cell, iv(t0, t0), false)
+                            .is_some_and(|q| self.inside(&q))
+                    {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// Whether no trajectory point puts the polygon over any point of the cell (it is safe).
+    fn safe(&self, cell: [f64; 4]) -> bool {
+        let mut budget = T_BUDGET;
+        let mut stack: Vec<Interval> = Vec::new();
+        for p in &self.pieces {
+            let Some(r) = self.reach(p, cell) else {
+                continue;
+            };
+            let tmin = (r.hi - r.lo) * 1e-9 + 1e-300;
+            stack.clear();
+            stack.push(r);
+            while let Some(t) = stack.pop() {
+                if self
+                    .offset(p, cell, t, true)
+                    .is_some_and(|q| self.outside(&q))
+                {
+                    continue;
+                }
+                let m = 0.5 * (t.lo + t.hi);
+                if budget == 0 || t.hi - t.lo <= tmin || !(t.lo < m && m < t.hi) {
+                    return false;
+                }
+                budget -= 1;
+                stack.push(iv(m, t.hi));
+                stack.push(iv(t.lo, m));
+            }
+        }
+        true
+    }
+
+    /// The 3 x 3 grid points of `cell` grown by `h` on every side (its diameter is `delta`
+    /// when the cell's sides are at most `h`).
+    fn grid(cell: [f64; 4], h: f64) -> impl Iterator<Item = [f64; 4]> {
+        let (x0, x1, y0, y1) = (cell[0] - h, cell[1] + h, cell[2] - h, cell[3] + h);
+        (0..9).map(move |k| {
+            let x = x0 + (x1 - x0) * ((k / 3) as f64) / 2.0;
+            let y = y0 + (y1 - y0) * ((k % 3) as f64) / 2.0;
+            [x, x, y, y]
+        })
+    }
+
+    /// Whether an atom of the formula changes truth value in the grown cell: two grid points
+    /// where it is decided differently.
+    fn seam_near(&self, cell: [f64; 4], h: f64) -> bool {
+        let points: Vec<[f64; 4]> = Self::grid(cell, h).collect();
+        self.atoms.iter().any(|atom| {
+            let mut seen = [false; 2];
+            for &[x, _, y, _] in &points {
+                let (x, y) = (iv(x, x), iv(y, y));
+                let env = |s: &str| match s {
+                    "xo" => Some(x),
+                    "yo" => Some(y),
+                    _ => None,
+                };
+                if let Some(b) = atom.eval_interval_where_defined(&env) {
+                    seen[b as usize] = true;
+                }
+            }
+            seen == [true; 2]
+        })
+    }
+
+    /// Whether a boundary point of the formula's set or of the implicit set lies in the cell
+    /// grown by `h` on every side: two of its 3 x 3 grid points get different point verdicts.
+    fn boundary_near(&self, cell: [f64; 4], h: f64) -> bool {
+        let mut formula = [false; 2];
+        let mut implicit = [false; 2];
+        for point in Self::grid(cell, h) {
+            if let Some(b) = self.formula_on(point) {
+                formula[b as usize] = true;
+            }
+            if let Some(b) = self.implicit_on(point, None) {
+                implicit[b as usize] = true;
+            }
+            if formula == [true; 2] || implicit == [true; 2] {
+                return true;
+            }
+        }
+        false
+    }
+}
