@@ -52,9 +52,11 @@ enum Command {
         #[arg(long)]
         conservative: bool,
     },
-    /// Draw the unsafe region, the trajectory, transition points and notches (SVG or PNG).
+    /// Draw the unsafe region, the trajectory, transition points and notches (SVG or PNG); or a
+    /// whole plan in the world frame.
     Plot {
-        /// A `.corners` spec or a `.json` formula written by `region --format json`.
+        /// A `.corners` spec, a `.json` formula written by `region --format json`, or a plan
+        /// (a `.json` object with `legs` or `waypoints`, docs/plan.md).
         spec: PathBuf,
         /// Instantiate a parameter: NAME=VALUE.
         #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -65,6 +67,10 @@ enum Command {
         /// The window shown (default: from the trajectory and the polygon).
         #[arg(long, num_args = 4, value_names = ["XMIN", "XMAX", "YMIN", "YMAX"], allow_negative_numbers = true)]
         window: Option<Vec<f64>>,
+        /// Plans only: the time of the cells and the vehicle drawn (default: the first
+        /// conflict's start, else the plan's start).
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        at: Option<f64>,
     },
     /// Check with an SMT solver that the formula equals the implicit formulation.
     Verify {
@@ -141,9 +147,25 @@ fn run(command: Command) -> Result<(), String> {
             sets,
             output,
             window,
+            at,
         } => {
-            let (spec, region) = spec_and_region(&spec, &sets)?;
             let window = window.map(|w| [w[0], w[1], w[2], w[3]]);
+            if let Some(text) = plan_text(&spec)? {
+                if !sets.is_empty() {
+                    return Err(format!(
+                        "{}: --set is for specs; a plan's manoeuvres take their values from `set` in the plan",
+                        spec.display()
+                    ));
+                }
+                return plot_plan(&spec, &text, &output, at, window);
+            }
+            if at.is_some() {
+                return Err(format!(
+                    "{}: --at is for plans (a .json object with `legs` or `waypoints`)",
+                    spec.display()
+                ));
+            }
+            let (spec, region) = spec_and_region(&spec, &sets)?;
             corners::plot::plot(&spec, &region, &output, window).map_err(|e| e.to_string())
         }
         Command::Verify {
@@ -283,6 +305,46 @@ fn spec_and_region(
 ) -> Result<(corners::lang::Spec, corners::region::Region), String> {
     // A JSON formula is read back through the spec it embeds (`region --format json`).
     corners::load::load_spec(path, &parse_sets(sets)?)
+}
+
+/// The text of `path` when it is a plan: a `.json` file whose object has `legs` or
+/// `waypoints` (a formula file has neither).
+fn plan_text(path: &Path) -> Result<Option<String>, String> {
+    if path
+        .extension()
+        .is_none_or(|e| !e.eq_ignore_ascii_case("json"))
+    {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let is_plan = serde_json::from_str::<serde_json::Value>(&text)
+        .ok()
+        .and_then(|v| {
+            v.as_object()
+                .map(|m| m.contains_key("legs") || m.contains_key("waypoints"))
+        })
+        .unwrap_or(false);
+    Ok(is_plan.then_some(text))
+}
+
+/// `corners plot PLAN.json`: the plan checked as `corners plan` does, then drawn.
+fn plot_plan(
+    path: &Path,
+    text: &str,
+    output: &Path,
+    at: Option<f64>,
+    window: Option<[f64; 4]>,
+) -> Result<(), String> {
+    if at.is_some_and(|t| !t.is_finite()) {
+        return Err("--at: expected a finite time".to_string());
+    }
+    let base = path.parent().unwrap_or(Path::new("."));
+    let located = |e: corners::plan::PlanError| format!("{}: {e}", path.display());
+    let (mission, conflicts) = corners::plan::mission_or_plan(text, base).map_err(located)?;
+    let title = path.display().to_string();
+    corners::plot::plot_mission(&mission, &conflicts, &title, output, at, window)
+        .map_err(|e| e.to_string())
 }
 
 fn emit(output: Option<&Path>, text: &str) -> Result<(), String> {

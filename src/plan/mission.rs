@@ -114,24 +114,38 @@ impl fmt::Display for MissionReport {
     }
 }
 
-/// A manoeuvre leg as read: its regions compiled, and where it is.
-struct ManoeuvreLeg {
-    point: CompiledRegion,
-    area: CompiledRegion,
-    t0: f64,
-    t1: f64,
-    place: Placement,
+/// A manoeuvre leg as read: its spec (instantiated), its regions compiled, and where it is.
+pub(crate) struct ManoeuvreLeg {
+    pub(crate) spec: crate::lang::Spec,
+    pub(crate) point: CompiledRegion,
+    pub(crate) area: CompiledRegion,
+    pub(crate) t0: f64,
+    pub(crate) t1: f64,
+    pub(crate) place: Placement,
 }
 
-enum ParsedLeg {
+/// A leg as read.
+pub(crate) enum ParsedLeg {
     Straight(StraightLeg),
     Manoeuvre(Box<ManoeuvreLeg>),
 }
 
-struct ParsedObstacle {
-    name: String,
-    vertices: Vec<Vect2>,
-    z: [f64; 2],
+/// A ground obstacle as read: one vertex for a point.
+pub(crate) struct ParsedObstacle {
+    pub(crate) name: String,
+    pub(crate) vertices: Vec<Vect2>,
+    pub(crate) z: [f64; 2],
+}
+
+/// A parsed, validated mission (a `"legs"` plan): what [`Mission::check`] checks and
+/// `corners plot` draws.
+pub struct Mission {
+    pub(crate) buff: f64,
+    pub(crate) f: f64,
+    pub(crate) legs: Vec<ParsedLeg>,
+    pub(crate) cells: Vec<super::Cell>,
+    pub(crate) obstacles: Vec<ParsedObstacle>,
+    pub(crate) vehicle: (Vec<Vect2>, f64, f64),
 }
 
 fn point3(v: &Value, path: &str) -> Result<[f64; 3], PlanError> {
@@ -163,7 +177,7 @@ fn range(v: &Value, path: &str) -> Result<[f64; 2], PlanError> {
 fn manoeuvre_regions(
     o: &Obj<'_>,
     base: &Path,
-) -> Result<(CompiledRegion, CompiledRegion), PlanError> {
+) -> Result<(crate::lang::Spec, CompiledRegion, CompiledRegion), PlanError> {
     let spec_path = match o.req("spec")? {
         Value::String(s) => base.join(s),
         v => {
@@ -257,7 +271,7 @@ fn manoeuvre_regions(
             "the area region must take only the obstacle half-sizes",
         ));
     }
-    Ok((point, area))
+    Ok((spec, point, area))
 }
 
 fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
@@ -323,8 +337,9 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
             ))
         }
     };
-    let (point, area) = manoeuvre_regions(&o, base)?;
+    let (spec, point, area) = manoeuvre_regions(&o, base)?;
     Ok(ParsedLeg::Manoeuvre(Box::new(ManoeuvreLeg {
+        spec,
         point,
         area,
         t0,
@@ -335,6 +350,12 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
 
 /// Checks a mission plan (a `"legs"` plan), with manoeuvre specs relative to `base`.
 pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> {
+    parse_mission(text, base)?.check()
+}
+
+/// Parses and validates a mission plan (a `"legs"` plan), with manoeuvre specs relative to
+/// `base`: every spec is read, generated and compiled.
+pub fn parse_mission(text: &str, base: &Path) -> Result<Mission, PlanError> {
     let root: Value = serde_json::from_str(text).map_err(|e| PlanError::Json(e.to_string()))?;
     let top = as_obj(&root, "PLAN.json")?;
     let top = Obj {
@@ -444,6 +465,43 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
             (poly, below, above)
         }
     };
+    Ok(Mission {
+        buff,
+        f,
+        legs,
+        cells,
+        obstacles,
+        vehicle: (vehicle_poly, below, above),
+    })
+}
+
+impl Mission {
+    /// The first leg's start: the mission's clock starts there.
+    pub fn start(&self) -> f64 {
+        leg_window(&self.legs[0])[0]
+    }
+
+    /// The last leg's end.
+    pub fn end(&self) -> f64 {
+        leg_window(&self.legs[self.legs.len() - 1])[1]
+    }
+
+    /// Checks the mission with [`Checker`]: every conflict, by leg and cell or obstacle.
+    pub fn check(&self) -> Result<MissionReport, PlanError> {
+        check_mission(self)
+    }
+}
+
+fn check_mission(mission: &Mission) -> Result<MissionReport, PlanError> {
+    let Mission {
+        buff,
+        f,
+        legs,
+        cells,
+        obstacles,
+        vehicle: (vehicle_poly, below, above),
+    } = mission;
+    let (buff, f, below, above) = (*buff, *f, *below, *above);
     let programs: Vec<Option<(_, _)>> = legs
         .iter()
         .enumerate()
@@ -511,7 +569,7 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
         })
         .collect();
     let vehicle = Vehicle {
-        polygon: &vehicle_poly,
+        polygon: vehicle_poly,
         below,
         above,
     };
@@ -547,6 +605,14 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
     })
 }
 
+/// A leg's time window `[t0, t1]`.
+pub(crate) fn leg_window(l: &ParsedLeg) -> [f64; 2] {
+    match l {
+        ParsedLeg::Straight(s) => [s.t0, s.t1],
+        ParsedLeg::Manoeuvre(m) => [m.t0, m.t1],
+    }
+}
+
 /// `corners plan`: a `"waypoints"` plan as [`super::run_plan`], a `"legs"` plan as a mission
 /// (manoeuvre specs relative to `base`, the plan file's directory).
 pub fn run_plan_in(text: &str, base: &Path) -> Result<Report, PlanError> {
@@ -559,4 +625,58 @@ pub fn run_plan_in(text: &str, base: &Path) -> Result<Report, PlanError> {
     } else {
         super::run_plan(text).map(Report::Plan)
     }
+}
+
+/// A plan as a mission with its conflicts, for `corners plot`: a `"legs"` plan is parsed and
+/// checked as [`run_mission`]; a `"waypoints"` plan as [`super::run_plan`], its segments
+/// becoming straight legs (segment `k` is leg `k`).
+pub fn mission_or_plan(
+    text: &str,
+    base: &Path,
+) -> Result<(Mission, Vec<MissionConflict>), PlanError> {
+    let is_mission = serde_json::from_str::<Value>(text)
+        .ok()
+        .and_then(|v| v.as_object().map(|m| m.contains_key("legs")))
+        .unwrap_or(false);
+    if is_mission {
+        let mission = parse_mission(text, base)?;
+        let report = mission.check()?;
+        return Ok((mission, report.conflicts));
+    }
+    let plan = super::parse_plan(text)?;
+    let report = super::check_plan(&plan)?;
+    let legs = plan
+        .waypoints
+        .windows(2)
+        .map(|w| {
+            ParsedLeg::Straight(StraightLeg {
+                t0: w[0].t,
+                t1: w[1].t,
+                from: Point3::new(w[0].x, w[0].y, w[0].z),
+                to: Point3::new(w[1].x, w[1].y, w[1].z),
+            })
+        })
+        .collect();
+    let conflicts = report
+        .conflicts
+        .into_iter()
+        .map(|c| MissionConflict {
+            leg: c.segment,
+            leg_kind: "straight",
+            target: "cell",
+            index: c.cell,
+            name: c.cell_name,
+            intervals: c.intervals,
+            coarsened: c.coarsened,
+        })
+        .collect();
+    let mission = Mission {
+        buff: plan.buff,
+        f: plan.f,
+        legs,
+        cells: plan.cells,
+        obstacles: Vec::new(),
+        vehicle: (Vec::new(), 0.0, 0.0),
+    };
+    Ok((mission, conflicts))
 }

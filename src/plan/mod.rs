@@ -98,7 +98,7 @@ use serde_json::{Map, Value};
 use std::fmt;
 
 pub mod mission;
-pub use mission::{run_plan_in, Report};
+pub use mission::{mission_or_plan, parse_mission, run_plan_in, Mission, MissionConflict, Report};
 
 /// The most conflict intervals reported per (segment, cell) pair (more are merged).
 const MAX_INTERVALS: usize = 256;

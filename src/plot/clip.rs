@@ -44,6 +44,46 @@ pub(super) fn clip_segment(
     Some((at(t0), at(t1)))
 }
 
+/// A sampled line (`None` where it is undefined: the line breaks there) clipped to
+/// `bounds`: the polylines of its parts inside.
+pub(super) fn clip_polyline(
+    samples: &[Option<(f64, f64)>],
+    bounds: [f64; 4],
+) -> Vec<Vec<(f64, f64)>> {
+    let mut lines = Vec::new();
+    let mut cur: Vec<(f64, f64)> = Vec::new();
+    let mut prev: Option<(f64, f64)> = None;
+    for &p in samples {
+        let seg = match (prev, p) {
+            (Some(a), Some(b)) => clip_segment(a, b, bounds).map(|c| (c, b)),
+            _ => None,
+        };
+        match seg {
+            Some(((ca, cb), b)) => {
+                if cur.last().is_some_and(|l| *l != ca) {
+                    // Re-entered the plot area.
+                    lines.push(std::mem::take(&mut cur));
+                }
+                if cur.is_empty() {
+                    cur.push(ca);
+                }
+                cur.push(cb);
+                if cb != b {
+                    lines.push(std::mem::take(&mut cur));
+                }
+            }
+            // Outside the plot area, or undefined here: the line breaks.
+            None if !cur.is_empty() => lines.push(std::mem::take(&mut cur)),
+            None => {}
+        }
+        prev = p;
+    }
+    if !cur.is_empty() {
+        lines.push(cur);
+    }
+    lines
+}
+
 /// Sutherland–Hodgman: the convex polygon `poly` clipped to `[x0, x1] x [y0, y1]`.
 pub(super) fn clip_polygon(poly: &[(f64, f64)], [x0, x1, y0, y1]: [f64; 4]) -> Vec<(f64, f64)> {
     type Inside = fn((f64, f64), f64) -> bool;

@@ -7,40 +7,10 @@ impl Figure {
         &self,
         root: &DrawingArea<DB, Shift>,
     ) -> Result<(), PlotError> {
-        root.fill(&WHITE).map_err(draw_err)?;
-        let [x0, x1, y0, y1] = self.window;
         let p = self.plot;
         let (pl, pt) = (p.left as i32, p.top as i32);
         let (pr, pb) = (pl + p.width as i32, pt + p.height as i32);
-
-        // Axes, ticks and labels: a chart whose plot area is exactly `self.plot`.
-        let mut chart = ChartBuilder::on(root)
-            .margin_top(TOP)
-            .margin_right(RIGHT)
-            .x_label_area_size(BOTTOM)
-            .y_label_area_size(LEFT)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(draw_err)?;
-        let (xr, yr) = chart.plotting_area().get_pixel_range();
-        if xr != (pl..pr) || yr != (pt..pb) {
-            return Err(PlotError::Draw(format!(
-                "plot area at {xr:?} x {yr:?}, expected {:?} x {:?}",
-                pl..pr,
-                pt..pb
-            )));
-        }
-
-        // The raster: the safe colour under the whole plot area, unsafe runs above it.
-        root.draw(&Rectangle::new([(pl, pt), (pr, pb)], SAFE.filled()))
-            .map_err(draw_err)?;
-        for (row, a, b, rows) in self.raster.unsafe_rects() {
-            let (r, a, b, n) = (row as i32, a as i32, b as i32, rows as i32);
-            root.draw(&Rectangle::new(
-                [(pl + a, pt + r), (pl + b, pt + r + n)],
-                UNSAFE.filled(),
-            ))
-            .map_err(draw_err)?;
-        }
+        let mut chart = raster_area(root, self.window, p, RIGHT, &self.raster)?;
 
         // Notches: hatch, then outline.
         for n in &self.notches {
@@ -87,31 +57,7 @@ impl Figure {
         // Frame, axes, title.
         root.draw(&Rectangle::new([(pl, pt), (pr, pb)], BLACK.stroke_width(1)))
             .map_err(draw_err)?;
-        let fmt = |v: &f64| tick_label(*v);
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_labels(8)
-            .y_labels(8)
-            .x_desc("xo")
-            .y_desc("yo")
-            .label_style(("sans-serif", 20))
-            .axis_desc_style(("sans-serif", 22))
-            .x_label_formatter(&fmt)
-            .y_label_formatter(&fmt)
-            .draw()
-            .map_err(draw_err)?;
-        root.draw(&Text::new(
-            self.title.clone(),
-            (pl + p.width as i32 / 2, pt / 2),
-            ("sans-serif", 28).into_font().into_text_style(root).pos(
-                plotters::style::text_anchor::Pos::new(
-                    plotters::style::text_anchor::HPos::Center,
-                    plotters::style::text_anchor::VPos::Center,
-                ),
-            ),
-        ))
-        .map_err(draw_err)?;
+        axes_and_title(root, &mut chart, &self.title, p, ("xo", "yo"), 8)?;
 
         self.draw_legend(root, pr + 18, pt + 8)
     }
@@ -198,6 +144,127 @@ impl Figure {
         }
         Ok(())
     }
+}
+
+/// The chart of `window` with its plot area exactly at `p` (`right` pixels left for the
+/// legend), on a white picture, with `raster` drawn: the safe colour under the whole plot
+/// area, unsafe runs above it.
+pub(super) fn raster_area<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, Shift>,
+    window: [f64; 4],
+    p: PixelRect,
+    right: u32,
+    raster: &Raster,
+) -> Result<Chart<'a, DB>, PlotError> {
+    root.fill(&WHITE).map_err(draw_err)?;
+    let [x0, x1, y0, y1] = window;
+    let (pl, pt) = (p.left as i32, p.top as i32);
+    let (pr, pb) = (pl + p.width as i32, pt + p.height as i32);
+    let chart = ChartBuilder::on(root)
+        .margin_top(TOP)
+        .margin_right(right)
+        .x_label_area_size(BOTTOM)
+        .y_label_area_size(LEFT)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(draw_err)?;
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    if xr != (pl..pr) || yr != (pt..pb) {
+        return Err(PlotError::Draw(format!(
+            "plot area at {xr:?} x {yr:?}, expected {:?} x {:?}",
+            pl..pr,
+            pt..pb
+        )));
+    }
+    root.draw(&Rectangle::new([(pl, pt), (pr, pb)], SAFE.filled()))
+        .map_err(draw_err)?;
+    for (row, a, b, rows) in raster.unsafe_rects() {
+        let (r, a, b, n) = (row as i32, a as i32, b as i32, rows as i32);
+        root.draw(&Rectangle::new(
+            [(pl + a, pt + r), (pl + b, pt + r + n)],
+            UNSAFE.filled(),
+        ))
+        .map_err(draw_err)?;
+    }
+    Ok(chart)
+}
+
+/// A chart in data coordinates.
+pub(super) type Chart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The axes of `chart` (ticks, `n_labels` labels per axis, the axis names `desc`) and the
+/// title centred above the plot area `p`.
+pub(super) fn axes_and_title<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: &mut Chart<'_, DB>,
+    title: &str,
+    p: PixelRect,
+    desc: (&str, &str),
+    n_labels: usize,
+) -> Result<(), PlotError> {
+    let (pl, pt) = (p.left as i32, p.top as i32);
+    let fmt = |v: &f64| tick_label(*v);
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_labels(n_labels)
+        .y_labels(n_labels)
+        .x_desc(desc.0)
+        .y_desc(desc.1)
+        .label_style(("sans-serif", 20))
+        .axis_desc_style(("sans-serif", 22))
+        .x_label_formatter(&fmt)
+        .y_label_formatter(&fmt)
+        .draw()
+        .map_err(draw_err)?;
+    root.draw(&Text::new(
+        title.to_string(),
+        (pl + p.width as i32 / 2, pt / 2),
+        ("sans-serif", 28).into_font().into_text_style(root).pos(
+            plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Center,
+                plotters::style::text_anchor::VPos::Center,
+            ),
+        ),
+    ))
+    .map_err(draw_err)?;
+    Ok(())
+}
+
+/// A picture drawn by plotters on any backend.
+pub(super) trait Picture {
+    /// The picture's size, pixels.
+    fn size(&self) -> (u32, u32);
+    /// Draw the whole picture on `root`.
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError>;
+}
+
+/// A picture as an SVG document.
+pub(super) fn svg_of(pic: &impl Picture) -> Result<String, PlotError> {
+    register_font();
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, pic.size()).into_drawing_area();
+        pic.draw_on(&root)?;
+        root.present().map_err(draw_err)?;
+    }
+    Ok(out)
+}
+
+/// A picture as a PNG file (8-bit RGB).
+pub(super) fn png_of(pic: &impl Picture) -> Result<Vec<u8>, PlotError> {
+    register_font();
+    let (w, h) = pic.size();
+    let mut buf = vec![255u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        pic.draw_on(&root)?;
+        root.present().map_err(draw_err)?;
+    }
+    encode_png(w, h, &buf)
 }
 
 /// Register the embedded font as `sans-serif` (once per process).

@@ -38,9 +38,14 @@
 
 mod clip;
 mod draw;
+mod mission;
 mod raster;
 mod window;
 
+pub use mission::{
+    plot_mission, CellMark, MissionFigure, ObstacleMark, Outline, CELL, CONFLICT, CORRIDOR, LEG,
+    OBSTACLE, VEHICLE,
+};
 pub use raster::Raster;
 pub use window::default_window;
 
@@ -51,8 +56,8 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
-use clip::{clip_polygon, clip_segment, hatch, thin};
-use draw::{draw_err, register_font};
+use clip::{clip_polygon, clip_polyline, hatch, thin};
+use draw::{draw_err, png_of, svg_of, Picture};
 use window::{bound, piece_point, point_f64, polygon_f64};
 
 /// Pixels of the plot area's longer side (a window wider than tall is this wide).
@@ -154,6 +159,121 @@ pub struct PixelRect {
     pub height: u32,
 }
 
+/// The plot area for `window`: [`PLOT_SIDE`] pixels on the longer side, equal scales (the
+/// shorter side at least [`PLOT_MIN`]); an empty, inverted or overflowing window is an error.
+pub(super) fn plot_rect(window: [f64; 4]) -> Result<PixelRect, PlotError> {
+    let [x0, x1, y0, y1] = window;
+    let (dx, dy) = (x1 - x0, y1 - y0);
+    // The width and height must be finite too: `-1e308 .. 1e308` overflows to infinity.
+    let finite = window.iter().all(|v| v.is_finite()) && dx.is_finite() && dy.is_finite();
+    if !(finite && x0 < x1 && y0 < y1) {
+        return Err(PlotError::Window(window));
+    }
+    let aspect = dy / dx;
+    let (pw, ph) = if aspect <= 1.0 {
+        (
+            PLOT_SIDE,
+            ((PLOT_SIDE as f64 * aspect).round() as u32).max(PLOT_MIN),
+        )
+    } else {
+        (
+            ((PLOT_SIDE as f64 / aspect).round() as u32).max(PLOT_MIN),
+            PLOT_SIDE,
+        )
+    };
+    Ok(PixelRect {
+        left: LEFT,
+        top: TOP,
+        width: pw,
+        height: ph,
+    })
+}
+
+impl Picture for Figure {
+    fn size(&self) -> (u32, u32) {
+        self.size
+    }
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
+        self.draw(root)
+    }
+}
+
+/// The centre of the raster cell in column `col`, row `row`, in data coordinates.
+pub(super) fn cell_centre(window: [f64; 4], raster: &Raster, col: usize, row: usize) -> (f64, f64) {
+    let [x0, x1, y0, y1] = window;
+    (
+        x0 + (col as f64 + 0.5) / raster.width as f64 * (x1 - x0),
+        y1 - (row as f64 + 0.5) / raster.height as f64 * (y1 - y0),
+    )
+}
+
+/// Data coordinates to picture pixels (not rounded), for the plot area `p` showing `window`.
+pub(super) fn to_pixel(window: [f64; 4], p: PixelRect, (x, y): (f64, f64)) -> (f64, f64) {
+    let [x0, x1, y0, y1] = window;
+    (
+        p.left as f64 + (x - x0) / (x1 - x0) * p.width as f64,
+        p.top as f64 + (y1 - y) / (y1 - y0) * p.height as f64,
+    )
+}
+
+/// An 8-bit RGB buffer of `w` x `h` pixels as a PNG file.
+pub(super) fn encode_png(w: u32, h: u32, buf: &[u8]) -> Result<Vec<u8>, PlotError> {
+    let mut png_bytes = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut png_bytes, w, h);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header().map_err(draw_err)?;
+        writer.write_image_data(buf).map_err(draw_err)?;
+        writer.finish().map_err(draw_err)?;
+    }
+    Ok(png_bytes)
+}
+
+/// The verdicts `cell(state, col, row)` of a `w` x `h` raster, rows split over the available
+/// cores, each thread with its own `state` from `init` (registers).
+pub(super) fn par_raster<S>(
+    w: usize,
+    h: usize,
+    init: impl Fn() -> S + Sync,
+    cell: impl Fn(&mut S, usize, usize) -> Result<bool, String> + Sync,
+) -> Result<Raster, PlotError> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .clamp(1, 8);
+    let rows_per = h.div_ceil(threads);
+    let (init, cell) = (&init, &cell);
+    let chunks: Vec<Result<Vec<bool>, String>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|k| {
+                s.spawn(move || {
+                    let mut cells = Vec::new();
+                    let mut state = init();
+                    for row in (k * rows_per)..((k + 1) * rows_per).min(h) {
+                        for col in 0..w {
+                            cells.push(cell(&mut state, col, row)?);
+                        }
+                    }
+                    Ok(cells)
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|hd| hd.join().unwrap_or_else(|_| Err("panic".to_string())))
+            .collect()
+    });
+    let mut cells = Vec::with_capacity(w * h);
+    for c in chunks {
+        cells.extend(c.map_err(PlotError::Eval)?);
+    }
+    Ok(Raster {
+        width: w,
+        height: h,
+        cells,
+    })
+}
+
 /// A notch as drawn: the polygon at a notch point, clipped to the window, and its hatching.
 #[derive(Clone, Debug, PartialEq)]
 pub struct NotchShape {
@@ -197,31 +317,9 @@ impl Figure {
             return Err(PlotError::Unset(region.params.clone()));
         }
         let window = window.unwrap_or_else(|| default_window(spec, region));
+        let plot = plot_rect(window)?;
+        let (pw, ph) = (plot.width, plot.height);
         let [x0, x1, y0, y1] = window;
-        let (dx, dy) = (x1 - x0, y1 - y0);
-        // The width and height must be finite too: `-1e308 .. 1e308` overflows to infinity.
-        let finite = window.iter().all(|v| v.is_finite()) && dx.is_finite() && dy.is_finite();
-        if !(finite && x0 < x1 && y0 < y1) {
-            return Err(PlotError::Window(window));
-        }
-        let aspect = dy / dx;
-        let (pw, ph) = if aspect <= 1.0 {
-            (
-                PLOT_SIDE,
-                ((PLOT_SIDE as f64 * aspect).round() as u32).max(PLOT_MIN),
-            )
-        } else {
-            (
-                ((PLOT_SIDE as f64 / aspect).round() as u32).max(PLOT_MIN),
-                PLOT_SIDE,
-            )
-        };
-        let plot = PixelRect {
-            left: LEFT,
-            top: TOP,
-            width: pw,
-            height: ph,
-        };
         let title = Path::new(&spec.origin.file)
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
@@ -269,55 +367,22 @@ impl Figure {
 
     /// The centre of the cell in column `col`, row `row`, in data coordinates `(xo, yo)`.
     pub fn cell_centre(&self, col: usize, row: usize) -> (f64, f64) {
-        let [x0, x1, y0, y1] = self.window;
-        (
-            x0 + (col as f64 + 0.5) / self.raster.width as f64 * (x1 - x0),
-            y1 - (row as f64 + 0.5) / self.raster.height as f64 * (y1 - y0),
-        )
+        cell_centre(self.window, &self.raster, col, row)
     }
 
     /// Data coordinates to picture pixels (not rounded).
-    pub fn to_pixel(&self, (x, y): (f64, f64)) -> (f64, f64) {
-        let [x0, x1, y0, y1] = self.window;
-        let p = self.plot;
-        (
-            p.left as f64 + (x - x0) / (x1 - x0) * p.width as f64,
-            p.top as f64 + (y1 - y) / (y1 - y0) * p.height as f64,
-        )
+    pub fn to_pixel(&self, p: (f64, f64)) -> (f64, f64) {
+        to_pixel(self.window, self.plot, p)
     }
 
     /// The picture as an SVG document.
     pub fn svg(&self) -> Result<String, PlotError> {
-        register_font();
-        let mut out = String::new();
-        {
-            let root = SVGBackend::with_string(&mut out, self.size).into_drawing_area();
-            self.draw(&root)?;
-            root.present().map_err(draw_err)?;
-        }
-        Ok(out)
+        svg_of(self)
     }
 
     /// The picture as a PNG file (8-bit RGB).
     pub fn png(&self) -> Result<Vec<u8>, PlotError> {
-        register_font();
-        let (w, h) = self.size;
-        let mut buf = vec![255u8; (w * h * 3) as usize];
-        {
-            let root = BitMapBackend::with_buffer(&mut buf, self.size).into_drawing_area();
-            self.draw(&root)?;
-            root.present().map_err(draw_err)?;
-        }
-        let mut png_bytes = Vec::new();
-        {
-            let mut enc = png::Encoder::new(&mut png_bytes, w, h);
-            enc.set_color(png::ColorType::Rgb);
-            enc.set_depth(png::BitDepth::Eight);
-            let mut writer = enc.write_header().map_err(draw_err)?;
-            writer.write_image_data(&buf).map_err(draw_err)?;
-            writer.finish().map_err(draw_err)?;
-        }
-        Ok(png_bytes)
+        png_of(self)
     }
 
     pub(super) fn plot_bounds(&self) -> [f64; 4] {
@@ -332,11 +397,6 @@ impl Figure {
 
     /// `region.formula` at every cell centre (rows split over the available cores).
     pub(super) fn rasterize(&self, region: &Region) -> Result<Raster, PlotError> {
-        let (w, h) = (self.raster.width, self.raster.height);
-        let threads = std::thread::available_parallelism()
-            .map_or(1, |n| n.get())
-            .clamp(1, 8);
-        let rows_per = h.div_ceil(threads);
         // The compiled program gives `Formula::eval`'s verdicts (crate::compile), which are
         // `corners check`'s.
         let compiled = crate::compile::compile(&region.formula, &[])
@@ -344,39 +404,15 @@ impl Figure {
         let program = &compiled
             .program()
             .map_err(|e| PlotError::Eval(e.to_string()))?;
-        let chunks: Vec<Result<Vec<bool>, String>> = std::thread::scope(|s| {
-            let handles: Vec<_> = (0..threads)
-                .map(|k| {
-                    s.spawn(move || {
-                        let mut cells = Vec::new();
-                        let mut scratch = vec![0.0; program.n_regs()];
-                        for row in (k * rows_per)..((k + 1) * rows_per).min(h) {
-                            for col in 0..w {
-                                let (x, y) = self.cell_centre(col, row);
-                                let v = program
-                                    .eval(&[], x, y, &mut scratch)
-                                    .map_err(|e| e.to_string())?;
-                                cells.push(v);
-                            }
-                        }
-                        Ok(cells)
-                    })
-                })
-                .collect();
-            handles
-                .into_iter()
-                .map(|hd| hd.join().unwrap_or_else(|_| Err("panic".to_string())))
-                .collect()
-        });
-        let mut cells = Vec::with_capacity(w * h);
-        for c in chunks {
-            cells.extend(c.map_err(PlotError::Eval)?);
-        }
-        Ok(Raster {
-            width: w,
-            height: h,
-            cells,
-        })
+        par_raster(
+            self.raster.width,
+            self.raster.height,
+            || vec![0.0; program.n_regs()],
+            |scratch, col, row| {
+                let (x, y) = self.cell_centre(col, row);
+                program.eval(&[], x, y, scratch).map_err(|e| e.to_string())
+            },
+        )
     }
 
     /// One piece as pixel polylines: sampled densely over its domain within the window,
@@ -392,40 +428,13 @@ impl Figure {
         if lo > hi {
             return Vec::new();
         }
-        let bounds = self.plot_bounds();
-        let mut lines = Vec::new();
-        let mut cur: Vec<(f64, f64)> = Vec::new();
-        let mut prev: Option<(f64, f64)> = None;
-        for k in 0..=PIECE_SAMPLES {
-            let t = lo + (hi - lo) * k as f64 / PIECE_SAMPLES as f64;
-            let p = piece_point(piece, t).map(|p| self.to_pixel(p));
-            let seg = match (prev, p) {
-                (Some(a), Some(b)) => clip_segment(a, b, bounds).map(|c| (c, b)),
-                _ => None,
-            };
-            match seg {
-                Some(((ca, cb), b)) => {
-                    if cur.last().is_some_and(|l| *l != ca) {
-                        // Re-entered the plot area.
-                        lines.push(std::mem::take(&mut cur));
-                    }
-                    if cur.is_empty() {
-                        cur.push(ca);
-                    }
-                    cur.push(cb);
-                    if cb != b {
-                        lines.push(std::mem::take(&mut cur));
-                    }
-                }
-                // Outside the plot area, or undefined here: the line breaks.
-                None if !cur.is_empty() => lines.push(std::mem::take(&mut cur)),
-                None => {}
-            }
-            prev = p;
-        }
-        if !cur.is_empty() {
-            lines.push(cur);
-        }
+        let samples: Vec<Option<(f64, f64)>> = (0..=PIECE_SAMPLES)
+            .map(|k| {
+                let t = lo + (hi - lo) * k as f64 / PIECE_SAMPLES as f64;
+                piece_point(piece, t).map(|p| self.to_pixel(p))
+            })
+            .collect();
+        let lines = clip_polyline(&samples, self.plot_bounds());
         // Thin to about one point per 1.5 pixels (keeping each line's ends).
         lines
             .into_iter()
@@ -437,6 +446,7 @@ impl Figure {
 
 #[cfg(test)]
 mod tests {
+    use super::clip::clip_segment;
     use super::draw::tick_label;
     use super::*;
 

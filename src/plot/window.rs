@@ -80,12 +80,18 @@ pub fn default_window(spec: &Spec, region: &Region) -> [f64; 4] {
         b.add(p);
         b
     });
-    let mut w = [
+    let w = [
         all.x0 + pb.x0,
         all.x1 + pb.x1,
         all.y0 + pb.y0,
         all.y1 + pb.y1,
     ];
+    pad_window(w)
+}
+
+/// `w` widened by a margin of 6 % of its longer side, then padded so that its aspect ratio
+/// stays between 1:2 and 3:2.
+pub(super) fn pad_window(mut w: [f64; 4]) -> [f64; 4] {
     let margin = 0.06 * (w[1] - w[0]).max(w[3] - w[2]);
     w = [w[0] - margin, w[1] + margin, w[2] - margin, w[3] + margin];
     let (dx, dy) = (w[1] - w[0], w[3] - w[2]);
@@ -145,14 +151,14 @@ pub(super) fn polygon_f64(region: &Region) -> Result<Vec<(f64, f64)>, PlotError>
 /// An axis-aligned box of data points.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct BBox {
-    x0: f64,
-    x1: f64,
-    y0: f64,
-    y1: f64,
+    pub(super) x0: f64,
+    pub(super) x1: f64,
+    pub(super) y0: f64,
+    pub(super) y1: f64,
 }
 
 impl BBox {
-    const EMPTY: BBox = BBox {
+    pub(super) const EMPTY: BBox = BBox {
         x0: f64::INFINITY,
         x1: f64::NEG_INFINITY,
         y0: f64::INFINITY,

@@ -524,3 +524,279 @@ fn figure1_svg_summary() {
     }
     insta::assert_snapshot!(out);
 }
+
+// ---------------------------------------------------------------------------------------------
+// `corners plot PLAN.json`: a mission in the world frame.
+// ---------------------------------------------------------------------------------------------
+
+mod mission {
+    use super::{decode_png, out_dir, parse_svg, unsafe_at};
+    use corners::plot::{
+        MissionFigure, CELL, CONFLICT, LEG, OBSTACLE, SAFE, TRAJECTORY, UNSAFE, VEHICLE,
+    };
+    use plotters::style::RGBColor;
+    use std::path::{Path, PathBuf};
+    use std::process::Command;
+
+    fn missions() -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/missions")
+    }
+
+    /// The example mission, checked, and its figure at `at` over `window`.
+    fn figure(at: Option<f64>, window: Option<[f64; 4]>) -> MissionFigure {
+        let path = missions().join("mission.json");
+        let text = std::fs::read_to_string(&path).unwrap();
+        let (mission, conflicts) = corners::plan::mission_or_plan(&text, &missions()).unwrap();
+        MissionFigure::new(&mission, &conflicts, "mission.json", at, window).unwrap()
+    }
+
+    /// The PNG of a figure, and a reader of its pixels.
+    fn pixels(fig: &MissionFigure, name: &str) -> impl Fn((f64, f64)) -> Vec<RGBColor> {
+        let bytes = fig.png().unwrap();
+        std::fs::write(out_dir("mission").join(name), &bytes).unwrap();
+        let (w, h, px) = decode_png(&bytes);
+        assert_eq!((w, h), fig.size);
+        // The colours within one pixel of a (pixel) position.
+        move |(x, y): (f64, f64)| {
+            let (x, y) = (x.round() as i64, y.round() as i64);
+            let mut out = Vec::new();
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    let (cx, cy) = ((x + dx) as u32, (y + dy) as u32);
+                    let i = ((cy * w + cx) * 3) as usize;
+                    out.push(RGBColor(px[i], px[i + 1], px[i + 2]));
+                }
+            }
+            out
+        }
+    }
+
+    /// The vertex `v` of the example's cell at `t`: `vertices + (t - time) * velocity`.
+    fn storm_vertex(v: (f64, f64), t: f64) -> (f64, f64) {
+        (v.0, v.1 - 12.0 * t)
+    }
+
+    #[test]
+    fn the_mission_png_shows_legs_conflicts_cells_and_obstacles_where_they_are() {
+        let fig = figure(None, None);
+        // The default time is the first conflict's start (the mast, leg 1: 29.849 s).
+        assert!((fig.at - 29.849).abs() < 1e-3, "{}", fig.at);
+        assert!(
+            fig.title.starts_with("mission.json at t = 29.8"),
+            "{}",
+            fig.title
+        );
+        let near = pixels(&fig, "mission.png");
+        let has = |world: (f64, f64), c: RGBColor, what: &str| {
+            let got = near(fig.to_pixel(world));
+            assert!(
+                got.contains(&c),
+                "{what} at {world:?}: {c:?} not in {got:?}"
+            );
+        };
+        // Leg 1 flies (-8000, 0) -> (-2000, 0); away from the mast it is a blue line.
+        has((-7000.0, 0.0), LEG, "leg 1");
+        has((-3000.0, 0.0), LEG, "leg 1");
+        // Leg 3 meets the storm during [98.918, 113.167]: the leg there is red; before, blue.
+        let leg3 = |t: f64| (-1180.0 + (t - 75.0) / 60.0 * 5180.0, 820.0);
+        has(leg3(106.0), CONFLICT, "leg 3 in conflict");
+        has(leg3(80.0), LEG, "leg 3 before the storm");
+        // The storm (in conflict) at t = 29.849: red edges where its vertices have drifted.
+        let (a, b) = (
+            storm_vertex((900.0, 1300.0), fig.at),
+            storm_vertex((2100.0, 1300.0), fig.at),
+        );
+        has(((a.0 + b.0) / 2.0, a.1), CONFLICT, "storm's lower edge");
+        let c = storm_vertex((900.0, 2500.0), fig.at);
+        has((a.0, (a.1 + c.1) / 2.0), CONFLICT, "storm's left edge");
+        // The ridge is in conflict with the climb (red).
+        has((6700.0, 800.0), CONFLICT, "ridge");
+        // The vehicle at t = 29.849 is on leg 1, at the mast.
+        let v = fig.vehicle.expect("on leg 1");
+        assert!(
+            (v.0 - (-8000.0 + 29.849 * 100.0)).abs() < 1.0 && v.1 == 0.0,
+            "{v:?}"
+        );
+        has(v, VEHICLE, "vehicle");
+        // A conflict-free part of the plot is the safe colour.
+        has((-6000.0, -2000.0), SAFE, "empty sky");
+        // Equal scales.
+        let [x0, x1, y0, y1] = fig.window;
+        let (sx, sy) = (
+            fig.plot.width as f64 / (x1 - x0),
+            fig.plot.height as f64 / (y1 - y0),
+        );
+        assert!((sx / sy - 1.0).abs() < 0.01, "scales {sx} vs {sy}");
+    }
+
+    #[test]
+    fn the_placed_region_is_the_specs_region_moved_by_the_placement() {
+        // Around the UAV turn (leg 2: `at` = (-2000, 600), heading -90 degrees), at t = 65
+        // when no straight leg is flown and no cell is near.
+        let window = [-2800.0, -900.0, -100.0, 1300.0];
+        let fig = figure(Some(65.0), Some(window));
+        assert_eq!(
+            fig.vehicle, None,
+            "on a manoeuvre, the vehicle is not drawn"
+        );
+        let src = std::fs::read_to_string(missions().join("uav_turn.corners")).unwrap();
+        let spec = corners::lang::parse(&src, "uav_turn.corners").unwrap();
+        let region = corners::region::generate(&spec).unwrap();
+        // World -> frame by hand: the frame's x axis points along -90 degrees (south), its y
+        // axis east, so frame = (-(y - 600), x + 2000).
+        let frame = |(x, y): (f64, f64)| (-(y - 600.0), x + 2000.0);
+        let near = pixels(&fig, "uav_turn_zoom.png");
+        let (mut unsafe_cells, mut checked) = (0, 0);
+        let r = &fig.raster;
+        for row in (0..r.height).step_by(3) {
+            for col in (0..r.width).step_by(3) {
+                let world = fig.cell_centre(col, row);
+                let want = unsafe_at(&region, frame(world));
+                assert_eq!(r.get(col, row), want, "cell ({col}, {row}) at {world:?}");
+                unsafe_cells += want as usize;
+                // The picture shows it, where nothing is drawn over the cell.
+                let (x, y) = (
+                    fig.plot.left as f64 + col as f64 + 0.5,
+                    fig.plot.top as f64 + row as f64 + 0.5,
+                );
+                let got = near((x - 0.5, y - 0.5));
+                if got.iter().all(|c| *c == got[0]) && (got[0] == UNSAFE || got[0] == SAFE) {
+                    assert_eq!(got[0] == UNSAFE, want, "pixel of cell ({col}, {row})");
+                    checked += 1;
+                }
+            }
+        }
+        assert!(
+            unsafe_cells > 300,
+            "the turn's region shows: {unsafe_cells}"
+        );
+        assert!(checked > 10_000, "{checked}");
+        // The hangar (below the manoeuvre's altitudes) is brown, the tower it meets red.
+        let hangar = near(fig.to_pixel((-1560.0, 460.0)));
+        assert!(hangar.iter().all(|c| *c == OBSTACLE), "hangar: {hangar:?}");
+        let tower = near(fig.to_pixel((-1425.0, 380.0)));
+        assert!(tower.contains(&CONFLICT), "tower: {tower:?}");
+        // The path: the spec's first point (600, 0) is at the placement's origin... moved:
+        // frame (600, 0) -> world (-2000, 0), dashed in red (the manoeuvre meets the tower).
+        let start = near(fig.to_pixel((-2000.0, 0.0)));
+        assert!(
+            start.contains(&CONFLICT) || start.contains(&TRAJECTORY),
+            "{start:?}"
+        );
+    }
+
+    #[test]
+    fn a_waypoint_plan_plots_with_its_cells_in_their_colour_or_in_red() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/plan.json");
+        let text = std::fs::read_to_string(&path).unwrap();
+        let (mission, conflicts) = corners::plan::mission_or_plan(&text, Path::new(".")).unwrap();
+        let report = corners::plan::run_plan(&text).unwrap();
+        assert_eq!(conflicts.len(), report.conflicts.len());
+        let fig = MissionFigure::new(&mission, &conflicts, "plan.json", None, None).unwrap();
+        let hit: Vec<bool> = fig.cells.iter().map(|c| c.conflict).collect();
+        for (i, h) in hit.iter().enumerate() {
+            assert_eq!(*h, report.conflicts.iter().any(|c| c.cell == i + 1));
+        }
+        let near = pixels(&fig, "plan.png");
+        for c in &fig.cells {
+            // The middle of an edge of each cell at the figure's time, if in the window.
+            let (a, b) = (c.vertices[0], c.vertices[1]);
+            let m = fig.to_pixel(((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0));
+            let p = fig.plot;
+            if m.0 < p.left as f64 + 2.0 || m.0 > (p.left + p.width) as f64 - 2.0 {
+                continue;
+            }
+            let want = if c.conflict { CONFLICT } else { CELL };
+            assert!(near(m).contains(&want), "cell {}: {:?}", c.name, near(m));
+        }
+    }
+
+    fn corners(args: &[&str]) -> std::process::Output {
+        Command::new(env!("CARGO_BIN_EXE_corners"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("the binary runs")
+    }
+
+    #[test]
+    fn the_cli_plots_a_plan_to_png_and_svg_and_names_the_bad_field() {
+        let dir = out_dir("mission-cli");
+        let png = dir.join("mission.png");
+        let out = corners(&[
+            "plot",
+            "examples/missions/mission.json",
+            "-o",
+            png.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert_eq!(
+            std::fs::read(&png).unwrap(),
+            figure(None, None).png().unwrap()
+        );
+        let svg = dir.join("mission.svg");
+        let out = corners(&[
+            "plot",
+            "examples/missions/mission.json",
+            "-o",
+            svg.to_str().unwrap(),
+            "--at",
+            "100",
+        ]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let svg = std::fs::read_to_string(&svg).unwrap();
+        assert!(svg.contains("mission.json at t = 100"));
+        assert!(svg.contains("conflict") && svg.contains("ground obstacle"));
+        let red = format!("#{:02X}{:02X}{:02X}", CONFLICT.0, CONFLICT.1, CONFLICT.2);
+        assert!(parse_svg(&svg)
+            .iter()
+            .any(|e| e.get("stroke") == Some(red.as_str())));
+
+        // A bad plan: the error names the field, exit status 1.
+        let text = std::fs::read_to_string(missions().join("mission.json")).unwrap();
+        let bad = text.replacen("\"t1\": 60,", "", 1);
+        let bad_path = missions().join(format!("bad-{}.json", std::process::id()));
+        std::fs::write(&bad_path, bad).unwrap();
+        let out = corners(&[
+            "plot",
+            bad_path.to_str().unwrap(),
+            "-o",
+            png.to_str().unwrap(),
+        ]);
+        std::fs::remove_file(&bad_path).unwrap();
+        assert_eq!(out.status.code(), Some(1));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("legs[0].t1: missing"), "{err}");
+        // `--at` is for plans, `--set` for specs.
+        let out = corners(&[
+            "plot",
+            "examples/uav.corners",
+            "-o",
+            png.to_str().unwrap(),
+            "--at",
+            "3",
+        ]);
+        assert_eq!(out.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("--at is for plans"));
+        let out = corners(&[
+            "plot",
+            "examples/missions/mission.json",
+            "-o",
+            png.to_str().unwrap(),
+            "--set",
+            "R=1",
+        ]);
+        assert_eq!(out.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("--set is for specs"));
+    }
+}
