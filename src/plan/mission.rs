@@ -1,6 +1,7 @@
 //! Missions: `corners plan` with `"legs"` (straight legs and placed manoeuvres), ground
 //! `"obstacles"` and a `"vehicle"`, checked by [`corners_detect::checker`]. See docs/plan.md.
 
+use super::geodetic::{projection_error, Frame, GeodeticNote, MAX_EXTENT};
 use super::{
     as_obj, field_err, kind, millis, number, parse_cells, vect, vects, write_intervals, Obj,
     PlanError, PlanReport,
@@ -8,7 +9,7 @@ use super::{
 use crate::compile::{compile, CompiledRegion};
 use crate::detect::checker::{
     Cell as RtCell, Checker, Leg, Manoeuvre, Obstacle as RtObstacle, Placement, Plane, Region,
-    StraightLeg, Target, Vehicle,
+    StraightLeg, Target, Vehicle, MAX_PARAMS,
 };
 use crate::detect::Vect2;
 use nalgebra::{Point2, Point3};
@@ -81,10 +82,16 @@ pub struct MissionReport {
     pub obstacles: usize,
     /// The conflicts, in leg, then cell, then obstacle order.
     pub conflicts: Vec<MissionConflict>,
+    /// A geodetic plan's frame and projection error.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub geodetic: Option<GeodeticNote>,
 }
 
 impl fmt::Display for MissionReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(g) = &self.geodetic {
+            g.fmt(f)?;
+        }
         if self.conflicts.is_empty() {
             return writeln!(f, "no conflict");
         }
@@ -146,9 +153,10 @@ pub struct Mission {
     pub(crate) cells: Vec<super::Cell>,
     pub(crate) obstacles: Vec<ParsedObstacle>,
     pub(crate) vehicle: (Vec<Vect2>, f64, f64),
+    pub(crate) geodetic: Option<GeodeticNote>,
 }
 
-fn point3(v: &Value, path: &str) -> Result<[f64; 3], PlanError> {
+pub(crate) fn point3(v: &Value, path: &str) -> Result<[f64; 3], PlanError> {
     match v.as_array().map(Vec::as_slice) {
         Some([x, y, z]) => Ok([
             number(x, &format!("{path}[0]"))?,
@@ -274,7 +282,7 @@ fn manoeuvre_regions(
     Ok((spec, point, area))
 }
 
-fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
+fn parse_leg(v: &Value, k: usize, base: &Path, frame: &Frame) -> Result<ParsedLeg, PlanError> {
     let o = as_obj(v, &format!("legs[{k}]"))?;
     let t0 = o.num("t0")?;
     let t1 = o.num("t1")?;
@@ -289,8 +297,8 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
         return Ok(ParsedLeg::Straight(StraightLeg {
             t0,
             t1,
-            from: Point3::from(point3(o.req("from")?, &o.sub("from"))?),
-            to: Point3::from(point3(o.req("to")?, &o.sub("to"))?),
+            from: Point3::from(frame.xyz(o.req("from")?, &o.sub("from"))?),
+            to: Point3::from(frame.xyz(o.req("to")?, &o.sub("to"))?),
         }));
     }
     o.only(&[
@@ -311,7 +319,7 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
             format!("must not be before t0 = {t0}, found {t1}"),
         ));
     }
-    let at = vect(o.req("at")?, &o.sub("at"))?;
+    let at = frame.xy(o.req("at")?, &o.sub("at"))?;
     let heading = o.num("heading")?.to_radians();
     let plane = match o.opt("plane") {
         None => Plane::Horizontal {
@@ -362,7 +370,16 @@ pub fn parse_mission(text: &str, base: &Path) -> Result<Mission, PlanError> {
         path: String::new(),
         ..top
     };
-    top.only(&["buff", "f", "legs", "cells", "obstacles", "vehicle"])?;
+    top.only(&[
+        "buff",
+        "f",
+        "legs",
+        "cells",
+        "obstacles",
+        "vehicle",
+        "reference",
+    ])?;
+    let frame = Frame::of(&top)?;
     let buff = top.opt_num("buff")?.unwrap_or(super::DEFAULT_BUFF);
     if buff <= 0.0 {
         return Err(field_err("buff", "must be > 0"));
@@ -375,7 +392,7 @@ pub fn parse_mission(text: &str, base: &Path) -> Result<Mission, PlanError> {
         .array("legs")?
         .iter()
         .enumerate()
-        .map(|(k, v)| parse_leg(v, k, base))
+        .map(|(k, v)| parse_leg(v, k, base, &frame))
         .collect::<Result<_, _>>()?;
     if legs.is_empty() {
         return Err(field_err("legs", "a mission needs at least one leg"));
@@ -398,7 +415,7 @@ pub fn parse_mission(text: &str, base: &Path) -> Result<Mission, PlanError> {
     }
     let now = window(&legs[0]).0;
     let cells = match top.opt("cells") {
-        Some(_) => parse_cells(&top, now)?,
+        Some(_) => parse_cells(&top, now, &frame)?,
         None => Vec::new(),
     };
     let mut obstacles = Vec::new();
@@ -420,9 +437,9 @@ pub fn parse_mission(text: &str, base: &Path) -> Result<Mission, PlanError> {
                 }
             };
             let vertices: Vec<Vect2> = match (o.opt("at"), o.opt("vertices")) {
-                (Some(a), None) => vec![Vect2::from(vect(a, &o.sub("at"))?)],
+                (Some(a), None) => vec![Vect2::from(frame.xy(a, &o.sub("at"))?)],
                 (None, Some(vs)) => {
-                    let vs = vects(vs, &o.sub("vertices"))?;
+                    let vs = frame.xys(vs, &o.sub("vertices"))?;
                     if vs.len() < 3 || vs.len() > 64 {
                         return Err(field_err(
                             &o.sub("vertices"),
@@ -465,17 +482,73 @@ pub fn parse_mission(text: &str, base: &Path) -> Result<Mission, PlanError> {
             (poly, below, above)
         }
     };
-    Ok(Mission {
+    let mut mission = Mission {
         buff,
         f,
         legs,
         cells,
         obstacles,
         vehicle: (vehicle_poly, below, above),
-    })
+        geodetic: None,
+    };
+    if let Frame::Geodetic(enu) = frame {
+        let extent = mission.extent();
+        if extent > MAX_EXTENT {
+            return Err(field_err(
+                "reference",
+                format!(
+                    "the plan reaches {:.1} km from the reference; geodetic plans must stay within {} km",
+                    extent / 1000.0,
+                    MAX_EXTENT / 1000.0
+                ),
+            ));
+        }
+        mission.geodetic = Some(GeodeticNote {
+            reference: [enu.lat0, enu.lon0],
+            extent,
+            projection_error: projection_error(extent),
+        });
+    }
+    Ok(mission)
 }
 
 impl Mission {
+    /// The largest plane distance from the origin of the plan's points: the legs' ends, the
+    /// manoeuvres' placements and the bounded parts of their paths, the cells' vertices at the
+    /// first leg's start and the last leg's end (each vertex moves linearly, and the distance
+    /// is convex), the obstacles.
+    fn extent(&self) -> f64 {
+        let mut r = 0.0_f64;
+        let mut add = |x: f64, y: f64| r = r.max(x.hypot(y));
+        for leg in &self.legs {
+            match leg {
+                ParsedLeg::Straight(s) => {
+                    add(s.from.x, s.from.y);
+                    add(s.to.x, s.to.y);
+                }
+                ParsedLeg::Manoeuvre(m) => {
+                    let t = m.place.iso.translation.vector;
+                    let reach = path_reach(&m.spec);
+                    add(t.x.abs() + reach, t.y.abs() + reach);
+                }
+            }
+        }
+        let (t0, t1) = (self.start(), self.end());
+        for c in &self.cells {
+            for (p, v) in c.vertices.iter().zip(&c.velocities) {
+                for t in [t0, t1] {
+                    add(p[0] + (t - c.time) * v[0], p[1] + (t - c.time) * v[1]);
+                }
+            }
+        }
+        for o in &self.obstacles {
+            for v in &o.vertices {
+                add(v.x, v.y);
+            }
+        }
+        r
+    }
+
     /// The first leg's start: the mission's clock starts there.
     pub fn start(&self) -> f64 {
         leg_window(&self.legs[0])[0]
@@ -500,8 +573,13 @@ fn check_mission(mission: &Mission) -> Result<MissionReport, PlanError> {
         cells,
         obstacles,
         vehicle: (vehicle_poly, below, above),
+        geodetic,
     } = mission;
     let (buff, f, below, above) = (*buff, *f, *below, *above);
+    // A geodetic plan's projection error, added to every margin (geodetic.rs).
+    let margin = geodetic.map_or(0.0, |g| g.projection_error);
+    let grown_vehicle = grow_vehicle(vehicle_poly, margin);
+    let vehicle_poly = grown_vehicle.as_ref().unwrap_or(vehicle_poly);
     let programs: Vec<Option<(_, _)>> = legs
         .iter()
         .enumerate()
@@ -518,20 +596,26 @@ fn check_mission(mission: &Mission) -> Result<MissionReport, PlanError> {
             ParsedLeg::Straight(_) => Ok(None),
         })
         .collect::<Result<_, PlanError>>()?;
+    let grown: Vec<Option<GrownArea<'_>>> = programs
+        .iter()
+        .map(|p| p.as_ref().map(|(_, area)| GrownArea { area, margin }))
+        .collect();
     let rt_legs: Vec<Leg<'_>> = legs
         .iter()
-        .zip(&programs)
+        .zip(programs.iter().zip(&grown))
         .map(|(l, p)| match (l, p) {
-            (ParsedLeg::Manoeuvre(m), Some((point, area))) => Leg::Manoeuvre(Manoeuvre {
-                t0: m.t0,
-                t1: m.t1,
-                place: m.place,
-                region: point as &dyn Region,
-                params: &[],
-                area: Some(area as &dyn Region),
-            }),
+            (ParsedLeg::Manoeuvre(m), (Some((point, _)), Some(area))) => {
+                Leg::Manoeuvre(Manoeuvre {
+                    t0: m.t0,
+                    t1: m.t1,
+                    place: grow_reach(m.place, margin),
+                    region: point as &dyn Region,
+                    params: &[],
+                    area: Some(area as &dyn Region),
+                })
+            }
             (ParsedLeg::Straight(s), _) => Leg::Straight(*s),
-            (ParsedLeg::Manoeuvre(_), None) => unreachable!("every manoeuvre has its programs"),
+            (ParsedLeg::Manoeuvre(_), _) => unreachable!("every manoeuvre has its programs"),
         })
         .collect();
     let cell_data: Vec<(Vec<Vect2>, Vec<Vect2>)> = cells
@@ -602,7 +686,119 @@ fn check_mission(mission: &Mission) -> Result<MissionReport, PlanError> {
         cells: cells.len(),
         obstacles: obstacles.len(),
         conflicts,
+        geodetic: *geodetic,
     })
+}
+
+/// The largest distance from the frame's origin of the bounded pieces of a manoeuvre's path
+/// (sampled; an unbounded piece matters only near the plan's obstacles and cells, which
+/// count themselves), widened by 1 %.
+fn path_reach(spec: &crate::lang::Spec) -> f64 {
+    let value = |b: &Option<crate::lang::spec::Bound>| {
+        b.as_ref()
+            .and_then(|b| b.value.eval(&[]).ok())
+            .filter(|v| v.is_finite())
+    };
+    let mut r = 0.0_f64;
+    for piece in &spec.pieces {
+        if let (Some(lo), Some(hi)) = (value(&piece.lo), value(&piece.hi)) {
+            for k in 0..=256 {
+                let t = lo + (hi - lo) * k as f64 / 256.0;
+                if let Ok(v) = piece.f.eval(&[(piece.var.name(), t)]) {
+                    if v.is_finite() {
+                        r = r.max(t.hypot(v));
+                    }
+                }
+            }
+        }
+    }
+    1.01 * r
+}
+
+/// A manoeuvre's area region with `margin` added to the obstacle half-sizes (its last two
+/// parameters, rounded up): every obstacle and cell box it evaluates is grown by `margin`.
+struct GrownArea<'a> {
+    area: &'a crate::detect::program::Program<'a>,
+    margin: f64,
+}
+
+impl Region for GrownArea<'_> {
+    fn n_params(&self) -> usize {
+        self.area.n_params()
+    }
+
+    fn n_scratch(&self) -> usize {
+        self.area.n_regs()
+    }
+
+    fn is_unsafe(
+        &self,
+        params: &[f64],
+        xo: f64,
+        yo: f64,
+        scratch: &mut [f64],
+    ) -> Result<bool, crate::detect::program::ProgramError> {
+        let n = params.len();
+        if self.margin == 0.0 {
+            return self.area.eval(params, xo, yo, scratch);
+        }
+        if !(2..=MAX_PARAMS).contains(&n) {
+            // Never from the checker (it passes the half-sizes, at most MAX_PARAMS values).
+            return Err(crate::detect::program::ProgramError::ParamCount {
+                expected: self.area.n_params(),
+                found: n,
+            });
+        }
+        let mut p = [0.0; MAX_PARAMS];
+        p[..n].copy_from_slice(params);
+        for h in &mut p[n - 2..n] {
+            let sum = *h + self.margin;
+            *h = sum + 2.0 * f64::EPSILON * sum.abs();
+        }
+        self.area.eval(&p[..n], xo, yo, scratch)
+    }
+}
+
+/// A side-view manoeuvre's lateral reach grown by `margin` (rounded up).
+fn grow_reach(place: Placement, margin: f64) -> Placement {
+    match place.plane {
+        Plane::Vertical { z0, half_width } if margin > 0.0 => {
+            let w = half_width + margin;
+            Placement {
+                plane: Plane::Vertical {
+                    z0,
+                    half_width: w + 2.0 * f64::EPSILON * w,
+                },
+                ..place
+            }
+        }
+        _ => place,
+    }
+}
+
+/// The vehicle polygon grown by `margin` (none when `margin` is 0): its bounding box (a point
+/// vehicle's is the point) widened by `margin`, rounded up, counterclockwise.
+fn grow_vehicle(poly: &[Vect2], margin: f64) -> Option<Vec<Vect2>> {
+    if margin <= 0.0 {
+        return None;
+    }
+    let (mut lo, mut hi) = (Vect2::new(0.0, 0.0), Vect2::new(0.0, 0.0));
+    if let Some(first) = poly.first() {
+        (lo, hi) = (*first, *first);
+    }
+    for p in poly {
+        lo = Vect2::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Vect2::new(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    let up = |v: f64| v + 2.0 * f64::EPSILON * v.abs();
+    let (x0, y0) = (-up(margin - lo.x), -up(margin - lo.y));
+    let (x1, y1) = (up(hi.x + margin), up(hi.y + margin));
+    Some(vec![
+        Vect2::new(x0, y0),
+        Vect2::new(x1, y0),
+        Vect2::new(x1, y1),
+        Vect2::new(x0, y1),
+    ])
 }
 
 /// A leg's time window `[t0, t1]`.
@@ -677,6 +873,7 @@ pub fn mission_or_plan(
         cells: plan.cells,
         obstacles: Vec::new(),
         vehicle: (Vec::new(), 0.0, 0.0),
+        geodetic: None,
     };
     Ok((mission, conflicts))
 }

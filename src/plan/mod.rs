@@ -97,6 +97,7 @@ use serde::Serialize;
 use serde_json::{Map, Value};
 use std::fmt;
 
+pub mod geodetic;
 pub mod mission;
 pub use mission::{mission_or_plan, parse_mission, run_plan_in, Mission, MissionConflict, Report};
 
@@ -474,7 +475,7 @@ pub fn parse_plan(text: &str) -> Result<Plan, PlanError> {
         return Err(field_err("f", "must be > 0"));
     }
 
-    let cells = parse_cells(&top, now)?;
+    let cells = parse_cells(&top, now, &geodetic::Frame::Cartesian)?;
     Ok(Plan {
         now,
         lookahead,
@@ -485,8 +486,12 @@ pub fn parse_plan(text: &str) -> Result<Plan, PlanError> {
     })
 }
 
-/// The `cells` array of a plan (every cell's `time` defaults to `now`).
-pub(crate) fn parse_cells(top: &Obj<'_>, now: f64) -> Result<Vec<Cell>, PlanError> {
+/// The `cells` array of a plan (every cell's `time` defaults to `now`), vertices in `frame`.
+pub(crate) fn parse_cells(
+    top: &Obj<'_>,
+    now: f64,
+    frame: &geodetic::Frame,
+) -> Result<Vec<Cell>, PlanError> {
     let mut cells = Vec::new();
     for (i, c) in top.array("cells")?.iter().enumerate() {
         let o = as_obj(c, &format!("cells[{i}]"))?;
@@ -510,7 +515,7 @@ pub(crate) fn parse_cells(top: &Obj<'_>, now: f64) -> Result<Vec<Cell>, PlanErro
                 ))
             }
         };
-        let vertices = vects(o.req("vertices")?, &o.sub("vertices"))?;
+        let vertices = frame.xys(o.req("vertices")?, &o.sub("vertices"))?;
         if vertices.len() < 3 {
             return Err(field_err(
                 &o.sub("vertices"),

@@ -6,6 +6,7 @@ mod call;
 mod checker;
 mod cli;
 mod clients;
+mod geodetic;
 mod plan;
 mod plot;
 mod program;
