@@ -403,3 +403,53 @@ fn bad_coordinates_are_refused_naming_the_field() {
         .to_string();
     assert!(err.starts_with("reference: unknown field `alt`"), "{err}");
 }
+
+#[test]
+fn manoeuvres_get_the_margin_too() {
+    // The UAV turn placed at the reference, heading east: its region is the arc of radius
+    // 600 m from (600, 0), swept by a hexagon of radius 15 m. A mast 40 m east of the arc's
+    // start is outside it; within the 50 m projection error of a 100 km plan it is not. The
+    // ACAS X climb (side view, 15 m lateral reach) meets a mast 40 m beside its track only
+    // with the margin as well.
+    let enu = Enu::new(47.0, 8.0, 0.0).unwrap();
+    let turn_mast = latlon(&enu, 640.0, 0.0);
+    let climb_mast = latlon(&enu, 3000.0, 2040.0);
+    let far = latlon(&enu, 0.0, -100e3);
+    let geo = |v: [f64; 2], reference: bool| {
+        if reference {
+            json!(v)
+        } else {
+            json!(enu.horizontal(v[0], v[1]))
+        }
+    };
+    let plan = |reference: bool| {
+        let mut p = json!({
+            "legs": [
+                {"spec": "uav_turn.corners", "at": geo([47.0, 8.0], reference), "heading": 0,
+                 "z": [990, 1010], "t0": 0, "t1": 20},
+                {"spec": "acasx_climb.corners", "plane": "vertical",
+                 "at": geo(latlon(&enu, 0.0, 2000.0), reference), "heading": 0,
+                 "z0": 1000, "half_width": 15, "t0": 20, "t1": 80}
+            ],
+            "obstacles": [
+                {"name": "turn mast", "at": geo(turn_mast, reference), "z": [0, 3000]},
+                {"name": "climb mast", "at": geo(climb_mast, reference), "z": [0, 3000]},
+                {"name": "far", "at": geo(far, reference), "z": [0, 10]}
+            ]
+        });
+        if reference {
+            p["reference"] = json!({"lat": 47.0, "lon": 8.0});
+        }
+        p.to_string()
+    };
+    let cart = report(&plan(false));
+    assert!(cart.conflicts.is_empty(), "{cart}");
+    let geo = report(&plan(true));
+    assert!(geo.geodetic.unwrap().projection_error > 45.0);
+    let hits: Vec<(usize, &str, usize)> = geo
+        .conflicts
+        .iter()
+        .map(|c| (c.leg, c.target, c.index))
+        .collect();
+    assert_eq!(hits, [(1, "obstacle", 1), (2, "obstacle", 2)], "{geo}");
+}
