@@ -1,5 +1,6 @@
 //! `corners plot`: pictures of an unsafe region in the style of the active-corners paper's
-//! Figures 1, 9 and 10.
+//! Figures 1, 9 and 10; and of a whole plan in the world frame ([`MissionFigure`], the
+//! `mission` module), which shares the raster, the clipping, the axes and the encoders.
 //!
 //! What is drawn, bottom to top:
 //! - the **raster**: the plot area is cut into one cell per pixel, and each cell is unsafe

@@ -755,6 +755,8 @@ mod mission {
             String::from_utf8_lossy(&out.stderr)
         );
         let svg = std::fs::read_to_string(&svg).unwrap();
+        // Deterministic, and the library's figure.
+        assert_eq!(svg, figure(Some(100.0), None).svg().unwrap());
         assert!(svg.contains("mission.json at t = 100"));
         assert!(svg.contains("conflict") && svg.contains("ground obstacle"));
         let red = format!("#{:02X}{:02X}{:02X}", CONFLICT.0, CONFLICT.1, CONFLICT.2);
