@@ -7,6 +7,7 @@ mod certificate;
 mod checker;
 mod cli;
 mod clients;
+mod geodetic;
 mod plan;
 mod plot;
 mod program;
