@@ -250,49 +250,21 @@ impl Assumptions {
 
     /// [`Assumptions::implies`] with the facts preprocessed; `shortcut`: a fact is true.
     fn implies_with(&self, facts: &Facts, f: &Formula, shortcut: bool) -> Option<bool> {
-        match f {
-            Formula::True => Some(true),
-            Formula::False => Some(false),
-            Formula::Rel(a, r, b) => {
-                if shortcut && self.facts.contains(f) {
-                    return Some(true);
-                }
-                let bits = facts.info(&difference(a, b), DEPTH).bits;
-                let (yes, no) = rel_bits(*r);
-                if bits == 0 || bits == ALL {
-                    None
-                } else if bits & !yes == 0 {
-                    Some(true)
-                } else if bits & !no == 0 {
-                    Some(false)
-                } else {
-                    None
-                }
-            }
-            Formula::And(ps) => {
-                let mut all = Some(true);
-                for p in ps {
-                    match self.implies_with(facts, p, true) {
-                        Some(false) => return Some(false),
-                        Some(true) => {}
-                        None => all = None,
-                    }
-                }
-                all
-            }
-            Formula::Or(ps) => {
-                let mut any = Some(false);
-                for p in ps {
-                    match self.implies_with(facts, p, true) {
-                        Some(true) => return Some(true),
-                        Some(false) => {}
-                        None => any = None,
-                    }
-                }
-                any
-            }
-            Formula::Not(p) => self.implies_with(facts, p, true).map(|b| !b),
+        // Without `shortcut`, only `f` itself (a relation) is not looked up among the facts.
+        if let (Formula::Rel(a, r, b), false) = (f, shortcut) {
+            return rel_implied(facts, a, *r, b);
         }
+        f.decide_with(&mut |a, r, b| {
+            let is_fact = self
+                .facts
+                .iter()
+                .any(|g| matches!(g, Formula::Rel(x, s, y) if x == a && *s == r && y == b));
+            if is_fact {
+                Some(true)
+            } else {
+                rel_implied(facts, a, r, b)
+            }
+        })
     }
 
     /// Best-effort consistency: `false` when the facts provably contradict each other
@@ -320,6 +292,21 @@ impl Assumptions {
             }
         }
         true
+    }
+}
+
+/// Whether `a REL b` follows from the signs the facts give `a - b`; `None` when unknown.
+fn rel_implied(facts: &Facts, a: &Expr, r: Rel, b: &Expr) -> Option<bool> {
+    let bits = facts.info(&difference(a, b), DEPTH).bits;
+    let (yes, no) = rel_bits(r);
+    if bits == 0 || bits == ALL {
+        None
+    } else if bits & !yes == 0 {
+        Some(true)
+    } else if bits & !no == 0 {
+        Some(false)
+    } else {
+        None
     }
 }
 

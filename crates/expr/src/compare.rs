@@ -79,34 +79,7 @@ pub fn compare(a: &Expr, b: &Expr) -> Option<Ordering> {
 
 /// Whether the constant formula `f` holds; `None` when a comparison in it is undecided.
 pub fn decide(f: &Formula) -> Option<bool> {
-    match f {
-        Formula::True => Some(true),
-        Formula::False => Some(false),
-        Formula::Rel(a, r, b) => Some(r.holds(compare(a, b)?, Ordering::Equal)),
-        Formula::And(ps) => {
-            let mut all = Some(true);
-            for p in ps {
-                match decide(p) {
-                    Some(false) => return Some(false),
-                    Some(true) => {}
-                    None => all = None,
-                }
-            }
-            all
-        }
-        Formula::Or(ps) => {
-            let mut any = Some(false);
-            for p in ps {
-                match decide(p) {
-                    Some(true) => return Some(true),
-                    Some(false) => {}
-                    None => any = None,
-                }
-            }
-            any
-        }
-        Formula::Not(p) => decide(p).map(|b| !b),
-    }
+    f.decide_with(&mut |a, r, b| Some(r.holds(compare(a, b)?, Ordering::Equal)))
 }
 
 /// Stage 1: the sign when the `f64` enclosure of `e` excludes 0.
@@ -338,17 +311,7 @@ pub fn enclose(e: &Expr, bits: u32) -> Option<RatInterval> {
                 });
             }
             let x = arg.to_f64()?;
-            let y = match f {
-                Func::Sin => x.sin(),
-                Func::Cos => x.cos(),
-                Func::Tan => x.tan(),
-                Func::Asin => x.asin(),
-                Func::Acos => x.acos(),
-                Func::Atan => x.atan(),
-                Func::Exp => x.exp(),
-                Func::Log => x.log(),
-                Func::Abs => Some(x.abs()),
-            }?;
+            let y = x.apply(*f)?;
             RatInterval::of_f64(&y)?
         }
         // A root with rational coefficients: its exact isolating interval, narrowed.

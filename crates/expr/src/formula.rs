@@ -104,34 +104,30 @@ impl Formula {
 
     /// The flattened conjunction of `parts`, with `True` dropped and `False` absorbing.
     pub fn and(parts: impl IntoIterator<Item = Formula>) -> Formula {
-        let mut out = Vec::new();
-        for p in parts {
-            match p {
-                Formula::True => {}
-                Formula::False => return Formula::False,
-                Formula::And(ps) => out.extend(ps),
-                p => {
-                    if !out.contains(&p) {
-                        out.push(p)
-                    }
-                }
-            }
-        }
-        match out.len() {
-            0 => Formula::True,
-            1 => out.pop().unwrap_or(Formula::True),
-            _ => Formula::And(out),
-        }
+        Formula::connective(parts, true)
     }
 
     /// The flattened disjunction of `parts`, with `False` dropped and `True` absorbing.
     pub fn or(parts: impl IntoIterator<Item = Formula>) -> Formula {
+        Formula::connective(parts, false)
+    }
+
+    /// The flattened `and` (`conj`) or `or` of `parts`: nested parts of the same connective
+    /// spliced in, its identity (`True` for `and`) dropped, its absorbing element (`False` for
+    /// `and`) absorbing, repeated parts kept once.
+    fn connective(parts: impl IntoIterator<Item = Formula>, conj: bool) -> Formula {
+        let (identity, absorbing) = if conj {
+            (Formula::True, Formula::False)
+        } else {
+            (Formula::False, Formula::True)
+        };
         let mut out = Vec::new();
         for p in parts {
             match p {
-                Formula::False => {}
-                Formula::True => return Formula::True,
-                Formula::Or(ps) => out.extend(ps),
+                p if p == identity => {}
+                p if p == absorbing => return absorbing,
+                Formula::And(ps) if conj => out.extend(ps),
+                Formula::Or(ps) if !conj => out.extend(ps),
                 p => {
                     if !out.contains(&p) {
                         out.push(p)
@@ -140,8 +136,9 @@ impl Formula {
             }
         }
         match out.len() {
-            0 => Formula::False,
-            1 => out.pop().unwrap_or(Formula::False),
+            0 => identity,
+            1 => out.pop().unwrap_or(identity),
+            _ if conj => Formula::And(out),
             _ => Formula::Or(out),
         }
     }
@@ -166,6 +163,43 @@ impl Formula {
             Formula::And(ps) | Formula::Or(ps) => ps.iter().map(Formula::atom_count).sum(),
             Formula::Not(f) => f.atom_count(),
         }
+    }
+}
+
+impl Formula {
+    /// The truth value in Kleene's three-valued logic, given the truth value of each relation
+    /// by `rel` (`None`: unknown): `and` is false once a part is false, `or` true once a part is
+    /// true (the parts are taken in order and the rest are skipped), otherwise unknown when a
+    /// part is.
+    pub fn decide_with<F>(&self, rel: &mut F) -> Option<bool>
+    where
+        F: FnMut(&Expr, Rel, &Expr) -> Option<bool>,
+    {
+        match self {
+            Formula::True => Some(true),
+            Formula::False => Some(false),
+            Formula::Rel(a, r, b) => rel(a, *r, b),
+            Formula::And(ps) => Formula::decide_parts(ps, false, rel),
+            Formula::Or(ps) => Formula::decide_parts(ps, true, rel),
+            Formula::Not(p) => p.decide_with(rel).map(|b| !b),
+        }
+    }
+
+    /// [`Formula::decide_with`] of `and` (`decisive = false`) or `or` (`decisive = true`):
+    /// `decisive` as soon as a part is, else unknown if a part is, else `!decisive`.
+    fn decide_parts<F>(ps: &[Formula], decisive: bool, rel: &mut F) -> Option<bool>
+    where
+        F: FnMut(&Expr, Rel, &Expr) -> Option<bool>,
+    {
+        let mut out = Some(!decisive);
+        for p in ps {
+            match p.decide_with(rel) {
+                Some(b) if b == decisive => return Some(decisive),
+                Some(_) => {}
+                None => out = None,
+            }
+        }
+        out
     }
 }
 
