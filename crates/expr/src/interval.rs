@@ -169,6 +169,22 @@ impl Interval {
         self.mul(&other.recip()?)
     }
 
+    /// `f(self)`: an enclosure of `f` over the interval; `None` where it has none (outside the
+    /// domain, or unbounded).
+    pub fn apply(&self, f: Func) -> Option<Interval> {
+        match f {
+            Func::Abs => Some(self.abs()),
+            Func::Sin => self.sin(),
+            Func::Cos => self.cos(),
+            Func::Tan => self.tan(),
+            Func::Asin => self.asin(),
+            Func::Acos => self.acos(),
+            Func::Atan => self.atan(),
+            Func::Exp => self.exp(),
+            Func::Log => self.log(),
+        }
+    }
+
     /// `|self|`.
     pub fn abs(&self) -> Interval {
         if self.lo >= 0.0 {
@@ -465,20 +481,7 @@ impl Expr {
                     }
                 }
             }
-            Expr::Func(f, a) => {
-                let x = a.eval_interval(env)?;
-                match f {
-                    Func::Abs => Some(x.abs()),
-                    Func::Sin => x.sin(),
-                    Func::Cos => x.cos(),
-                    Func::Tan => x.tan(),
-                    Func::Asin => x.asin(),
-                    Func::Acos => x.acos(),
-                    Func::Atan => x.atan(),
-                    Func::Exp => x.exp(),
-                    Func::Log => x.log(),
-                }
-            }
+            Expr::Func(f, a) => a.eval_interval(env)?.apply(*f),
             Expr::Piecewise(branches) => {
                 let mut acc: Option<Interval> = None;
                 for (value, cond) in branches {
@@ -514,36 +517,9 @@ impl Formula {
     /// The truth value when every symbol lies in the interval `env` gives it: `Some(b)` when
     /// decided for every such point, `None` when unknown.
     pub fn eval_interval(&self, env: &dyn Fn(&str) -> Option<Interval>) -> Option<bool> {
-        match self {
-            Formula::True => Some(true),
-            Formula::False => Some(false),
-            Formula::Rel(a, r, b) => {
-                let d = a.eval_interval(env)?.sub(&b.eval_interval(env)?)?;
-                rel_interval(&d, *r)
-            }
-            Formula::And(ps) => {
-                let mut all = Some(true);
-                for p in ps {
-                    match p.eval_interval(env) {
-                        Some(false) => return Some(false),
-                        Some(true) => {}
-                        None => all = None,
-                    }
-                }
-                all
-            }
-            Formula::Or(ps) => {
-                let mut any = Some(false);
-                for p in ps {
-                    match p.eval_interval(env) {
-                        Some(true) => return Some(true),
-                        Some(false) => {}
-                        None => any = None,
-                    }
-                }
-                any
-            }
-            Formula::Not(p) => p.eval_interval(env).map(|b| !b),
-        }
+        self.decide_with(&mut |a, r, b| {
+            let d = a.eval_interval(env)?.sub(&b.eval_interval(env)?)?;
+            rel_interval(&d, r)
+        })
     }
 }
