@@ -155,6 +155,21 @@ impl Formula {
         }
     }
 
+    /// `self` read as `x REL e`: the relation and the other side when `self` compares `x` with
+    /// an expression (flipped when `x` stands on the right), else `None`.
+    pub fn relation_of(&self, x: &Expr) -> Option<(Rel, &Expr)> {
+        let Formula::Rel(a, r, b) = self else {
+            return None;
+        };
+        if a == x {
+            Some((*r, b))
+        } else if b == x {
+            Some((r.flip(), a))
+        } else {
+            None
+        }
+    }
+
     /// The number of relations (atoms) in the formula.
     pub fn atom_count(&self) -> usize {
         match self {

@@ -149,12 +149,7 @@ fn contradiction(p: &crate::spec::Param, cx: &Ctx<'_>) -> Result<(), SpecError> 
                 detail: "an assumption is false".into(),
             });
         }
-        let Formula::Rel(a, r, b) = f else { continue };
-        let (r, v) = if *a == me {
-            (*r, b)
-        } else if *b == me {
-            (r.flip(), a)
-        } else {
+        let Some((r, v)) = f.relation_of(&me) else {
             continue;
         };
         match r {

@@ -4,8 +4,8 @@
 use crate::error::{Loc, SpecError};
 use crate::spec::{Axis, Bound, Origin, Param, Piece, Shape, Span, Spec};
 use crate::syntax::{
-    blank, expr, first_nonblank, formula, ident, in_context, keyword, punct, In, PErr, PKind,
-    MAX_REGULAR_SIDES, RESERVED,
+    blank, expr, first_nonblank, formula, ident, in_context, keyword, punct, rel_op, In, PErr,
+    PKind, MAX_REGULAR_SIDES, RESERVED,
 };
 use corners_expr::{Expr, Formula, Rel};
 use nom::{Input, Parser};
@@ -245,22 +245,19 @@ fn statement(code: In<'_>, src: &str, file: &str, st: &mut State) -> Result<bool
             param(i, src, file, st)?;
             Ok(false)
         }
-        "vehicle" => {
-            if let Some((_, first)) = &st.vehicle {
-                return Err(duplicate("vehicle", *first));
+        "vehicle" | "obstacle" => {
+            let obstacle = kw == "obstacle";
+            let slot = if obstacle {
+                &mut st.obstacle
+            } else {
+                &mut st.vehicle
+            };
+            if let Some((_, first)) = slot {
+                return Err(duplicate(&kw, *first));
             }
-            let (i, s) = shape(i, false, src).map_err(err)?;
-            end_of_line(i, " after the vehicle's shape").map_err(err)?;
-            st.vehicle = Some((s, stmt_span));
-            Ok(false)
-        }
-        "obstacle" => {
-            if let Some((_, first)) = &st.obstacle {
-                return Err(duplicate("obstacle", *first));
-            }
-            let (i, s) = shape(i, true, src).map_err(err)?;
-            end_of_line(i, " after the obstacle's shape").map_err(err)?;
-            st.obstacle = Some((s, stmt_span));
+            let (i, s) = shape(i, obstacle, src).map_err(err)?;
+            end_of_line(i, &format!(" after the {kw}'s shape")).map_err(err)?;
+            *slot = Some((s, stmt_span));
             Ok(false)
         }
         "trajectory" => {
@@ -374,22 +371,7 @@ fn param(mut i: In<'_>, src: &str, file: &str, st: &mut State) -> Result<(), Spe
 
 /// A relation operator, with a statement-level error message.
 fn rel(i: In<'_>) -> Result<(In<'_>, Rel), PErr> {
-    for (s, r) in [
-        ("<=", Rel::Le),
-        (">=", Rel::Ge),
-        ("!=", Rel::Ne),
-        ("<", Rel::Lt),
-        (">", Rel::Gt),
-        ("=", Rel::Eq),
-    ] {
-        if let Ok((j, _)) = punct(s).parse(i) {
-            return Ok((j, r));
-        }
-    }
-    Err(PErr::expected(
-        i,
-        "a comparison (`<`, `<=`, `=`, `!=`, `>=` or `>`)",
-    ))
+    rel_op(i).map_err(|e| unwrap_err(e, i))
 }
 
 /// An expression argument of a shape, with `context` in its error.

@@ -535,26 +535,32 @@ fn piecewise(i: In<'_>, d: u32) -> PResult<'_, Expr> {
 
 /// formula = conj { "or" conj }
 pub(crate) fn formula(i: In<'_>, d: u32) -> PResult<'_, Formula> {
-    let (mut i, first) = conj(i, d)?;
-    let mut parts = vec![first];
-    while let Ok((j, _)) = keyword("or").parse(i) {
-        let (k, p) = conj(j, d).map_err(|e| in_context(e, j, "a condition", " after `or`"))?;
-        parts.push(p);
-        i = k;
-    }
+    let (i, parts) = separated(i, d, "or", conj)?;
     Ok((i, Formula::or(parts)))
 }
 
 /// conj = neg { "and" neg }
 fn conj(i: In<'_>, d: u32) -> PResult<'_, Formula> {
-    let (mut i, first) = neg(i, d)?;
+    let (i, parts) = separated(i, d, "and", neg)?;
+    Ok((i, Formula::and(parts)))
+}
+
+/// `operand { word operand }`: the operands of a run of the connective `word`, in order.
+fn separated<'a>(
+    i: In<'a>,
+    d: u32,
+    word: &'static str,
+    operand: fn(In<'a>, u32) -> PResult<'a, Formula>,
+) -> PResult<'a, Vec<Formula>> {
+    let (mut i, first) = operand(i, d)?;
     let mut parts = vec![first];
-    while let Ok((j, _)) = keyword("and").parse(i) {
-        let (k, p) = neg(j, d).map_err(|e| in_context(e, j, "a condition", " after `and`"))?;
+    while let Ok((j, _)) = keyword(word).parse(i) {
+        let (k, p) = operand(j, d)
+            .map_err(|e| in_context(e, j, "a condition", &format!(" after `{word}`")))?;
         parts.push(p);
         i = k;
     }
-    Ok((i, Formula::and(parts)))
+    Ok((i, parts))
 }
 
 /// neg = "not" neg | fatom
@@ -597,16 +603,10 @@ fn fatom(i: In<'_>, d: u32) -> PResult<'_, Formula> {
 }
 
 /// A relation operator after blanks.
-fn rel_op(i: In<'_>) -> PResult<'_, Rel> {
-    for (s, r) in [
-        ("<=", Rel::Le),
-        (">=", Rel::Ge),
-        ("!=", Rel::Ne),
-        ("<", Rel::Lt),
-        (">", Rel::Gt),
-        ("=", Rel::Eq),
-    ] {
-        if let Ok((j, _)) = punct(s).parse(i) {
+pub(crate) fn rel_op(i: In<'_>) -> PResult<'_, Rel> {
+    // The two-character spellings first: `<=` is not `<` then `=`.
+    for r in [Rel::Le, Rel::Ge, Rel::Ne, Rel::Lt, Rel::Gt, Rel::Eq] {
+        if let Ok((j, _)) = punct(r.symbol()).parse(i) {
             return Ok((j, r));
         }
     }

@@ -111,12 +111,7 @@ fn bounds(p: &Param, env: &[(&str, f64)]) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
     let me = Expr::sym(&p.name);
     for a in &p.assumptions {
-        let Formula::Rel(l, r, rr) = a else { continue };
-        let (rel, other) = if *l == me {
-            (*r, rr)
-        } else if *rr == me {
-            (r.flip(), l)
-        } else {
+        let Some((rel, other)) = a.relation_of(&me) else {
             continue;
         };
         let Ok(v) = other.eval(env) else { continue };

@@ -325,3 +325,28 @@ fn regular_vertices_reflect_exactly() {
         }
     }
 }
+
+/// The errors of the statement and condition parsers name the word they follow.
+#[test]
+fn errors_after_connectives_and_shapes_name_them() {
+    let err = |src: &str| parse(src, "e.corners").unwrap_err().to_string();
+    let traj = "trajectory\n    y = x for 0 <= x <= 1\n";
+    for word in ["or", "and"] {
+        let src = format!(
+            "vehicle rectangle(1, 1)\ntrajectory\n    y = piecewise((x, x > 0 {word} *), (0, true)) for 0 <= x <= 1\n"
+        );
+        let e = err(&src);
+        assert!(e.contains(&format!("after `{word}`")), "{word}: {e}");
+    }
+    for what in ["vehicle", "obstacle"] {
+        let e = err(&format!("{what} rectangle(1, 1) x\n{traj}"));
+        assert!(
+            e.contains(&format!("after the {what}'s shape")),
+            "{what}: {e}"
+        );
+    }
+    let e = err(&format!(
+        "vehicle rectangle(1, 1)\nobstacle point\nobstacle point\n{traj}"
+    ));
+    assert!(e.contains("obstacle") && e.contains("line 2"), "{e}");
+}
