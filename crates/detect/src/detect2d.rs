@@ -7,6 +7,16 @@ use crate::error::{check_buff, check_fraction, check_time, finite_v, DetectError
 use crate::polygon::{check_polygon, classify, Containment, Frame, Vels};
 use crate::Vect2;
 
+/// The containment that needs no detection: outside a keep-out polygon (`inside_bad`), inside a
+/// keep-in one.
+fn fine(inside_bad: bool) -> Containment {
+    if inside_bad {
+        Containment::Outside
+    } else {
+        Containment::Inside
+    }
+}
+
 /// The core of `detect_same_2D` in the polygon's own frame: the point moves relative to the
 /// fixed polygon `poly` with velocity `vrel` (its velocity minus the polygon's), over
 /// `[t0, t1]`. With `inside_bad` it detects entry (Sec. II.H); otherwise exit (keep-in).
@@ -19,11 +29,7 @@ pub(crate) fn same_2d_core(
     buff: f64,
     inside_bad: bool,
 ) -> bool {
-    let fine = if inside_bad {
-        Containment::Outside
-    } else {
-        Containment::Inside
-    };
+    let fine = fine(inside_bad);
     let p = Frame::fixed(poly);
     let q0 = s.linear(vrel, t0);
     let q1 = s.linear(vrel, t1);
@@ -48,11 +54,7 @@ pub(crate) fn diff_2d_core(
     buff: f64,
     inside_bad: bool,
 ) -> bool {
-    let fine = if inside_bad {
-        Containment::Outside
-    } else {
-        Containment::Inside
-    };
+    let fine = fine(inside_bad);
     // Step 1: the state at the start.
     if classify(p, s0, buff) != fine {
         return true;

@@ -166,21 +166,22 @@ pub(crate) fn check_time(t: f64) -> Result<(), DetectError> {
 /// Checks `BUFF`: finite and positive.
 #[inline]
 pub(crate) fn check_buff(buff: f64) -> Result<(), DetectError> {
-    finite(buff, "buff")?;
-    if buff > 0.0 {
-        Ok(())
-    } else {
-        Err(DetectError::NonPositiveBuffer)
-    }
+    check_positive(buff, "buff", DetectError::NonPositiveBuffer)
 }
 
 /// Checks `F`: finite and positive.
 #[inline]
 pub(crate) fn check_fraction(f: f64) -> Result<(), DetectError> {
-    finite(f, "f")?;
-    if f > 0.0 {
+    check_positive(f, "f", DetectError::NonPositiveFraction)
+}
+
+/// Checks that the argument `arg` is finite, then that it is positive (else `not_positive`).
+#[inline]
+fn check_positive(x: f64, arg: &'static str, not_positive: DetectError) -> Result<(), DetectError> {
+    finite(x, arg)?;
+    if x > 0.0 {
         Ok(())
     } else {
-        Err(DetectError::NonPositiveFraction)
+        Err(not_positive)
     }
 }

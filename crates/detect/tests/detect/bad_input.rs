@@ -8,6 +8,32 @@ fn sq() -> Vec<Vect2> {
         .to_vec()
 }
 
+/// `detect_3d` from `s` at rest with T = 1, altitudes [pmin, 1], no vertical speed and f = 1e-3:
+/// the arguments these tests vary are the others.
+fn detect_3d_at(
+    s: Vect2,
+    sz: f64,
+    poly: &[Vect2],
+    vels: &[Vect2],
+    pmin: f64,
+    buff: f64,
+) -> Result<bool, DetectError> {
+    detect_3d(
+        1.0,
+        s,
+        Vect2::ZERO,
+        sz,
+        0.0,
+        poly,
+        vels,
+        pmin,
+        1.0,
+        0.0,
+        buff,
+        1e-3,
+    )
+}
+
 #[test]
 fn nan_and_infinite_values_are_errors() {
     let p = sq();
@@ -32,20 +58,7 @@ fn nan_and_infinite_values_are_errors() {
     );
     let z = [Vect2::ZERO; 4];
     assert_eq!(
-        detect_3d(
-            1.0,
-            Vect2::ZERO,
-            Vect2::ZERO,
-            f64::NAN,
-            0.0,
-            &p,
-            &z,
-            0.0,
-            1.0,
-            0.0,
-            0.1,
-            1e-3
-        ),
+        detect_3d_at(Vect2::ZERO, f64::NAN, &p, &z, 0.0, 0.1),
         Err(DetectError::NonFinite { arg: "sz" })
     );
     assert_eq!(
@@ -127,20 +140,7 @@ fn velocity_count_mismatch_is_an_error() {
         })
     );
     assert_eq!(
-        detect_3d(
-            1.0,
-            Vect2::ZERO,
-            Vect2::ZERO,
-            0.0,
-            0.0,
-            &p,
-            &z,
-            0.0,
-            1.0,
-            0.0,
-            0.1,
-            1e-3
-        ),
+        detect_3d_at(Vect2::ZERO, 0.0, &p, &z, 0.0, 0.1),
         Err(DetectError::VelocityCount {
             vertices: 4,
             velocities: 3
@@ -162,20 +162,7 @@ fn clockwise_and_degenerate_polygons_are_errors() {
         Err(DetectError::Clockwise)
     );
     assert_eq!(
-        detect_3d(
-            1.0,
-            Vect2::ZERO,
-            Vect2::ZERO,
-            0.0,
-            0.0,
-            &p,
-            &z,
-            0.0,
-            1.0,
-            0.0,
-            0.1,
-            1e-3
-        ),
+        detect_3d_at(Vect2::ZERO, 0.0, &p, &z, 0.0, 0.1),
         Err(DetectError::Clockwise)
     );
     // well_formed is a predicate: a clockwise polygon is simply not well formed.
@@ -192,59 +179,18 @@ fn bad_altitude_range_and_ill_formed_polygons_are_errors() {
     let p = sq();
     let z = [Vect2::ZERO; 4];
     assert_eq!(
-        detect_3d(
-            1.0,
-            Vect2::ZERO,
-            Vect2::ZERO,
-            0.0,
-            0.0,
-            &p,
-            &z,
-            2.0,
-            1.0,
-            0.0,
-            0.1,
-            1e-3
-        ),
+        detect_3d_at(Vect2::ZERO, 0.0, &p, &z, 2.0, 0.1),
         Err(DetectError::InvalidAltitudeRange)
     );
     // vertices closer than 2·BUFF
     assert!(matches!(
-        detect_3d(
-            1.0,
-            Vect2::ZERO,
-            Vect2::ZERO,
-            0.0,
-            0.0,
-            &p,
-            &z,
-            0.0,
-            1.0,
-            0.0,
-            1.5,
-            1e-3
-        ),
+        detect_3d_at(Vect2::ZERO, 0.0, &p, &z, 0.0, 1.5),
         Err(DetectError::NotWellFormed(Defect::CloseVertices { .. }))
     ));
     // a warping polygon whose vertex 2 sweeps through edge 0 within T: a verdict, with the
     // defect as a warning; the strict constructor refuses it
     let vs = [[0.0, 0.0], [0.0, 0.0], [0.0, -3.0], [0.0, 0.0]].map(Vect2::from);
-    let det = |s: Vect2| {
-        detect_3d(
-            1.0,
-            s,
-            Vect2::ZERO,
-            0.0,
-            0.0,
-            &p,
-            &vs,
-            0.0,
-            1.0,
-            0.0,
-            0.01,
-            1e-3,
-        )
-    };
+    let det = |s: Vect2| detect_3d_at(s, 0.0, &p, &vs, 0.0, 0.01);
     assert_eq!(det(Vect2::new(1.0, 1.0)), Ok(true));
     assert_eq!(det(Vect2::new(9.0, 9.0)), Ok(false));
     let warp = Polygon3d::new(&p, &vs, 0.0, 1.0, 0.0, 0.01, 1e-3, 1.0).unwrap();

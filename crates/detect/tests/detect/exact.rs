@@ -13,14 +13,35 @@ pub fn q(x: f64) -> Q {
     Q::from_float(x).expect("finite")
 }
 
-/// An exact vector.
+/// A vector of exact numbers `N` (rationals [`QV`] or scaled integers [`z::ZV`]).
 #[derive(Clone, Debug)]
-pub struct QV {
+pub struct V<N> {
     /// x.
-    pub x: Q,
+    pub x: N,
     /// y.
-    pub y: Q,
+    pub y: N,
 }
+
+impl<N> V<N>
+where
+    for<'a> &'a N: std::ops::Sub<&'a N, Output = N> + std::ops::Mul<&'a N, Output = N>,
+    N: std::ops::Add<Output = N>,
+{
+    /// `self − o`.
+    pub fn sub(&self, o: &V<N>) -> V<N> {
+        V {
+            x: &self.x - &o.x,
+            y: &self.y - &o.y,
+        }
+    }
+    /// The dot product (for [`z::ZV`], scale `2^2K`).
+    pub fn dot(&self, o: &V<N>) -> N {
+        &self.x * &o.x + &self.y * &o.y
+    }
+}
+
+/// An exact vector.
+pub type QV = V<Q>;
 
 /// The exact value of a vector.
 pub fn qv(v: Vect2) -> QV {
@@ -31,23 +52,12 @@ pub fn qv(v: Vect2) -> QV {
 }
 
 impl QV {
-    /// `self − o`.
-    pub fn sub(&self, o: &QV) -> QV {
-        QV {
-            x: &self.x - &o.x,
-            y: &self.y - &o.y,
-        }
-    }
     /// `self + t·o`.
     pub fn lin(&self, o: &QV, t: &Q) -> QV {
         QV {
             x: &self.x + t * &o.x,
             y: &self.y + t * &o.y,
         }
-    }
-    /// The dot product.
-    pub fn dot(&self, o: &QV) -> Q {
-        &self.x * &o.x + &self.y * &o.y
     }
 }
 
@@ -125,13 +135,7 @@ pub mod z {
     }
 
     /// An exact vector, scaled by `2^K`.
-    #[derive(Clone, Debug)]
-    pub struct ZV {
-        /// x.
-        pub x: BigInt,
-        /// y.
-        pub y: BigInt,
-    }
+    pub type ZV = super::V<BigInt>;
 
     /// The scaled exact vector.
     pub fn zv(v: Vect2) -> ZV {
@@ -142,17 +146,6 @@ pub mod z {
     }
 
     impl ZV {
-        /// `self − o`.
-        pub fn sub(&self, o: &ZV) -> ZV {
-            ZV {
-                x: &self.x - &o.x,
-                y: &self.y - &o.y,
-            }
-        }
-        /// The dot product (scale `2^2K`).
-        pub fn dot(&self, o: &ZV) -> BigInt {
-            &self.x * &o.x + &self.y * &o.y
-        }
         /// `det(self, o)` (scale `2^2K`).
         pub fn det(&self, o: &ZV) -> BigInt {
             &self.x * &o.y - &self.y * &o.x
