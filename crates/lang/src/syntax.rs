@@ -139,6 +139,15 @@ fn fail<T>(e: PErr) -> Result<T, nom::Err<PErr>> {
     Err(nom::Err::Error(e))
 }
 
+/// An unrecoverable "expected `what`" from the byte `start` to `at` (a number cut short).
+fn abort_expected<T>(start: usize, at: In<'_>, what: &str) -> Result<T, nom::Err<PErr>> {
+    let kind = PKind::Expected {
+        what: what.into(),
+        context: String::new(),
+    };
+    abort(start, at.location_offset(), kind)
+}
+
 /// An unrecoverable error.
 fn abort<T>(start: usize, end: usize, kind: PKind) -> Result<T, nom::Err<PErr>> {
     Err(nom::Err::Failure(PErr { start, end, kind }))
@@ -381,16 +390,7 @@ fn number(i: In<'_>) -> PResult<'_, Expr> {
                 scale = -i64::try_from(frac.fragment().len()).unwrap_or(i64::MAX);
                 j = k;
             }
-            Err(_) => {
-                return abort(
-                    start,
-                    k.location_offset(),
-                    PKind::Expected {
-                        what: "digits after the decimal point".into(),
-                        context: String::new(),
-                    },
-                )
-            }
+            Err(_) => return abort_expected(start, k, "digits after the decimal point"),
         }
     }
     if let Some(c) = j
@@ -423,16 +423,7 @@ fn number(i: In<'_>) -> PResult<'_, Expr> {
                 scale += if negative { -n } else { n };
                 j = k;
             }
-            Err(_) => {
-                return abort(
-                    start,
-                    k.location_offset(),
-                    PKind::Expected {
-                        what: "the digits of an exponent".into(),
-                        context: String::new(),
-                    },
-                )
-            }
+            Err(_) => return abort_expected(start, k, "the digits of an exponent"),
         }
     }
     let end = j.location_offset();

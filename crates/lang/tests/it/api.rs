@@ -345,6 +345,15 @@ fn errors_after_connectives_and_shapes_name_them() {
             "{what}: {e}"
         );
     }
+    for (number, what) in [
+        ("1.", "expected digits after the decimal point"),
+        ("1e+", "expected the digits of an exponent"),
+    ] {
+        let e = err(&format!(
+            "vehicle rectangle(1, 1)\ntrajectory\n    y = {number} for 0 <= x <= 1\n"
+        ));
+        assert!(e.contains(what) && e.contains(":3:9"), "{number}: {e}");
+    }
     let e = err(&format!(
         "vehicle rectangle(1, 1)\nobstacle point\nobstacle point\n{traj}"
     ));
