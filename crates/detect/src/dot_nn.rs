@@ -77,37 +77,27 @@ impl Tr {
     }
 }
 
-impl core::ops::Add for Tr {
-    type Output = Tr;
-    #[inline]
-    fn add(self, o: Tr) -> Tr {
-        Tr {
-            v: self.v + o.v,
-            m: self.m + o.m,
+/// `impl core::ops::$op for Tr`: the value by `$v`, the error magnitude by `$m`.
+macro_rules! tr_ops {
+    ($($op:ident $method:ident $v:tt $m:tt;)*) => {$(
+        impl core::ops::$op for Tr {
+            type Output = Tr;
+            #[inline]
+            fn $method(self, o: Tr) -> Tr {
+                Tr {
+                    v: self.v $v o.v,
+                    m: self.m $m o.m,
+                }
+            }
         }
-    }
+    )*};
 }
 
-impl core::ops::Sub for Tr {
-    type Output = Tr;
-    #[inline]
-    fn sub(self, o: Tr) -> Tr {
-        Tr {
-            v: self.v - o.v,
-            m: self.m + o.m,
-        }
-    }
-}
-
-impl core::ops::Mul for Tr {
-    type Output = Tr;
-    #[inline]
-    fn mul(self, o: Tr) -> Tr {
-        Tr {
-            v: self.v * o.v,
-            m: self.m * o.m,
-        }
-    }
+// Magnitudes add under `+` and `-`, multiply under `*`.
+tr_ops! {
+    Add add + +;
+    Sub sub - +;
+    Mul mul * *;
 }
 
 /// A vector of [`Tr`].

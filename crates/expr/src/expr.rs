@@ -205,14 +205,7 @@ impl Expr {
         for f in factors {
             match f {
                 Expr::Num(q) => constant *= q,
-                Expr::Mul(fs) => {
-                    for g in fs {
-                        match g {
-                            Expr::Num(q) => constant *= q,
-                            g => flat.push(g),
-                        }
-                    }
-                }
+                Expr::Mul(fs) => absorb_factors(fs, &mut constant, &mut flat),
                 Expr::Add(ts) => {
                     // A sum factor is made primitive: 2*a - 2*x is 2*(a - x).
                     let (g, p) = primitive_sum(ts);
@@ -243,14 +236,7 @@ impl Expr {
             let e = Expr::add_all(exps);
             match Expr::pow(base, e) {
                 Expr::Num(q) => constant *= q,
-                Expr::Mul(fs) => {
-                    for g in fs {
-                        match g {
-                            Expr::Num(q) => constant *= q,
-                            g => out.push(g),
-                        }
-                    }
-                }
+                Expr::Mul(fs) => absorb_factors(fs, &mut constant, &mut out),
                 p => out.push(p),
             }
         }
@@ -482,32 +468,36 @@ fn numeric_radical(e: &Expr) -> Option<(Rational, Rational)> {
     }
 }
 
-impl std::ops::Add for Expr {
-    type Output = Expr;
-    fn add(self, rhs: Expr) -> Expr {
-        Expr::add_all([self, rhs])
+/// The factors of a product spliced into `constant * out`: numbers into `constant`, the rest
+/// onto `out`.
+fn absorb_factors(fs: Vec<Expr>, constant: &mut Rational, out: &mut Vec<Expr>) {
+    for g in fs {
+        match g {
+            Expr::Num(q) => *constant *= q,
+            g => out.push(g),
+        }
     }
 }
 
-impl std::ops::Sub for Expr {
-    type Output = Expr;
-    fn sub(self, rhs: Expr) -> Expr {
-        Expr::add_all([self, -rhs])
-    }
+/// `impl std::ops::$op for Expr`, `a $op b` being `$value` (built by the folding
+/// constructors).
+macro_rules! binary_ops {
+    ($($op:ident $method:ident |$a:ident, $b:ident| $value:expr;)*) => {$(
+        impl std::ops::$op for Expr {
+            type Output = Expr;
+            fn $method(self, rhs: Expr) -> Expr {
+                let ($a, $b) = (self, rhs);
+                $value
+            }
+        }
+    )*};
 }
 
-impl std::ops::Mul for Expr {
-    type Output = Expr;
-    fn mul(self, rhs: Expr) -> Expr {
-        Expr::mul_all([self, rhs])
-    }
-}
-
-impl std::ops::Div for Expr {
-    type Output = Expr;
-    fn div(self, rhs: Expr) -> Expr {
-        Expr::mul_all([self, Expr::pow(rhs, Expr::int(-1))])
-    }
+binary_ops! {
+    Add add |a, b| Expr::add_all([a, b]);
+    Sub sub |a, b| Expr::add_all([a, -b]);
+    Mul mul |a, b| Expr::mul_all([a, b]);
+    Div div |a, b| Expr::mul_all([a, Expr::pow(b, Expr::int(-1))]);
 }
 
 impl std::ops::Neg for Expr {

@@ -221,22 +221,14 @@ impl Facts {
                 let (mut bits, mut iv) = (sym.bits, sym.iv);
                 for b in &sym.lower {
                     let v = self.info(&b.value, DEPTH);
-                    if v.bits & NEG == 0 && (b.strict || v.bits & ZERO == 0) {
-                        bits &= POS;
-                    } else if v.bits & NEG == 0 {
-                        bits &= ZERO | POS;
-                    }
+                    bits &= bound_signs(v.bits, b.strict, true);
                     if let Some(x) = v.iv {
                         iv.lo = iv.lo.max(x.lo);
                     }
                 }
                 for b in &sym.upper {
                     let v = self.info(&b.value, DEPTH);
-                    if v.bits & POS == 0 && (b.strict || v.bits & ZERO == 0) {
-                        bits &= NEG;
-                    } else if v.bits & POS == 0 {
-                        bits &= NEG | ZERO;
-                    }
+                    bits &= bound_signs(v.bits, b.strict, false);
                     if let Some(x) = v.iv {
                         iv.hi = iv.hi.min(x.hi);
                     }
@@ -615,5 +607,20 @@ impl Facts {
             }
         }
         out
+    }
+}
+
+/// The signs a symbol may have under the bound `sym > v` (`lower`; `>=` unless `strict`) or
+/// `sym < v` (`<=`), given the signs `v_bits` the bound's value may have: above a value that
+/// is never negative is never negative, and positive when the value is never zero or the bound
+/// is strict (likewise below, with the signs swapped).
+fn bound_signs(v_bits: u8, strict: bool, lower: bool) -> u8 {
+    let (beyond, within) = if lower { (NEG, POS) } else { (POS, NEG) };
+    if v_bits & beyond != 0 {
+        ALL
+    } else if strict || v_bits & ZERO == 0 {
+        within
+    } else {
+        within | ZERO
     }
 }

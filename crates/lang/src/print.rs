@@ -2,6 +2,7 @@
 //! parses back to the same spec (up to spans, see [`Spec::without_provenance`]).
 
 use crate::spec::{Axis, Piece, Shape, Spec};
+use corners_expr::print::text::write_pair_call;
 use std::fmt::{self, Display, Formatter};
 
 impl Display for Shape {
@@ -10,16 +11,7 @@ impl Display for Shape {
             Shape::Point => f.write_str("point"),
             Shape::Rectangle { w, h } => write!(f, "rectangle({w}, {h})"),
             Shape::Regular { n, r } => write!(f, "regular({n}, {r})"),
-            Shape::Polygon(vs) => {
-                f.write_str("polygon(")?;
-                for (i, (x, y)) in vs.iter().enumerate() {
-                    if i > 0 {
-                        f.write_str(", ")?;
-                    }
-                    write!(f, "({x}, {y})")?;
-                }
-                f.write_str(")")
-            }
+            Shape::Polygon(vs) => write_pair_call(f, "polygon", vs.iter().map(|(x, y)| (x, y))),
         }
     }
 }

@@ -31,9 +31,7 @@ use num_traits::{One, Signed};
 /// assert_eq!(print::latex::formula(&f), r"x_{O} \ge \sqrt{w} \land y_{O} \le \frac{3}{4}");
 /// ```
 pub fn formula(f: &Formula) -> String {
-    let mut out = String::new();
-    write_formula(&mut out, f, FPrec::Or);
-    out
+    super::render(|out| write_formula(out, f, FPrec::Or))
 }
 
 /// The expression as a display-math body.
@@ -44,9 +42,7 @@ pub fn formula(f: &Formula) -> String {
 /// assert_eq!(print::latex::expr(&e), r"\frac{1}{2} \sin\left(\theta\right)");
 /// ```
 pub fn expr(e: &Expr) -> String {
-    let mut out = String::new();
-    write_expr(&mut out, e, Prec::Lowest);
-    out
+    super::render(|out| write_expr(out, e, Prec::Lowest))
 }
 
 /// A complete LaTeX document (`article`, `amsmath`, `amssymb`) titled `title`, stating the

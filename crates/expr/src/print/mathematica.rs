@@ -19,7 +19,7 @@
 //! With symbolic parameters the `RegionPlot` call leaves them as symbols: give them values
 //! first (`w = 2; h = 1;`), as the comment above the call says.
 
-use super::{fraction, write_quotient, write_signed, write_terms, PowerForm, Prec};
+use super::{fraction, write_quotient, write_signed, write_terms, PowerSyntax, Prec};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -94,9 +94,7 @@ cornersRoot[c_List, k_Integer] := With[{r = cornersRootsOf[N[c]]}, If[1 <= k <= 
 /// assert_eq!(print::mathematica::formula(&f), "Sqrt[xo] != 3/4");
 /// ```
 pub fn formula(f: &Formula) -> String {
-    let mut out = String::new();
-    write_formula(&mut out, f, FPrec::Or);
-    out
+    super::render(|out| write_formula(out, f, FPrec::Or))
 }
 
 /// The expression as Wolfram Language source.
@@ -106,9 +104,7 @@ pub fn formula(f: &Formula) -> String {
 /// assert_eq!(print::mathematica::expr(&(Expr::sym("xo") / Expr::int(3))), "(1/3)*xo");
 /// ```
 pub fn expr(e: &Expr) -> String {
-    let mut out = String::new();
-    write_expr(&mut out, e, Prec::Lowest);
-    out
+    super::render(|out| write_expr(out, e, Prec::Lowest))
 }
 
 /// A window coordinate: shortest round-trip decimal, `*^` for exponents.
@@ -230,42 +226,24 @@ fn write_product(out: &mut String, e: &Expr) {
     });
 }
 
+/// Wolfram Language powers: `Sqrt[b]`, `b^2`, `b^(-1/2)`.
+const POWER: PowerSyntax = PowerSyntax {
+    call: ('[', ']'),
+    sqrt: "Sqrt",
+    sign: "Sign",
+    abs: "Abs",
+    pow: "^",
+    exponent: |q| {
+        if q.is_integer() && !q.is_negative() {
+            rational(q)
+        } else {
+            format!("({})", rational(q))
+        }
+    },
+};
+
 fn write_power(out: &mut String, b: &Expr, x: &Expr) {
-    let call = |out: &mut String, name: &str, e: &Expr| {
-        out.push_str(name);
-        out.push('[');
-        write_expr(out, e, Prec::Lowest);
-        out.push(']');
-    };
-    match PowerForm::of(b, x) {
-        PowerForm::Sqrt => call(out, "Sqrt", b),
-        PowerForm::OddRoot { q, signed } => {
-            if signed {
-                call(out, "Sign", b);
-                out.push('*');
-            }
-            call(out, "Abs", b);
-            out.push_str("^(");
-            out.push_str(&rational(q));
-            out.push(')');
-        }
-        PowerForm::Power => {
-            write_expr(out, b, Prec::Atom);
-            out.push('^');
-            match x.as_rational() {
-                Some(q) if q.is_integer() && !q.is_negative() => out.push_str(&rational(q)),
-                Some(q) => {
-                    out.push('(');
-                    if q.is_negative() {
-                        out.push('-');
-                    }
-                    out.push_str(&rational(&q.abs()));
-                    out.push(')');
-                }
-                None => write_expr(out, x, Prec::Atom),
-            }
-        }
-    }
+    super::write_power(out, b, x, &POWER, write_expr);
 }
 
 fn rel_op(r: Rel) -> &'static str {

@@ -9,6 +9,13 @@ use crate::expr::Expr;
 use crate::number::Rational;
 use num_traits::{One, Signed};
 
+/// What `write` appends to an empty string.
+fn render(write: impl FnOnce(&mut String)) -> String {
+    let mut out = String::new();
+    write(&mut out);
+    out
+}
+
 /// The rational 1/2 (the exponent of `sqrt`).
 fn half() -> Rational {
     Rational::new(1.into(), 2.into())
@@ -162,6 +169,59 @@ impl PowerForm<'_> {
                 }
             }
             _ => PowerForm::Power,
+        }
+    }
+}
+
+/// How a linear syntax (SymPy, Mathematica) spells a power `b^x`.
+struct PowerSyntax {
+    /// The brackets around a function's argument.
+    call: (char, char),
+    /// The names of the square root, sign and absolute value functions.
+    sqrt: &'static str,
+    /// See `sqrt`.
+    sign: &'static str,
+    /// See `sqrt`.
+    abs: &'static str,
+    /// The power operator.
+    pow: &'static str,
+    /// A rational exponent as it follows `pow`.
+    exponent: fn(&Rational) -> String,
+}
+
+/// `b^x` in `syntax`, as [`PowerForm::of`] reads it; `write_expr` prints the operands.
+fn write_power(
+    out: &mut String,
+    b: &Expr,
+    x: &Expr,
+    syntax: &PowerSyntax,
+    write_expr: fn(&mut String, &Expr, Prec),
+) {
+    let call = |out: &mut String, name: &str, e: &Expr| {
+        out.push_str(name);
+        out.push(syntax.call.0);
+        write_expr(out, e, Prec::Lowest);
+        out.push(syntax.call.1);
+    };
+    match PowerForm::of(b, x) {
+        PowerForm::Sqrt => call(out, syntax.sqrt, b),
+        PowerForm::OddRoot { q, signed } => {
+            // Real odd root, as crate::eval.
+            if signed {
+                call(out, syntax.sign, b);
+                out.push('*');
+            }
+            call(out, syntax.abs, b);
+            out.push_str(syntax.pow);
+            out.push_str(&(syntax.exponent)(q));
+        }
+        PowerForm::Power => {
+            write_expr(out, b, Prec::Atom);
+            out.push_str(syntax.pow);
+            match x.as_rational() {
+                Some(q) => out.push_str(&(syntax.exponent)(q)),
+                None => write_expr(out, x, Prec::Atom),
+            }
         }
     }
 }

@@ -14,7 +14,7 @@
 //! undefined function; [`ROOT_HELPER`] is the Python (NumPy) definition of its value, to pass to
 //! `lambdify` as `modules=[{"corners_root": corners_root}, "numpy"]`.
 
-use super::{fraction, write_quotient, write_signed, write_terms, PowerForm, Prec};
+use super::{fraction, write_quotient, write_signed, write_terms, PowerSyntax, Prec};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -28,9 +28,7 @@ use num_traits::Signed;
 /// assert_eq!(print::sympy::formula(&f), "Le(sqrt(xo), Rational(3, 4))");
 /// ```
 pub fn formula(f: &Formula) -> String {
-    let mut out = String::new();
-    write_formula(&mut out, f);
-    out
+    super::render(|out| write_formula(out, f))
 }
 
 /// The expression as SymPy source.
@@ -40,9 +38,7 @@ pub fn formula(f: &Formula) -> String {
 /// assert_eq!(print::sympy::expr(&(Expr::sym("xo") * Expr::rat(-1, 2))), "-Rational(1, 2)*xo");
 /// ```
 pub fn expr(e: &Expr) -> String {
-    let mut out = String::new();
-    write_expr(&mut out, e, Prec::Lowest);
-    out
+    super::render(|out| write_expr(out, e, Prec::Lowest))
 }
 
 /// The name of the function a root is written as.
@@ -320,36 +316,24 @@ fn write_product(out: &mut String, e: &Expr) {
     write_quotient(out, &num, &den, |out, f| write_expr(out, f, Prec::Power));
 }
 
+/// SymPy powers: `sqrt(b)`, `b**2`, `b**(-2)`, `b**Rational(1, 3)`.
+const POWER: PowerSyntax = PowerSyntax {
+    call: ('(', ')'),
+    sqrt: "sqrt",
+    sign: "sign",
+    abs: "Abs",
+    pow: "**",
+    exponent: |q| {
+        if q.is_integer() && q.is_negative() {
+            format!("({})", q)
+        } else {
+            rational(q)
+        }
+    },
+};
+
 fn write_power(out: &mut String, b: &Expr, x: &Expr) {
-    let call = |out: &mut String, name: &str, e: &Expr| {
-        out.push_str(name);
-        out.push('(');
-        write_expr(out, e, Prec::Lowest);
-        out.push(')');
-    };
-    match PowerForm::of(b, x) {
-        PowerForm::Sqrt => call(out, "sqrt", b),
-        PowerForm::OddRoot { q, signed } => {
-            // Real odd root, as crate::eval.
-            if signed {
-                call(out, "sign", b);
-                out.push('*');
-            }
-            call(out, "Abs", b);
-            out.push_str("**");
-            out.push_str(&rational(q));
-        }
-        PowerForm::Power => {
-            write_expr(out, b, Prec::Atom);
-            out.push_str("**");
-            match x.as_rational() {
-                Some(q) if q.is_integer() && !q.is_negative() => out.push_str(&rational(q)),
-                Some(q) if q.is_integer() => out.push_str(&format!("({})", q)),
-                Some(q) => out.push_str(&rational(q)),
-                None => write_expr(out, x, Prec::Atom),
-            }
-        }
-    }
+    super::write_power(out, b, x, &POWER, write_expr);
 }
 
 fn rel_name(r: Rel) -> &'static str {

@@ -190,14 +190,7 @@ fn write_expr(f: &mut Formatter<'_>, e: &Expr) -> fmt::Result {
             f.write_char(')')
         }
         Expr::Piecewise(branches) => {
-            f.write_str("piecewise(")?;
-            for (i, (value, cond)) in branches.iter().enumerate() {
-                if i > 0 {
-                    f.write_str(", ")?;
-                }
-                write!(f, "({value}, {cond})")?;
-            }
-            f.write_char(')')
+            write_pair_call(f, "piecewise", branches.iter().map(|(v, c)| (v, c)))
         }
         Expr::Root { coeffs, index } => {
             // `root_2(a*t^4 - t)`: the polynomial in a variable no coefficient holds.
@@ -277,6 +270,23 @@ impl Display for Formula {
             Formula::Not(p) => write!(f, "not ({p})"),
         }
     }
+}
+
+/// `name((a1, b1), (a2, b2), ...)`: a call of the spec language whose arguments are pairs
+/// (`piecewise` branches, `polygon` vertices).
+pub fn write_pair_call<A: fmt::Display, B: fmt::Display>(
+    f: &mut fmt::Formatter<'_>,
+    name: &str,
+    pairs: impl IntoIterator<Item = (A, B)>,
+) -> fmt::Result {
+    write!(f, "{name}(")?;
+    for (i, (a, b)) in pairs.into_iter().enumerate() {
+        if i > 0 {
+            f.write_str(", ")?;
+        }
+        write!(f, "({a}, {b})")?;
+    }
+    f.write_char(')')
 }
 
 #[cfg(test)]
