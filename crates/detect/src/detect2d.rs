@@ -3,7 +3,7 @@
 
 use crate::edge::segments_close_raw;
 use crate::edge_detect::edge_detect_raw;
-use crate::error::{check_buff, check_fraction, check_time, finite_v, DetectError};
+use crate::error::{check_buff, check_fraction, check_time, finite_v, finite_vs, DetectError};
 use crate::polygon::{check_polygon, classify, Containment, Frame, Vels};
 use crate::Vect2;
 
@@ -96,8 +96,7 @@ pub fn detect_same_2d(
     buff: f64,
 ) -> Result<bool, DetectError> {
     check_time(t)?;
-    finite_v(s, "s")?;
-    finite_v(v, "v")?;
+    finite_vs([(s, "s"), (v, "v")])?;
     check_polygon(poly)?;
     finite_v(vel, "vel")?;
     check_buff(buff)?;
@@ -154,8 +153,7 @@ pub fn detect_diff_2d(
     buff: f64,
 ) -> Result<bool, DetectError> {
     check_time(t)?;
-    finite_v(s, "s")?;
-    finite_v(v, "v")?;
+    finite_vs([(s, "s"), (v, "v")])?;
     check_moving(poly, vels)?;
     check_fraction(f)?;
     check_buff(buff)?;

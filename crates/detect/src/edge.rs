@@ -1,7 +1,7 @@
 //! Proximity of a point to a segment (`near_edge`, Sec. II.C) and of two segments
 //! (`segments_close`, Sec. II.G).
 
-use crate::error::{check_buff, finite_v, DetectError};
+use crate::error::{check_buff, finite_vs, DetectError};
 use crate::exact::{norm2, orient};
 use crate::Vect2;
 
@@ -99,9 +99,7 @@ pub(crate) fn surely_near_edge(pi: Vect2, pj: Vect2, s: Vect2, buff: f64) -> boo
 /// assert_eq!(near_edge(a, b, Vect2::new(1.0, 0.2), 0.1), Ok(false));
 /// ```
 pub fn near_edge(pi: Vect2, pj: Vect2, s: Vect2, buff: f64) -> Result<bool, DetectError> {
-    finite_v(pi, "pi")?;
-    finite_v(pj, "pj")?;
-    finite_v(s, "s")?;
+    finite_vs([(pi, "pi"), (pj, "pj"), (s, "s")])?;
     check_buff(buff)?;
     Ok(near_edge_raw(pi, pj, s, buff))
 }
@@ -189,10 +187,7 @@ pub fn segments_close(
     f: Vect2,
     buff: f64,
 ) -> Result<bool, DetectError> {
-    finite_v(c, "c")?;
-    finite_v(d, "d")?;
-    finite_v(e, "e")?;
-    finite_v(f, "f")?;
+    finite_vs([(c, "c"), (d, "d"), (e, "e"), (f, "f")])?;
     check_buff(buff)?;
     Ok(segments_close_raw(c, d, e, f, buff))
 }

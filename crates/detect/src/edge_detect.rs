@@ -2,7 +2,7 @@
 //! `edge_detect` (Narkawicz & Hagen, Sec. II.I, Eq. 1 and Eq. 2).
 
 use crate::dot_nn::{dot_coefficients_tr, nonneg_superset, Tr, TrV};
-use crate::error::{check_fraction, check_time, finite_v, DetectError};
+use crate::error::{check_fraction, check_time, finite_vs, DetectError};
 use crate::exact::U;
 use crate::{Interval, Vect2};
 
@@ -119,10 +119,7 @@ pub fn edge_detect_simp(
     f: f64,
 ) -> Result<bool, DetectError> {
     check_time(t)?;
-    finite_v(ww, "ww")?;
-    finite_v(vv, "vv")?;
-    finite_v(aa, "aa")?;
-    finite_v(bb, "bb")?;
+    finite_vs([(ww, "ww"), (vv, "vv"), (aa, "aa"), (bb, "bb")])?;
     check_fraction(f)?;
     Ok(edge_detect_simp_raw(t, ww, vv, aa, bb, f))
 }
@@ -213,16 +210,14 @@ pub fn edge_detect(
     f: f64,
 ) -> Result<bool, DetectError> {
     check_time(t)?;
-    for (x, n) in [
+    finite_vs([
         (s, "s"),
         (v, "v"),
         (pi, "pi"),
         (pj, "pj"),
         (vi, "vi"),
         (vj, "vj"),
-    ] {
-        finite_v(x, n)?;
-    }
+    ])?;
     check_fraction(f)?;
     Ok(edge_detect_raw(t, s, v, pi, pj, vi, vj, f))
 }

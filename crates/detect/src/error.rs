@@ -152,6 +152,14 @@ pub(crate) fn finite_v(v: crate::Vect2, arg: &'static str) -> Result<(), DetectE
     }
 }
 
+/// Checks that each vector argument is finite, in order (the first that is not is named).
+#[inline]
+pub(crate) fn finite_vs<const N: usize>(
+    args: [(crate::Vect2, &'static str); N],
+) -> Result<(), DetectError> {
+    args.into_iter().try_for_each(|(v, arg)| finite_v(v, arg))
+}
+
 /// Checks `T`: finite and not negative.
 #[inline]
 pub(crate) fn check_time(t: f64) -> Result<(), DetectError> {
