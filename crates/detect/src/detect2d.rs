@@ -3,7 +3,7 @@
 
 use crate::edge::segments_close_raw;
 use crate::edge_detect::edge_detect_raw;
-use crate::error::{check_buff, check_fraction, check_time, finite_v, finite_vs, DetectError};
+use crate::error::{check_buff, check_fraction, check_motion, finite_v, DetectError};
 use crate::polygon::{check_polygon, classify, Containment, Frame, Vels};
 use crate::Vect2;
 
@@ -95,8 +95,7 @@ pub fn detect_same_2d(
     vel: Vect2,
     buff: f64,
 ) -> Result<bool, DetectError> {
-    check_time(t)?;
-    finite_vs([(s, "s"), (v, "v")])?;
+    check_motion(t, s, v)?;
     check_polygon(poly)?;
     finite_v(vel, "vel")?;
     check_buff(buff)?;
@@ -152,8 +151,7 @@ pub fn detect_diff_2d(
     f: f64,
     buff: f64,
 ) -> Result<bool, DetectError> {
-    check_time(t)?;
-    finite_vs([(s, "s"), (v, "v")])?;
+    check_motion(t, s, v)?;
     check_moving(poly, vels)?;
     check_fraction(f)?;
     check_buff(buff)?;

@@ -1,7 +1,7 @@
 //! The sets where a product of two linearly moving vectors is nonnegative: `dot_nn_lin`
 //! (derived here; Sec. II.I omits it) and `dot_nn` (Sec. II.I).
 
-use crate::error::{check_time, finite, finite_vs, DetectError};
+use crate::error::{check_edge_frame, finite, DetectError};
 use crate::exact::{Exp, U};
 use crate::{Interval, Vect2};
 
@@ -362,8 +362,7 @@ pub fn dot_nn_lin(
     bb: Vect2,
     eps: Sign,
 ) -> Result<Interval, DetectError> {
-    check_time(t)?;
-    finite_vs([(ww, "ww"), (vv, "vv"), (aa, "aa"), (bb, "bb")])?;
+    check_edge_frame(t, [ww, vv, aa, bb])?;
     let l = TrV::leaf;
     let [a, b, c] = dot_coefficients_tr(l(ww), l(vv), l(aa), l(bb));
     let [lo, hi] = nonneg_superset(a.upper(1.0), b.upper(1.0), c.upper(1.0), t);

@@ -2,7 +2,7 @@
 //! `edge_detect` (Narkawicz & Hagen, Sec. II.I, Eq. 1 and Eq. 2).
 
 use crate::dot_nn::{dot_coefficients_tr, nonneg_superset, Tr, TrV};
-use crate::error::{check_fraction, check_time, finite_vs, DetectError};
+use crate::error::{check_edge_frame, check_fraction, check_time, finite_vs, DetectError};
 use crate::exact::U;
 use crate::{Interval, Vect2};
 
@@ -118,8 +118,7 @@ pub fn edge_detect_simp(
     bb: Vect2,
     f: f64,
 ) -> Result<bool, DetectError> {
-    check_time(t)?;
-    finite_vs([(ww, "ww"), (vv, "vv"), (aa, "aa"), (bb, "bb")])?;
+    check_edge_frame(t, [ww, vv, aa, bb])?;
     check_fraction(f)?;
     Ok(edge_detect_simp_raw(t, ww, vv, aa, bb, f))
 }

@@ -160,6 +160,24 @@ pub(crate) fn finite_vs<const N: usize>(
     args.into_iter().try_for_each(|(v, arg)| finite_v(v, arg))
 }
 
+/// Checks `T` and the point's motion `s + t·v`.
+#[inline]
+pub(crate) fn check_motion(t: f64, s: crate::Vect2, v: crate::Vect2) -> Result<(), DetectError> {
+    check_time(t)?;
+    finite_vs([(s, "s"), (v, "v")])
+}
+
+/// Checks `T` and the vectors of Eq. 2's frame: the point `ww + t·vv` relative to the edge's
+/// midpoint, the half edge `aa + t·bb`.
+#[inline]
+pub(crate) fn check_edge_frame(
+    t: f64,
+    [ww, vv, aa, bb]: [crate::Vect2; 4],
+) -> Result<(), DetectError> {
+    check_time(t)?;
+    finite_vs([(ww, "ww"), (vv, "vv"), (aa, "aa"), (bb, "bb")])
+}
+
 /// Checks `T`: finite and not negative.
 #[inline]
 pub(crate) fn check_time(t: f64) -> Result<(), DetectError> {
