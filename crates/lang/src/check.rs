@@ -14,10 +14,13 @@ use corners_expr::{Assumptions, Expr, Formula, Rel};
 use std::cmp::Ordering;
 use std::collections::BTreeSet;
 
-/// Everything a check needs to locate its error.
+/// Everything a check needs: where to locate its error, the parameters' names and what their
+/// assumptions give.
 struct Ctx<'a> {
     file: &'a str,
     src: &'a str,
+    names: BTreeSet<String>,
+    asm: Assumptions,
 }
 
 impl Ctx<'_> {
@@ -67,31 +70,17 @@ pub(crate) fn check(spec: &Spec) -> Result<(), SpecError> {
     let cx = Ctx {
         file: &spec.origin.file,
         src: &spec.origin.source,
+        names: spec.params.iter().map(|p| p.name.clone()).collect(),
+        asm: assumptions(spec),
     };
-    let asm = assumptions(spec);
     check_params(spec, &cx)?;
-    let names: BTreeSet<String> = spec.params.iter().map(|p| p.name.clone()).collect();
-    check_shape(
-        &spec.vehicle,
-        "vehicle",
-        spec.origin.vehicle,
-        &names,
-        &asm,
-        &cx,
-    )?;
-    check_shape(
-        &spec.obstacle,
-        "obstacle",
-        spec.origin.obstacle,
-        &names,
-        &asm,
-        &cx,
-    )?;
+    check_shape(&spec.vehicle, "vehicle", spec.origin.vehicle, &cx)?;
+    check_shape(&spec.obstacle, "obstacle", spec.origin.obstacle, &cx)?;
     for (k, piece) in spec.pieces.iter().enumerate() {
         let domain = spec.origin.domains.get(k).copied().unwrap_or(piece.span);
         // Pieces may share endpoints or overlap: the unsafe region of a union of curves is
         // the union of their regions (DESIGN.md, "Trajectories").
-        check_piece(piece, domain, &names, &asm, &cx)?;
+        check_piece(piece, domain, &cx)?;
     }
     Ok(())
 }
@@ -237,13 +226,8 @@ fn defined_formula(f: &Formula, span: Span, cx: &Ctx<'_>) -> Result<(), SpecErro
 }
 
 /// Only parameters in `e`; error at its first other name.
-fn only_params(
-    e: &Expr,
-    names: &BTreeSet<String>,
-    span: Span,
-    cx: &Ctx<'_>,
-) -> Result<(), SpecError> {
-    if let Some(bad) = e.free_symbols().into_iter().find(|s| !names.contains(s)) {
+fn only_params(e: &Expr, span: Span, cx: &Ctx<'_>) -> Result<(), SpecError> {
+    if let Some(bad) = e.free_symbols().into_iter().find(|s| !cx.names.contains(s)) {
         return Err(SpecError::UnknownName {
             loc: cx.token(span, &bad),
             hint: hint(&bad),
@@ -254,14 +238,8 @@ fn only_params(
 }
 
 /// Require `e > 0` unless it is undecidable.
-fn positive(
-    e: &Expr,
-    what: &str,
-    asm: &Assumptions,
-    span: Span,
-    cx: &Ctx<'_>,
-) -> Result<(), SpecError> {
-    let bad = match decide(e, asm) {
+fn positive(e: &Expr, what: &str, span: Span, cx: &Ctx<'_>) -> Result<(), SpecError> {
+    let bad = match decide(e, &cx.asm) {
         Decision::Exact(o) => o != Ordering::Greater,
         Decision::Tiny => true,
         Decision::Unknown => false,
@@ -277,21 +255,14 @@ fn positive(
 }
 
 /// Names, sizes and polygon validity of a shape.
-fn check_shape(
-    shape: &Shape,
-    role: &str,
-    span: Span,
-    names: &BTreeSet<String>,
-    asm: &Assumptions,
-    cx: &Ctx<'_>,
-) -> Result<(), SpecError> {
+fn check_shape(shape: &Shape, role: &str, span: Span, cx: &Ctx<'_>) -> Result<(), SpecError> {
     match shape {
         Shape::Point => Ok(()),
         Shape::Rectangle { w, h } => {
-            only_params(w, names, span, cx)?;
-            only_params(h, names, span, cx)?;
-            positive(w, &format!("the {role}'s width"), asm, span, cx)?;
-            positive(h, &format!("the {role}'s height"), asm, span, cx)
+            only_params(w, span, cx)?;
+            only_params(h, span, cx)?;
+            positive(w, &format!("the {role}'s width"), span, cx)?;
+            positive(h, &format!("the {role}'s height"), span, cx)
         }
         Shape::Regular { n, r } => {
             if *n < 3 || *n > crate::syntax::MAX_REGULAR_SIDES {
@@ -300,15 +271,15 @@ fn check_shape(
                     n: n.to_string(),
                 });
             }
-            only_params(r, names, span, cx)?;
-            positive(r, &format!("the {role}'s circumradius"), asm, span, cx)
+            only_params(r, span, cx)?;
+            positive(r, &format!("the {role}'s circumradius"), span, cx)
         }
         Shape::Polygon(vs) => {
             for (x, y) in vs {
-                only_params(x, names, span, cx)?;
-                only_params(y, names, span, cx)?;
+                only_params(x, span, cx)?;
+                only_params(y, span, cx)?;
             }
-            polygon(vs, asm).map_err(|detail| SpecError::BadPolygon {
+            polygon(vs, &cx.asm).map_err(|detail| SpecError::BadPolygon {
                 loc: cx.loc(span),
                 detail,
             })
@@ -399,13 +370,7 @@ fn polygon(vs: &[(Expr, Expr)], asm: &Assumptions) -> Result<(), String> {
 }
 
 /// Names of a piece and emptiness of its domain.
-fn check_piece(
-    piece: &Piece,
-    domain: Span,
-    names: &BTreeSet<String>,
-    asm: &Assumptions,
-    cx: &Ctx<'_>,
-) -> Result<(), SpecError> {
+fn check_piece(piece: &Piece, domain: Span, cx: &Ctx<'_>) -> Result<(), SpecError> {
     let var = piece.var.name();
     let dep = piece.var.other().name();
     let used = piece.f.free_symbols();
@@ -416,7 +381,7 @@ fn check_piece(
             var: var.into(),
         });
     }
-    if let Some(bad) = used.into_iter().find(|s| !names.contains(s) && s != var) {
+    if let Some(bad) = used.into_iter().find(|s| !cx.names.contains(s) && s != var) {
         return Err(SpecError::UnknownName {
             loc: cx.token(piece.span, &bad),
             hint: hint(&bad),
@@ -425,10 +390,10 @@ fn check_piece(
     }
     defined(&piece.f, piece.span, cx)?;
     for b in [&piece.lo, &piece.hi].into_iter().flatten() {
-        only_params(&b.value, names, domain, cx)?;
+        only_params(&b.value, domain, cx)?;
     }
     if let (Some(lo), Some(hi)) = (&piece.lo, &piece.hi) {
-        let detail = match compare(&hi.value, &lo.value, asm) {
+        let detail = match compare(&hi.value, &lo.value, &cx.asm) {
             Some(Ordering::Less) => Some(format!(
                 "the lower bound {} is above the upper bound {}",
                 lo.value, hi.value
