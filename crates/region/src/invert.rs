@@ -274,6 +274,42 @@ pub struct Family {
     pub period: Option<(Expr, f64)>,
 }
 
+impl Family {
+    /// The solutions `c + k·p` (`k` an integer, `p` the `period`), `c` within `c_range`.
+    fn periodic(c: Expr, c_range: (f64, f64), period: (Expr, f64)) -> Family {
+        Family {
+            c,
+            c_range,
+            period: Some(period),
+        }
+    }
+
+    /// The one solution `c` (enclosed by the whole line).
+    fn single(c: Expr) -> Family {
+        Family {
+            c,
+            c_range: (f64::NEG_INFINITY, f64::INFINITY),
+            period: None,
+        }
+    }
+}
+
+/// The enclosure of `g(w)` for `w` in `[lo, hi]`: `(g(lo), g(hi))` for an increasing `g`,
+/// `(g(hi), g(lo))` for a `decreasing` one, or `whole` (g's range) unless `lo <= hi`.
+fn image(
+    (lo, hi): (f64, f64),
+    g: fn(f64) -> f64,
+    decreasing: bool,
+    whole: (f64, f64),
+) -> (f64, f64) {
+    match (lo <= hi, decreasing) {
+        (true, false) => (g(lo), g(hi)),
+        (true, true) => (g(hi), g(lo)),
+        // Empty, or NaN ends.
+        (false, _) => whole,
+    }
+}
+
 /// The solution families of `h(L) = num / den` (`den != 0`), under the existence condition
 /// decided by `d`.
 fn solve(h: Func, num: &Expr, den: &Expr, d: &mut Decider) -> Result<Vec<Family>, RegionError> {
@@ -293,24 +329,16 @@ fn solve(h: Func, num: &Expr, den: &Expr, d: &mut Decider) -> Result<Vec<Family>
             }
             // sin(L) = w, |w| <= 1  <=>  L = asin(w) + 2 pi k  or  L = pi - asin(w) + 2 pi k,
             // asin(w) in [-pi/2, pi/2] (increasing in w).
-            let (lo, hi) = enclosed(d, -1.0, 1.0);
-            let (a_lo, a_hi) = if lo <= hi {
-                (lo.asin(), hi.asin())
-            } else {
-                (-FRAC_PI_2, FRAC_PI_2)
-            };
+            let (a_lo, a_hi) = image(
+                enclosed(d, -1.0, 1.0),
+                f64::asin,
+                false,
+                (-FRAC_PI_2, FRAC_PI_2),
+            );
             let asin = d.simplify(w.clone().apply(Func::Asin));
             vec![
-                Family {
-                    c: asin.clone(),
-                    c_range: (a_lo, a_hi),
-                    period: Some(two_pi.clone()),
-                },
-                Family {
-                    c: d.simplify(Expr::Pi - asin),
-                    c_range: (PI - a_hi, PI - a_lo),
-                    period: Some(two_pi),
-                },
+                Family::periodic(asin.clone(), (a_lo, a_hi), two_pi.clone()),
+                Family::periodic(d.simplify(Expr::Pi - asin), (PI - a_hi, PI - a_lo), two_pi),
             ]
         }
         Func::Cos => {
@@ -319,39 +347,22 @@ fn solve(h: Func, num: &Expr, den: &Expr, d: &mut Decider) -> Result<Vec<Family>
             }
             // cos(L) = w, |w| <= 1  <=>  L = +-acos(w) + 2 pi k, acos(w) in [0, pi]
             // (decreasing in w).
-            let (lo, hi) = enclosed(d, -1.0, 1.0);
-            let (a_lo, a_hi) = if lo <= hi {
-                (hi.acos(), lo.acos())
-            } else {
-                (0.0, PI)
-            };
+            let (a_lo, a_hi) = image(enclosed(d, -1.0, 1.0), f64::acos, true, (0.0, PI));
             let acos = d.simplify(w.clone().apply(Func::Acos));
             vec![
-                Family {
-                    c: acos.clone(),
-                    c_range: (a_lo, a_hi),
-                    period: Some(two_pi.clone()),
-                },
-                Family {
-                    c: d.simplify(-acos),
-                    c_range: (-a_hi, -a_lo),
-                    period: Some(two_pi),
-                },
+                Family::periodic(acos.clone(), (a_lo, a_hi), two_pi.clone()),
+                Family::periodic(d.simplify(-acos), (-a_hi, -a_lo), two_pi),
             ]
         }
         Func::Tan => {
             // tan(L) = w  <=>  L = atan(w) + pi k, atan(w) in (-pi/2, pi/2), for every real w.
-            let (lo, hi) = enclosed(d, f64::NEG_INFINITY, f64::INFINITY);
-            let (a_lo, a_hi) = if lo <= hi {
-                (lo.atan(), hi.atan())
-            } else {
-                (-FRAC_PI_2, FRAC_PI_2)
-            };
-            vec![Family {
-                c: d.simplify(w.clone().apply(Func::Atan)),
-                c_range: (a_lo, a_hi),
-                period: Some(pi),
-            }]
+            let all = enclosed(d, f64::NEG_INFINITY, f64::INFINITY);
+            let range = image(all, f64::atan, false, (-FRAC_PI_2, FRAC_PI_2));
+            vec![Family::periodic(
+                d.simplify(w.clone().apply(Func::Atan)),
+                range,
+                pi,
+            )]
         }
         Func::Exp => {
             // exp(L) = w  <=>  L = log(w), for w > 0 only (num and den of one sign).
@@ -360,19 +371,11 @@ fn solve(h: Func, num: &Expr, den: &Expr, d: &mut Decider) -> Result<Vec<Family>
             if sn == Ordering::Equal || sn != sd {
                 return Ok(Vec::new());
             }
-            vec![Family {
-                c: d.simplify(w.clone().apply(Func::Log)),
-                c_range: (f64::NEG_INFINITY, f64::INFINITY),
-                period: None,
-            }]
+            vec![Family::single(d.simplify(w.clone().apply(Func::Log)))]
         }
         Func::Log => {
             // log(L) = w  <=>  L = exp(w), for every real w.
-            vec![Family {
-                c: d.simplify(w.clone().apply(Func::Exp)),
-                c_range: (f64::NEG_INFINITY, f64::INFINITY),
-                period: None,
-            }]
+            vec![Family::single(d.simplify(w.clone().apply(Func::Exp)))]
         }
         // `find_kernel` admits no other function.
         _ => Vec::new(),
