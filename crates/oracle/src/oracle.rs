@@ -72,29 +72,13 @@ impl Oracle {
             let len = ex.hypot(ey);
             let (nx, ny) = (ey / len, -ex / len);
             // The support value: the max over all vertices (robust to rounding of the normal).
-            let h = polygon
-                .iter()
-                .map(|v| nx * v.0 + ny * v.1)
-                .fold(f64::NEG_INFINITY, f64::max);
-            normals.push((nx, ny, h));
+            normals.push((nx, ny, max_over(&polygon, |v| nx * v.0 + ny * v.1)));
         }
         let axis_support = [
-            polygon
-                .iter()
-                .map(|v| v.0)
-                .fold(f64::NEG_INFINITY, f64::max),
-            polygon
-                .iter()
-                .map(|v| -v.0)
-                .fold(f64::NEG_INFINITY, f64::max),
-            polygon
-                .iter()
-                .map(|v| v.1)
-                .fold(f64::NEG_INFINITY, f64::max),
-            polygon
-                .iter()
-                .map(|v| -v.1)
-                .fold(f64::NEG_INFINITY, f64::max),
+            max_over(&polygon, |v| v.0),
+            max_over(&polygon, |v| -v.0),
+            max_over(&polygon, |v| v.1),
+            max_over(&polygon, |v| -v.1),
         ];
         let radius = polygon.iter().map(|v| v.0.hypot(v.1)).fold(0.0, f64::max);
         let mut pieces = Vec::new();
@@ -533,4 +517,9 @@ impl Enclosure {
             },
         }
     }
+}
+
+/// The largest `f(v)` over the vertices `v` of `polygon` (a support value).
+fn max_over(polygon: &[Pt], f: impl Fn(&Pt) -> f64) -> f64 {
+    polygon.iter().map(f).fold(f64::NEG_INFINITY, f64::max)
 }

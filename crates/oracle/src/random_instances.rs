@@ -119,6 +119,15 @@ fn shifted(axis: Axis, c: &Expr) -> Expr {
     Expr::sym(axis.name()) - c.clone()
 }
 
+/// A random convex polygon shape of 3 to `max_n` vertices at the scale `size`, sometimes far
+/// from the origin.
+fn random_polygon(rng: &mut Rng, max_n: i64, size: f64) -> Shape {
+    let n = rng.int(3, max_n) as usize;
+    let far = rng.chance(0.3);
+    let pts = convex_polygon(rng, n, size, far);
+    polygon_shape(rng, &pts)
+}
+
 /// One random instance.
 pub fn instance(seed: u64) -> Instance {
     let mut rng = Rng::new(seed);
@@ -132,12 +141,7 @@ pub fn instance(seed: u64) -> Instance {
             n: rng.int(3, 8) as u32,
             r: rdy(&mut rng, 0.5, 2.5, 8).0,
         },
-        _ => {
-            let n = rng.int(3, 10) as usize;
-            let far = rng.chance(0.3);
-            let pts = convex_polygon(&mut rng, n, 1.0, far);
-            polygon_shape(&mut rng, &pts)
-        }
+        _ => random_polygon(&mut rng, 10, 1.0),
     };
     // The obstacle.
     let obstacle = match rng.unit() {
@@ -146,12 +150,7 @@ pub fn instance(seed: u64) -> Instance {
             w: rdy(&mut rng, 0.25, 1.5, 8).0,
             h: rdy(&mut rng, 0.25, 1.5, 8).0,
         },
-        _ => {
-            let n = rng.int(3, 5) as usize;
-            let far = rng.chance(0.3);
-            let pts = convex_polygon(&mut rng, n, 0.4, far);
-            polygon_shape(&mut rng, &pts)
-        }
+        _ => random_polygon(&mut rng, 5, 0.4),
     };
     // The pieces.
     let k = rng.int(1, 4) as usize;
