@@ -23,6 +23,8 @@ use corners::region::generate;
 use criterion::{black_box, Criterion, SamplingMode};
 use std::time::{Duration, Instant};
 
+use Speed::{Fast, Slow};
+
 /// How long one generation takes, which decides the criterion settings.
 #[derive(Clone, Copy, PartialEq)]
 enum Speed {
@@ -51,60 +53,55 @@ enum Source {
 }
 
 const TABLE1: &[Table1Row] = &[
-    ("uav/fully_numeric", "uav", &[], Speed::Fast),
+    ("uav/fully_numeric", "uav", &[], Fast),
     (
         "uav/numeric_trajectory",
         "uav_symbolic",
         &[("R", "10"), ("theta", "pi/3")],
-        Speed::Slow,
+        Slow,
     ),
-    (
-        "uav/numeric_hexagon",
-        "uav_symbolic",
-        &[("r", "2")],
-        Speed::Slow,
-    ),
-    ("uav/fully_symbolic", "uav_symbolic", &[], Speed::Slow),
-    ("dubins/fully_numeric", "dubins", &[], Speed::Fast),
+    ("uav/numeric_hexagon", "uav_symbolic", &[("r", "2")], Slow),
+    ("uav/fully_symbolic", "uav_symbolic", &[], Slow),
+    ("dubins/fully_numeric", "dubins", &[], Fast),
     (
         "dubins/fully_symbolic_rectangle",
         "dubins_symbolic",
         &[],
-        Speed::Slow,
+        Slow,
     ),
     (
         "dubins/fully_symbolic_hexagon",
         "dubins_symbolic_hexagon",
         &[],
-        Speed::Slow,
+        Slow,
     ),
-    ("acasx/fully_numeric", "acasx", &[], Speed::Fast),
+    ("acasx/fully_numeric", "acasx", &[], Fast),
     (
         "acasx/numeric_trajectory",
         "acasx_symbolic",
         &[("c", "1/4"), ("b", "2")],
-        Speed::Fast,
+        Fast,
     ),
     (
         "acasx/numeric_rectangle",
         "acasx_symbolic",
         &[("w", "2"), ("h", "1")],
-        Speed::Fast,
+        Fast,
     ),
-    ("acasx/fully_symbolic", "acasx_symbolic", &[], Speed::Fast),
+    ("acasx/fully_symbolic", "acasx_symbolic", &[], Fast),
 ];
 
 /// The example files not used by a Table I row.
 const OTHERS: &[(&str, Speed)] = &[
-    ("figure1", Speed::Fast),
-    ("asymmetric", Speed::Fast),
-    ("xofy", Speed::Fast),
-    ("obstacle_area", Speed::Fast),
-    ("transcendental", Speed::Slow),
-    ("trig_symbolic", Speed::Slow),
-    ("exp_symbolic", Speed::Slow),
-    ("sine_squared", Speed::Slow),
-    ("quartic_symbolic", Speed::Slow),
+    ("figure1", Fast),
+    ("asymmetric", Fast),
+    ("xofy", Fast),
+    ("obstacle_area", Fast),
+    ("transcendental", Slow),
+    ("trig_symbolic", Slow),
+    ("exp_symbolic", Slow),
+    ("sine_squared", Slow),
+    ("quartic_symbolic", Slow),
 ];
 
 /// Large numeric regular polygons (issue 15, item 4): one notch relation per side at every
@@ -113,12 +110,12 @@ const SHAPES: &[(&str, &str, Speed)] = &[
     (
         "regular_100",
         "vehicle regular(100, 1)\ntrajectory\n    y = x^2 for 0 <= x <= 1\n",
-        Speed::Slow,
+        Slow,
     ),
     (
         "regular_1000",
         "vehicle regular(1000, 1)\ntrajectory\n    y = x^2 for 0 <= x <= 1\n",
-        Speed::Slow,
+        Slow,
     ),
 ];
 
@@ -245,7 +242,7 @@ fn bench(c: &mut Criterion, filter: Option<&str>) {
         }
         let spec = load(source, sets);
         let mut g = c.benchmark_group(group);
-        if speed == Speed::Fast && once < Duration::from_millis(200) {
+        if speed == Fast && once < Duration::from_millis(200) {
             g.warm_up_time(Duration::from_millis(500));
             g.measurement_time(Duration::from_secs(2));
         } else {
