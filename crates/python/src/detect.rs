@@ -64,10 +64,14 @@ fn vects(v: &Bound<'_, PyAny>, key: &str) -> PyResult<Vec<Vect2>> {
 
 macro_rules! detector {
     ($(#[$doc:meta])* fn $name:ident($($arg:ident : $kind:ident),*) => |$($v:ident),*| $body:expr) => {
+        detector! { $(#[$doc])* fn $name($($arg: $kind),*) -> bool => |$($v),*| $body }
+    };
+    ($(#[$doc:meta])* fn $name:ident($($arg:ident : $kind:ident),*) -> $ret:ty
+        => |$($v:ident),*| $body:expr) => {
         $(#[$doc])*
         #[pyfunction]
         #[allow(clippy::too_many_arguments)]
-        fn $name($($arg: &Bound<'_, PyAny>),*) -> PyResult<bool> {
+        fn $name($($arg: &Bound<'_, PyAny>),*) -> PyResult<$ret> {
             $(let $v = $kind($arg, stringify!($arg))?;)*
             $body.map_err(de)
         }
@@ -160,58 +164,32 @@ detector! {
         d::detect_exit_3d(t, s, v, sz, vz, &poly, &vels, pmin, pmax, vsp, buff, f)
 }
 
-/// The time intervals `[(t_in, t_out), ...]` within `[0, t]` during which the point is inside
-/// the moving 3D polygon (arguments as `detect_3d`); at most 256 intervals, more are merged.
-#[pyfunction]
-#[allow(clippy::too_many_arguments)]
-fn conflict_intervals(
-    t: &Bound<'_, PyAny>,
-    s: &Bound<'_, PyAny>,
-    v: &Bound<'_, PyAny>,
-    sz: &Bound<'_, PyAny>,
-    vz: &Bound<'_, PyAny>,
-    poly: &Bound<'_, PyAny>,
-    vels: &Bound<'_, PyAny>,
-    pmin: &Bound<'_, PyAny>,
-    pmax: &Bound<'_, PyAny>,
-    vsp: &Bound<'_, PyAny>,
-    buff: &Bound<'_, PyAny>,
-    f: &Bound<'_, PyAny>,
-) -> PyResult<Vec<(f64, f64)>> {
-    // As `corners call` does it (the same checks in the same order, so the same messages):
-    // the polygon first, then the query.
-    let (t, s, v) = (num(t, "t")?, vect(s, "s")?, vect(v, "v")?);
-    let (sz, vz) = (num(sz, "sz")?, num(vz, "vz")?);
-    let (poly, vels) = (vects(poly, "poly")?, vects(vels, "vels")?);
-    let p = d::Polygon3d::new(
-        &poly,
-        &vels,
-        num(pmin, "pmin")?,
-        num(pmax, "pmax")?,
-        num(vsp, "vsp")?,
-        num(buff, "buff")?,
-        num(f, "f")?,
-        t,
-    )
-    .map_err(de)?;
-    let l: IntervalList<MAX_INTERVALS> = p.conflict_intervals(t, s, v, sz, vz).map_err(de)?;
-    Ok(l.as_slice().iter().map(|i| (i.lo, i.hi)).collect())
+detector! {
+    /// The time intervals `[(t_in, t_out), ...]` within `[0, t]` during which the point is
+    /// inside the moving 3D polygon (arguments as `detect_3d`); at most 256 intervals, more are
+    /// merged. As `corners call` does it (the same checks in the same order, so the same
+    /// messages): the arguments, the polygon, then the query.
+    fn conflict_intervals(t: num, s: vect, v: vect, sz: num, vz: num, poly: vects, vels: vects,
+                          pmin: num, pmax: num, vsp: num, buff: num, f: num) -> Vec<(f64, f64)>
+        => |t, s, v, sz, vz, poly, vels, pmin, pmax, vsp, buff, f|
+        d::Polygon3d::new(&poly, &vels, pmin, pmax, vsp, buff, f, t)
+            .and_then(|p| p.conflict_intervals(t, s, v, sz, vz))
+            .map(|l: IntervalList<MAX_INTERVALS>| l.as_slice().iter().map(|i| (i.lo, i.hi)).collect())
+}
+
+/// `m.add_function(wrap_pyfunction!(f, m)?)?` for each function `f`, in order.
+macro_rules! add_functions {
+    ($m:ident: $($f:ident),* $(,)?) => {
+        $( $m.add_function(wrap_pyfunction!($f, $m)?)?; )*
+    };
 }
 
 /// Add the detectors to the extension module (`corners.detect` re-exports them).
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(quad_min_le_d, m)?)?;
-    m.add_function(wrap_pyfunction!(quad_min_box_le_d, m)?)?;
-    m.add_function(wrap_pyfunction!(near_edge, m)?)?;
-    m.add_function(wrap_pyfunction!(definitely_outside, m)?)?;
-    m.add_function(wrap_pyfunction!(definitely_inside, m)?)?;
-    m.add_function(wrap_pyfunction!(segments_close, m)?)?;
-    m.add_function(wrap_pyfunction!(detect_same_2d, m)?)?;
-    m.add_function(wrap_pyfunction!(edge_detect, m)?)?;
-    m.add_function(wrap_pyfunction!(detect_diff_2d, m)?)?;
-    m.add_function(wrap_pyfunction!(well_formed, m)?)?;
-    m.add_function(wrap_pyfunction!(detect_3d, m)?)?;
-    m.add_function(wrap_pyfunction!(detect_exit_3d, m)?)?;
-    m.add_function(wrap_pyfunction!(conflict_intervals, m)?)?;
+    add_functions!(m:
+        quad_min_le_d, quad_min_box_le_d, near_edge, definitely_outside, definitely_inside,
+        segments_close, detect_same_2d, edge_detect, detect_diff_2d, well_formed, detect_3d,
+        detect_exit_3d, conflict_intervals,
+    );
     Ok(())
 }
