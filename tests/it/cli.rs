@@ -33,6 +33,15 @@ fn temp(name: &str, content: &str) -> String {
     path.display().to_string()
 }
 
+/// The error `corners region` prints (exit code 1) for a rectangle on the one trajectory
+/// piece `piece`, written to the file `name`.
+fn piece_error(name: &str, piece: &str) -> String {
+    let spec = format!("vehicle rectangle(2, 1)\ntrajectory\n    {piece}\n");
+    let out = corners(&["region", &temp(name, &spec)], "");
+    assert_eq!(out.status.code(), Some(1));
+    text(&out.stderr)
+}
+
 #[test]
 fn region_prints_the_formula_and_stats() {
     let out = corners(&["region", "examples/figure1.corners", "--stats"], "");
@@ -51,13 +60,7 @@ fn region_prints_the_formula_and_stats() {
 
 #[test]
 fn a_syntax_error_names_line_3_with_a_caret() {
-    let bad = temp(
-        "bad.corners",
-        "vehicle rectangle(2, 1)\ntrajectory\n    y = * x for 0 <= x < 1\n",
-    );
-    let out = corners(&["region", &bad], "");
-    assert_eq!(out.status.code(), Some(1));
-    let err = text(&out.stderr);
+    let err = piece_error("bad.corners", "y = * x for 0 <= x < 1");
     assert!(err.contains(":3:9"), "{err}");
     assert!(
         err.lines()
@@ -68,13 +71,7 @@ fn a_syntax_error_names_line_3_with_a_caret() {
 
 #[test]
 fn an_undefined_piece_is_located() {
-    let bad = temp(
-        "undefined.corners",
-        "vehicle rectangle(2, 1)\ntrajectory\n    y = sqrt(x) for -1 <= x <= 1\n",
-    );
-    let out = corners(&["region", &bad], "");
-    assert_eq!(out.status.code(), Some(1));
-    let err = text(&out.stderr);
+    let err = piece_error("undefined.corners", "y = sqrt(x) for -1 <= x <= 1");
     assert!(
         err.contains("undefined at -1") && err.contains(":3:5") && err.contains("^^^"),
         "{err}"
@@ -277,21 +274,13 @@ fn small_rough_edges_of_the_cli() {
     assert_eq!(out.status.code(), Some(1));
     assert!(text(&out.stderr).contains("--standalone applies to --format latex only"));
     // A pole at an excluded end is explained, not "undefined at 0" without a word.
-    let pole = temp(
-        "pole.corners",
-        "vehicle rectangle(2, 1)\ntrajectory\n    y = 1/x for 0 < x <= 1\n",
-    );
-    let err = text(&corners(&["region", &pole], "").stderr);
+    let err = piece_error("pole.corners", "y = 1/x for 0 < x <= 1");
     assert!(
         err.contains("the open end of its domain") && err.contains(":3:5"),
         "{err}"
     );
     // Overflow is blamed on f64's range, not called "undefined".
-    let cube = temp(
-        "cube.corners",
-        "vehicle rectangle(2, 1)\ntrajectory\n    y = x^3 for -1e300 <= x <= 1e300\n",
-    );
-    let err = text(&corners(&["region", &cube], "").stderr);
+    let err = piece_error("cube.corners", "y = x^3 for -1e300 <= x <= 1e300");
     assert!(
         err.contains("beyond the range of f64") && err.contains("x = -1e300"),
         "{err}"

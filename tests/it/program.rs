@@ -393,6 +393,29 @@ fn leaf() -> impl Strategy<Value = Expr> {
     ]
 }
 
+/// A node built from its parts by `direct` (the variant itself) when `raw`, else by
+/// `canonical` (the folding constructor).
+fn built<T, U>(raw: bool, direct: fn(T) -> U, canonical: fn(T) -> U) -> impl Fn(T) -> U {
+    move |parts| {
+        if raw {
+            direct(parts)
+        } else {
+            canonical(parts)
+        }
+    }
+}
+
+/// `len` parts drawn from `inner`, joined as [`built`] joins them.
+fn joined<T: std::fmt::Debug + Clone + 'static>(
+    inner: &BoxedStrategy<T>,
+    len: std::ops::Range<usize>,
+    raw: bool,
+    direct: fn(Vec<T>) -> T,
+    canonical: fn(Vec<T>) -> T,
+) -> impl Strategy<Value = T> {
+    prop::collection::vec(inner.clone(), len).prop_map(built(raw, direct, canonical))
+}
+
 /// Expressions; `raw` builds the variants directly (no canonicalisation), as a hand-written
 /// or JSON formula may be.
 fn expr(raw: bool) -> impl Strategy<Value = Expr> {
@@ -400,26 +423,18 @@ fn expr(raw: bool) -> impl Strategy<Value = Expr> {
         let func = prop::sample::select(Func::ALL.to_vec());
         let form = formula_of(inner.clone(), raw);
         prop_oneof![
-            prop::collection::vec(inner.clone(), 2..4).prop_map(move |ts| if raw {
-                Expr::Add(ts)
-            } else {
-                Expr::add_all(ts)
-            }),
-            prop::collection::vec(inner.clone(), 2..4).prop_map(move |fs| if raw {
-                Expr::Mul(fs)
-            } else {
-                Expr::mul_all(fs)
-            }),
-            (inner.clone(), exponent()).prop_map(move |(b, e)| if raw {
-                Expr::Pow(Box::new(b), Box::new(e))
-            } else {
-                Expr::pow(b, e)
-            }),
-            (func, inner.clone()).prop_map(move |(f, a)| if raw {
-                Expr::Func(f, Box::new(a))
-            } else {
-                a.apply(f)
-            }),
+            joined(&inner, 2..4, raw, Expr::Add, Expr::add_all),
+            joined(&inner, 2..4, raw, Expr::Mul, Expr::mul_all),
+            (inner.clone(), exponent()).prop_map(built(
+                raw,
+                |(b, e)| Expr::Pow(Box::new(b), Box::new(e)),
+                |(b, e)| Expr::pow(b, e)
+            )),
+            (func, inner.clone()).prop_map(built(
+                raw,
+                |(f, a)| Expr::Func(f, Box::new(a)),
+                |(f, a)| a.apply(f)
+            )),
             (
                 prop::collection::vec((inner.clone(), form), 1..3),
                 inner,
@@ -445,30 +460,16 @@ fn rel() -> impl Strategy<Value = Rel> {
 
 /// Relations over `e`, combined with `and`/`or`/`not`.
 fn formula_of(e: BoxedStrategy<Expr>, raw: bool) -> BoxedStrategy<Formula> {
-    let atom = (e.clone(), rel(), e).prop_map(move |(a, r, b)| {
-        if raw {
-            Formula::Rel(a, r, b)
-        } else {
-            Formula::rel(a, r, b)
-        }
-    });
+    let atom = (e.clone(), rel(), e).prop_map(built(
+        raw,
+        |(a, r, b)| Formula::Rel(a, r, b),
+        |(a, r, b)| Formula::rel(a, r, b),
+    ));
     atom.prop_recursive(2, 8, 3, move |inner| {
         prop_oneof![
-            prop::collection::vec(inner.clone(), 0..4).prop_map(move |ps| if raw {
-                Formula::And(ps)
-            } else {
-                Formula::and(ps)
-            }),
-            prop::collection::vec(inner.clone(), 0..4).prop_map(move |ps| if raw {
-                Formula::Or(ps)
-            } else {
-                Formula::or(ps)
-            }),
-            inner.prop_map(move |f| if raw {
-                Formula::Not(Box::new(f))
-            } else {
-                f.not()
-            }),
+            joined(&inner, 0..4, raw, Formula::And, Formula::and),
+            joined(&inner, 0..4, raw, Formula::Or, Formula::or),
+            inner.prop_map(built(raw, |f| Formula::Not(Box::new(f)), Formula::not)),
             Just(Formula::True),
             Just(Formula::False),
         ]

@@ -72,6 +72,24 @@ fn require(client: &str, available: bool) -> Option<()> {
     crate::tools::available(client, available, ".ci/clients.sh").then_some(())
 }
 
+/// [`require`] of a client that is a Python package: `python -c "import {modules}"` runs.
+fn require_python(client: &str, modules: &str) -> Option<()> {
+    require(
+        client,
+        runs(&python(), &["-c", &format!("import {modules}")]),
+    )
+}
+
+/// The verdicts (0 or 1 per point) a client script reports for one job.
+fn verdicts(result: &serde_json::Value) -> Vec<i64> {
+    result["verdicts"]
+        .as_array()
+        .expect("verdicts")
+        .iter()
+        .filter_map(|v| v.as_i64())
+        .collect()
+}
+
 fn katex_dir() -> PathBuf {
     root().join(".ci/node/node_modules/katex")
 }
@@ -321,8 +339,7 @@ fn katex_renders_every_latex_export() {
 
 #[test]
 fn sympy_agrees_with_eval() {
-    let ok = runs(&python(), &["-c", "import sympy, numpy"]);
-    let Some(()) = require("SymPy + NumPy (python)", ok) else {
+    let Some(()) = require_python("SymPy + NumPy (python)", "sympy, numpy") else {
         return;
     };
     let started = Instant::now();
@@ -368,12 +385,7 @@ fn sympy_agrees_with_eval() {
                 print::sympy::formula(&case.formula)
             );
         }
-        let got: Vec<i64> = r["verdicts"]
-            .as_array()
-            .expect("verdicts")
-            .iter()
-            .filter_map(|v| v.as_i64())
-            .collect();
+        let got = verdicts(r);
         tally.check("SymPy", case, pts, &got);
     }
     counts.require("SymPy", 1000);
@@ -389,8 +401,7 @@ fn wolfram_real(v: f64) -> String {
 
 #[test]
 fn mathics_agrees_with_eval() {
-    let ok = runs(&python(), &["-c", "import mathics.session"]);
-    let Some(()) = require("Mathics3 (python)", ok) else {
+    let Some(()) = require_python("Mathics3 (python)", "mathics.session") else {
         return;
     };
     let started = Instant::now();
@@ -515,12 +526,7 @@ fn mathics_agrees_with_eval() {
                 print::mathematica::module(&case.formula, &case.names(), case.window)
             );
         }
-        let got: Vec<i64> = r["verdicts"]
-            .as_array()
-            .expect("verdicts")
-            .iter()
-            .filter_map(|v| v.as_i64())
-            .collect();
+        let got = verdicts(r);
         eprintln!(
             "clients: Mathics3: {} in {:.1}s",
             case.name,
