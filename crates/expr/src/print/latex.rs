@@ -14,7 +14,7 @@
 //! disjunct, and each conjunct of those, on a line of its own, so that long regions do not run
 //! off the page.
 
-use super::{fraction, half, write_signed, write_terms};
+use super::{fraction, half, write_signed, write_terms, FPrec, FormulaSyntax};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -182,13 +182,6 @@ enum Prec {
     Product,
     Power,
     Atom,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum FPrec {
-    Or,
-    And,
-    Not,
 }
 
 fn prec(e: &Expr) -> Prec {
@@ -400,40 +393,18 @@ fn rel_op(r: Rel) -> &'static str {
     }
 }
 
+/// LaTeX's connectives: `\land`, `\lor`, `\lnot`, and `\left( \right)`.
+const FORMULA: FormulaSyntax = FormulaSyntax {
+    truth: ("\\top", "\\bot"),
+    and: " \\land ",
+    or: " \\lor ",
+    not: "\\lnot ",
+    paren: ("\\left(", "\\right)"),
+    rel_op,
+};
+
 fn write_formula(out: &mut String, f: &Formula, min: FPrec) {
-    match f {
-        Formula::True => out.push_str("\\top"),
-        Formula::False => out.push_str("\\bot"),
-        Formula::Rel(a, r, b) => {
-            write_expr(out, a, Prec::Lowest);
-            out.push(' ');
-            out.push_str(rel_op(*r));
-            out.push(' ');
-            write_expr(out, b, Prec::Lowest);
-        }
-        Formula::And(ps) | Formula::Or(ps) => {
-            let (own, sep) = if matches!(f, Formula::And(_)) {
-                (FPrec::And, " \\land ")
-            } else {
-                (FPrec::Or, " \\lor ")
-            };
-            let body = |out: &mut String| {
-                for (i, p) in ps.iter().enumerate() {
-                    if i > 0 {
-                        out.push_str(sep);
-                    }
-                    write_formula(out, p, FPrec::Not);
-                }
-            };
-            if own < min {
-                paren(out, body);
-            } else {
-                body(out);
-            }
-        }
-        Formula::Not(p) => {
-            out.push_str("\\lnot ");
-            paren(out, |out| write_formula(out, p, FPrec::Or));
-        }
-    }
+    super::write_infix_formula(out, f, min, &FORMULA, |out, e| {
+        write_expr(out, e, Prec::Lowest)
+    });
 }

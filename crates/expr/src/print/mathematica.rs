@@ -19,7 +19,9 @@
 //! With symbolic parameters the `RegionPlot` call leaves them as symbols: give them values
 //! first (`w = 2; h = 1;`), as the comment above the call says.
 
-use super::{fraction, write_quotient, write_signed, write_terms, PowerSyntax, Prec};
+use super::{
+    fraction, write_quotient, write_signed, write_terms, FPrec, FormulaSyntax, PowerSyntax, Prec,
+};
 use crate::expr::{Expr, Func};
 use crate::formula::{Formula, Rel};
 use crate::number::Rational;
@@ -123,13 +125,6 @@ fn symbol(name: &str) -> String {
         s = format!("v${s}");
     }
     s
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum FPrec {
-    Or,
-    And,
-    Not,
 }
 
 fn prec(e: &Expr) -> Prec {
@@ -253,42 +248,18 @@ fn rel_op(r: Rel) -> &'static str {
     }
 }
 
+/// Wolfram Language connectives: `&&`, `||`, `!`.
+const FORMULA: FormulaSyntax = FormulaSyntax {
+    truth: ("True", "False"),
+    and: " && ",
+    or: " || ",
+    not: "!",
+    paren: ("(", ")"),
+    rel_op,
+};
+
 fn write_formula(out: &mut String, f: &Formula, min: FPrec) {
-    match f {
-        Formula::True => out.push_str("True"),
-        Formula::False => out.push_str("False"),
-        Formula::Rel(a, r, b) => {
-            write_expr(out, a, Prec::Sum);
-            out.push(' ');
-            out.push_str(rel_op(*r));
-            out.push(' ');
-            write_expr(out, b, Prec::Sum);
-        }
-        Formula::And(ps) | Formula::Or(ps) => {
-            let (own, sep) = if matches!(f, Formula::And(_)) {
-                (FPrec::And, " && ")
-            } else {
-                (FPrec::Or, " || ")
-            };
-            let wrap = own < min;
-            if wrap {
-                out.push('(');
-            }
-            for (i, p) in ps.iter().enumerate() {
-                if i > 0 {
-                    out.push_str(sep);
-                }
-                // Nested connectives are parenthesised for the reader.
-                write_formula(out, p, FPrec::Not);
-            }
-            if wrap {
-                out.push(')');
-            }
-        }
-        Formula::Not(p) => {
-            out.push_str("!(");
-            write_formula(out, p, FPrec::Or);
-            out.push(')');
-        }
-    }
+    super::write_infix_formula(out, f, min, &FORMULA, |out, e| {
+        write_expr(out, e, Prec::Sum)
+    });
 }

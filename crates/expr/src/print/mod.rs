@@ -6,6 +6,7 @@ pub mod sympy;
 pub mod text;
 
 use crate::expr::Expr;
+use crate::formula::{Formula, Rel};
 use crate::number::Rational;
 use num_traits::{One, Signed};
 
@@ -169,6 +170,80 @@ impl PowerForm<'_> {
                 }
             }
             _ => PowerForm::Power,
+        }
+    }
+}
+
+/// Binding strength of a formula in the infix syntaxes (LaTeX, Mathematica): higher binds
+/// tighter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum FPrec {
+    Or,
+    And,
+    Not,
+}
+
+/// How an infix syntax (LaTeX, Mathematica) spells truth values, connectives and parentheses.
+struct FormulaSyntax {
+    /// `true` and `false`.
+    truth: (&'static str, &'static str),
+    /// The separators of `and` and `or` parts.
+    and: &'static str,
+    /// See `and`.
+    or: &'static str,
+    /// Negation, before the parenthesised formula.
+    not: &'static str,
+    /// Opening and closing parentheses.
+    paren: (&'static str, &'static str),
+    /// A relation's operator.
+    rel_op: fn(Rel) -> &'static str,
+}
+
+/// `f` in `syntax`, parenthesised when it binds looser than `min`; `side` prints a relation's
+/// operands. Nested connectives are parenthesised for the reader.
+fn write_infix_formula(
+    out: &mut String,
+    f: &Formula,
+    min: FPrec,
+    syntax: &FormulaSyntax,
+    side: fn(&mut String, &Expr),
+) {
+    let (open, close) = syntax.paren;
+    match f {
+        Formula::True => out.push_str(syntax.truth.0),
+        Formula::False => out.push_str(syntax.truth.1),
+        Formula::Rel(a, r, b) => {
+            side(out, a);
+            out.push(' ');
+            out.push_str((syntax.rel_op)(*r));
+            out.push(' ');
+            side(out, b);
+        }
+        Formula::And(ps) | Formula::Or(ps) => {
+            let (own, sep) = if matches!(f, Formula::And(_)) {
+                (FPrec::And, syntax.and)
+            } else {
+                (FPrec::Or, syntax.or)
+            };
+            let wrap = own < min;
+            if wrap {
+                out.push_str(open);
+            }
+            for (i, p) in ps.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(sep);
+                }
+                write_infix_formula(out, p, FPrec::Not, syntax, side);
+            }
+            if wrap {
+                out.push_str(close);
+            }
+        }
+        Formula::Not(p) => {
+            out.push_str(syntax.not);
+            out.push_str(open);
+            write_infix_formula(out, p, FPrec::Or, syntax, side);
+            out.push_str(close);
         }
     }
 }
