@@ -6,6 +6,7 @@ use corners_oracle as oracle;
 
 use corners::expr::Expr;
 use corners::lang::Spec;
+use corners::region::Region;
 use oracle::{Oracle, Rng, Verdict};
 
 /// A sampler of admissible parameter points for one example.
@@ -37,6 +38,44 @@ fn instantiate(spec: &Spec, values: &[(&str, f64)]) -> Option<Spec> {
     }
 }
 
+/// How many points a check draws: `params` parameter points, at each `points` random obstacles
+/// and about `near` near the boundary.
+#[derive(Clone, Copy)]
+struct Budget {
+    params: usize,
+    points: usize,
+    near: usize,
+}
+
+/// The budget of most symbolic examples.
+const FULL: Budget = Budget {
+    params: 50,
+    points: 400,
+    near: 40,
+};
+
+/// The Dubins examples (larger formulas).
+const DUBINS: Budget = Budget {
+    params: 50,
+    points: 200,
+    near: 20,
+};
+
+/// The exactness bar of [`check_exact`].
+const EXACT: Budget = Budget {
+    params: 50,
+    points: 1000,
+    near: 200,
+};
+
+/// A point with each named parameter uniform in its range, drawn in order.
+fn uniform(r: &mut Rng, ranges: &[(&'static str, f64, f64)]) -> Vec<(&'static str, f64)> {
+    ranges
+        .iter()
+        .map(|&(name, lo, hi)| (name, r.range(lo, hi)))
+        .collect()
+}
+
 /// The values actually used by [`instantiate`] (rounded to 12 decimals).
 fn rounded(values: &[(&'static str, f64)]) -> Vec<(&'static str, f64)> {
     values
@@ -45,21 +84,80 @@ fn rounded(values: &[(&'static str, f64)]) -> Vec<(&'static str, f64)> {
         .collect()
 }
 
+/// `random` obstacles uniform in the oracle's window (`margin`: its [`Oracle::window`]
+/// arguments), then about `near` points within 1e-10 .. 1e-4 of the boundary.
+fn points_with_boundary(
+    oracle: &Oracle,
+    rng: &mut Rng,
+    margin: (f64, f64),
+    random: usize,
+    near: usize,
+) -> Vec<(f64, f64)> {
+    let (x0, x1, y0, y1) = oracle.window(margin.0, margin.1);
+    let mut pts: Vec<(f64, f64)> = (0..random)
+        .map(|_| (rng.range(x0, x1), rng.range(y0, y1)))
+        .collect();
+    pts.extend(oracle.near_boundary_points(rng, near));
+    pts
+}
+
+/// The verdicts at the obstacle `o` of the symbolic region (at the parameter point `values`)
+/// and of the region generated from the instantiated spec.
+fn verdicts(
+    name: &str,
+    symbolic: &Region,
+    numeric: &Region,
+    values: &[(&'static str, f64)],
+    o: (f64, f64),
+) -> (bool, bool) {
+    let mut env: Vec<(&str, f64)> = values.to_vec();
+    env.push(("xo", o.0));
+    env.push(("yo", o.1));
+    let s = symbolic
+        .formula
+        .eval(env.as_slice())
+        .unwrap_or_else(|e| panic!("{name} at {values:?}, {o:?}: symbolic: {e}"));
+    let n = numeric
+        .formula
+        .eval(&[("xo", o.0), ("yo", o.1)])
+        .unwrap_or_else(|e| panic!("{name} at {values:?}, {o:?}: numeric: {e}"));
+    (s, n)
+}
+
+/// Both verdicts (symbolic `s`, numeric `n`) are the oracle's certain `truth`.
+fn assert_agrees(
+    name: &str,
+    values: &[(&'static str, f64)],
+    o: (f64, f64),
+    truth: Verdict,
+    s: bool,
+    n: bool,
+) {
+    let unsafe_truth = truth == Verdict::Unsafe;
+    assert_eq!(
+        s, unsafe_truth,
+        "{name} at {values:?}, obstacle {o:?}: symbolic formula says {s}, oracle \
+         {truth:?}; numeric generation says {n}"
+    );
+    assert_eq!(
+        n, unsafe_truth,
+        "{name} at {values:?}, obstacle {o:?}: numeric formula says {n}, oracle {truth:?}"
+    );
+}
+
 /// `params` admissible parameter points; at each, `points` random obstacles and about `near`
 /// obstacles within 1e-4 of the boundary.
-fn check(name: &str, sampler: Sampler, params: usize, points: usize, near: usize) {
-    check_spec(name, &load(name), sampler, params, points, near);
+fn check(name: &str, sampler: Sampler, budget: Budget) {
+    check_spec(name, &load(name), sampler, budget);
 }
 
 /// [`check`] of a spec that need not be an example file.
-fn check_spec(
-    name: &str,
-    spec: &Spec,
-    sampler: Sampler,
-    params: usize,
-    points: usize,
-    near: usize,
-) {
+fn check_spec(name: &str, spec: &Spec, sampler: Sampler, budget: Budget) {
+    let Budget {
+        params,
+        points,
+        near,
+    } = budget;
     let spec = spec.clone();
     let symbolic = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
     let mut rng = Rng::new(7);
@@ -91,23 +189,9 @@ fn check_spec(
         };
         used += 1;
         let oracle = Oracle::with_params(&spec, &values).expect("oracle");
-        let (x0, x1, y0, y1) = oracle.window(10.0, 2.0);
-        let mut obstacles: Vec<(f64, f64)> = (0..points)
-            .map(|_| (rng.range(x0, x1), rng.range(y0, y1)))
-            .collect();
-        obstacles.extend(oracle.near_boundary_points(&mut rng, near));
+        let obstacles = points_with_boundary(&oracle, &mut rng, (10.0, 2.0), points, near);
         for (k, &o) in obstacles.iter().enumerate() {
-            let mut env: Vec<(&str, f64)> = values.clone();
-            env.push(("xo", o.0));
-            env.push(("yo", o.1));
-            let s = symbolic
-                .formula
-                .eval(env.as_slice())
-                .expect("symbolic evaluates");
-            let n = numeric
-                .formula
-                .eval(&[("xo", o.0), ("yo", o.1)])
-                .expect("numeric evaluates");
+            let (s, n) = verdicts(name, &symbolic, &numeric, &values, o);
             compared += 1;
             // The oracle is slow: every fourth random point, every near-boundary point, and
             // every point where the two formulas disagree.
@@ -121,16 +205,7 @@ fn check_spec(
                 if k >= points {
                     near_certain += 1;
                 }
-                let unsafe_truth = truth == Verdict::Unsafe;
-                assert_eq!(
-                    s, unsafe_truth,
-                    "{name} at {values:?}, obstacle {o:?}: symbolic formula says {s}, oracle \
-                     {truth:?}; numeric generation says {n}"
-                );
-                assert_eq!(
-                    n, unsafe_truth,
-                    "{name} at {values:?}, obstacle {o:?}: numeric formula says {n}, oracle {truth:?}"
-                );
+                assert_agrees(name, &values, o, truth, s, n);
             }
         }
     }
@@ -147,16 +222,17 @@ fn acasx_symbolic_agrees_with_numeric_and_oracle() {
     check(
         "acasx_symbolic",
         |r| {
-            vec![
-                ("c", r.range(0.05, 2.0)),
-                ("b", r.range(0.2, 5.0)),
-                ("w", r.range(0.1, 3.0)),
-                ("h", r.range(0.1, 3.0)),
-            ]
+            uniform(
+                r,
+                &[
+                    ("c", 0.05, 2.0),
+                    ("b", 0.2, 5.0),
+                    ("w", 0.1, 3.0),
+                    ("h", 0.1, 3.0),
+                ],
+            )
         },
-        50,
-        400,
-        40,
+        FULL,
     );
 }
 
@@ -172,9 +248,7 @@ fn uav_symbolic_agrees_with_numeric_and_oracle() {
                 ("r", r.range(0.05, big_r / 3.0)),
             ]
         },
-        50,
-        400,
-        40,
+        FULL,
     );
 }
 
@@ -182,46 +256,38 @@ fn uav_symbolic_agrees_with_numeric_and_oracle() {
 fn obstacle_area_agrees_with_numeric_and_oracle() {
     check(
         "obstacle_area",
+        // Each size uniform in [0.1, 3], drawn in this order.
         |r| {
-            vec![
-                ("w", r.range(0.1, 3.0)),
-                ("h", r.range(0.1, 3.0)),
-                ("wo", r.range(0.1, 3.0)),
-                ("ho", r.range(0.1, 3.0)),
-            ]
+            ["w", "h", "wo", "ho"]
+                .map(|n| (n, r.range(0.1, 3.0)))
+                .to_vec()
         },
-        50,
-        400,
-        40,
+        FULL,
     );
 }
 
-/// An admissible Dubins path: `R > 0`, `0 < theta < pi/2`, `0 < p < R cos(theta)`, `0 < b < p`.
-fn dubins_path(r: &mut Rng) -> Vec<(&'static str, f64)> {
+/// An admissible Dubins path: `R > 0`, `0 < theta < pi/2`, `0 < p < R cos(theta)`, `0 < b < p`;
+/// then the shape's parameters, [`uniform`] in their ranges.
+fn dubins_path(r: &mut Rng, shape: &[(&'static str, f64, f64)]) -> Vec<(&'static str, f64)> {
     let big_r = r.range(2.0, 20.0);
     let theta = r.range(0.05, 1.5);
     let p = r.range(0.1, 0.95) * big_r * theta.cos();
-    vec![
+    let mut v = vec![
         ("R", big_r),
         ("theta", theta),
         ("p", p),
         ("b", r.range(0.05, 0.95) * p),
-    ]
+    ];
+    v.extend(uniform(r, shape));
+    v
 }
 
 #[test]
 fn dubins_symbolic_rectangle_agrees_with_numeric_and_oracle() {
     check(
         "dubins_symbolic",
-        |r| {
-            let mut v = dubins_path(r);
-            v.push(("w", r.range(0.1, 2.0)));
-            v.push(("h", r.range(0.1, 2.0)));
-            v
-        },
-        50,
-        200,
-        20,
+        |r| dubins_path(r, &[("w", 0.1, 2.0), ("h", 0.1, 2.0)]),
+        DUBINS,
     );
 }
 
@@ -229,14 +295,8 @@ fn dubins_symbolic_rectangle_agrees_with_numeric_and_oracle() {
 fn dubins_symbolic_hexagon_agrees_with_numeric_and_oracle() {
     check(
         "dubins_symbolic_hexagon",
-        |r| {
-            let mut v = dubins_path(r);
-            v.push(("r", r.range(0.1, 2.0)));
-            v
-        },
-        50,
-        200,
-        20,
+        |r| dubins_path(r, &[("r", 0.1, 2.0)]),
+        DUBINS,
     );
 }
 
@@ -246,7 +306,12 @@ fn dubins_symbolic_hexagon_agrees_with_numeric_and_oracle() {
 /// every certain verdict (zero missed detections, zero false alarms).
 ///
 /// `CORNERS_ORACLE_HEAVY=1` takes four times the parameter points.
-fn check_exact(name: &str, sampler: Sampler, params: usize, random: usize, near: usize) {
+fn check_exact(name: &str, sampler: Sampler, budget: Budget) {
+    let Budget {
+        params,
+        points: random,
+        near,
+    } = budget;
     let params = if std::env::var("CORNERS_ORACLE_HEAVY").is_ok_and(|v| v == "1") {
         4 * params
     } else {
@@ -263,41 +328,17 @@ fn check_exact(name: &str, sampler: Sampler, params: usize, random: usize, near:
         let numeric = corners::region::generate(&numeric_spec)
             .unwrap_or_else(|e| panic!("{name} at {values:?}: {e}"));
         let oracle = Oracle::with_params(&spec, &values).expect("oracle");
-        let (x0, x1, y0, y1) = oracle.window(10.0, 2.0);
-        let mut points: Vec<(f64, f64)> = (0..random)
-            .map(|_| (rng.range(x0, x1), rng.range(y0, y1)))
-            .collect();
-        let close = oracle.near_boundary_points(&mut rng, near);
-        near_total += close.len();
-        points.extend(close);
+        let points = points_with_boundary(&oracle, &mut rng, (10.0, 2.0), random, near);
+        near_total += points.len() - random;
         for o in points {
-            let mut env: Vec<(&str, f64)> = values.clone();
-            env.push(("xo", o.0));
-            env.push(("yo", o.1));
-            let s = symbolic
-                .formula
-                .eval(env.as_slice())
-                .unwrap_or_else(|e| panic!("{name} at {values:?}, {o:?}: {e}"));
-            let n = numeric
-                .formula
-                .eval(&[("xo", o.0), ("yo", o.1)])
-                .unwrap_or_else(|e| panic!("{name} at {values:?}, {o:?}: {e}"));
+            let (s, n) = verdicts(name, &symbolic, &numeric, &values, o);
             compared += 1;
             let truth = oracle.classify(o);
             if truth == Verdict::Uncertain {
                 continue;
             }
             certain += 1;
-            let unsafe_truth = truth == Verdict::Unsafe;
-            assert_eq!(
-                s, unsafe_truth,
-                "{name} at {values:?}, obstacle {o:?}: symbolic formula says {s}, oracle \
-                 {truth:?}; numeric generation says {n}"
-            );
-            assert_eq!(
-                n, unsafe_truth,
-                "{name} at {values:?}, obstacle {o:?}: numeric formula says {n}, oracle {truth:?}"
-            );
+            assert_agrees(name, &values, o, truth, s, n);
         }
     }
     eprintln!(
@@ -328,9 +369,7 @@ fn transcendental_agrees_with_numeric_and_oracle() {
     check_exact(
         "transcendental",
         |r| vec![("a", near_ties(r, 0.05, 5.0, &[3f64.sqrt()]))],
-        50,
-        1000,
-        200,
+        EXACT,
     );
 }
 
@@ -345,9 +384,7 @@ fn trig_symbolic_agrees_with_numeric_and_oracle() {
                 ("c", r.range(0.01, 0.99)),
             ]
         },
-        50,
-        1000,
-        200,
+        EXACT,
     );
 }
 
@@ -357,9 +394,7 @@ fn sine_squared_agrees_with_numeric_and_oracle() {
     check_exact(
         "sine_squared",
         |r| vec![("a", near_ties(r, 0.01, 2.99, &[3f64.sqrt()]))],
-        50,
-        1000,
-        200,
+        EXACT,
     );
 }
 
@@ -373,9 +408,7 @@ fn exp_symbolic_agrees_with_numeric_and_oracle() {
                 ("c", r.range(0.01, 1.99)),
             ]
         },
-        50,
-        1000,
-        200,
+        EXACT,
     );
 }
 
@@ -387,21 +420,6 @@ fn parameters_outside_the_assumptions_are_rejected_by_name() {
         .expect_err("c = -1 violates c > 0");
     let text = err.to_string();
     assert!(text.contains("c > 0"), "{text}");
-}
-
-/// Random obstacles in the window, then about `near` points within 1e-10 .. 1e-4 of the boundary.
-fn points_with_boundary(
-    oracle: &Oracle,
-    rng: &mut Rng,
-    random: usize,
-    near: usize,
-) -> Vec<(f64, f64)> {
-    let (x0, x1, y0, y1) = oracle.window(6.0, 1.0);
-    let mut pts: Vec<(f64, f64)> = (0..random)
-        .map(|_| (rng.range(x0, x1), rng.range(y0, y1)))
-        .collect();
-    pts.extend(oracle.near_boundary_points(rng, near));
-    pts
 }
 
 /// The quartic's transition points are real algebraic roots (`root_k` of a cubic with symbolic
@@ -436,23 +454,13 @@ fn quartic_symbolic_agrees_with_numeric_and_oracle_near_boundaries() {
             .collect();
         let substituted = symbolic.formula.subs_all(&sets);
         let oracle = Oracle::with_params(&spec, &values).expect("oracle");
-        let pts = points_with_boundary(&oracle, &mut rng, 1000, 500);
+        let pts = points_with_boundary(&oracle, &mut rng, (6.0, 1.0), 1000, 500);
         near += pts.len() - 1000;
         for o in pts {
-            let mut env: Vec<(&str, f64)> = values.clone();
-            env.push(("xo", o.0));
-            env.push(("yo", o.1));
-            let s = symbolic
-                .formula
-                .eval(env.as_slice())
-                .expect("symbolic evaluates");
+            let (s, n) = verdicts(name, &symbolic, &numeric, &values, o);
             let s2 = substituted
                 .eval(&[("xo", o.0), ("yo", o.1)])
                 .expect("substituted evaluates");
-            let n = numeric
-                .formula
-                .eval(&[("xo", o.0), ("yo", o.1)])
-                .expect("numeric evaluates");
             compared += 1;
             disagree += usize::from(s != n || s != s2);
             let truth = oracle.classify(o);
@@ -495,8 +503,6 @@ fn quartic_unbounded_below_agrees_with_numeric_and_oracle() {
         "quartic_unbounded_below",
         &spec,
         |r| vec![("a", r.log_range(0.1, 4.0)), ("b", r.range(-3.0, 6.0))],
-        50,
-        400,
-        40,
+        FULL,
     );
 }
