@@ -3,9 +3,19 @@
 
 use crate::edge::segments_close_raw;
 use crate::edge_detect::edge_detect_raw;
-use crate::error::{check_buff, check_fraction, check_time, finite_v, DetectError};
+use crate::error::{check_buff, check_fraction, check_motion, finite_v, DetectError};
 use crate::polygon::{check_polygon, classify, Containment, Frame, Vels};
 use crate::Vect2;
+
+/// The containment that needs no detection: outside a keep-out polygon (`inside_bad`), inside a
+/// keep-in one.
+fn fine(inside_bad: bool) -> Containment {
+    if inside_bad {
+        Containment::Outside
+    } else {
+        Containment::Inside
+    }
+}
 
 /// The core of `detect_same_2D` in the polygon's own frame: the point moves relative to the
 /// fixed polygon `poly` with velocity `vrel` (its velocity minus the polygon's), over
@@ -19,11 +29,7 @@ pub(crate) fn same_2d_core(
     buff: f64,
     inside_bad: bool,
 ) -> bool {
-    let fine = if inside_bad {
-        Containment::Outside
-    } else {
-        Containment::Inside
-    };
+    let fine = fine(inside_bad);
     let p = Frame::fixed(poly);
     let q0 = s.linear(vrel, t0);
     let q1 = s.linear(vrel, t1);
@@ -48,11 +54,7 @@ pub(crate) fn diff_2d_core(
     buff: f64,
     inside_bad: bool,
 ) -> bool {
-    let fine = if inside_bad {
-        Containment::Outside
-    } else {
-        Containment::Inside
-    };
+    let fine = fine(inside_bad);
     // Step 1: the state at the start.
     if classify(p, s0, buff) != fine {
         return true;
@@ -93,9 +95,7 @@ pub fn detect_same_2d(
     vel: Vect2,
     buff: f64,
 ) -> Result<bool, DetectError> {
-    check_time(t)?;
-    finite_v(s, "s")?;
-    finite_v(v, "v")?;
+    check_motion(t, s, v)?;
     check_polygon(poly)?;
     finite_v(vel, "vel")?;
     check_buff(buff)?;
@@ -151,9 +151,7 @@ pub fn detect_diff_2d(
     f: f64,
     buff: f64,
 ) -> Result<bool, DetectError> {
-    check_time(t)?;
-    finite_v(s, "s")?;
-    finite_v(v, "v")?;
+    check_motion(t, s, v)?;
     check_moving(poly, vels)?;
     check_fraction(f)?;
     check_buff(buff)?;

@@ -1,7 +1,7 @@
 //! The sets where a product of two linearly moving vectors is nonnegative: `dot_nn_lin`
 //! (derived here; Sec. II.I omits it) and `dot_nn` (Sec. II.I).
 
-use crate::error::{check_time, finite, finite_v, DetectError};
+use crate::error::{check_edge_frame, finite, DetectError};
 use crate::exact::{Exp, U};
 use crate::{Interval, Vect2};
 
@@ -77,37 +77,27 @@ impl Tr {
     }
 }
 
-impl core::ops::Add for Tr {
-    type Output = Tr;
-    #[inline]
-    fn add(self, o: Tr) -> Tr {
-        Tr {
-            v: self.v + o.v,
-            m: self.m + o.m,
+/// `impl core::ops::$op for Tr`: the value by `$v`, the error magnitude by `$m`.
+macro_rules! tr_ops {
+    ($($op:ident $method:ident $v:tt $m:tt;)*) => {$(
+        impl core::ops::$op for Tr {
+            type Output = Tr;
+            #[inline]
+            fn $method(self, o: Tr) -> Tr {
+                Tr {
+                    v: self.v $v o.v,
+                    m: self.m $m o.m,
+                }
+            }
         }
-    }
+    )*};
 }
 
-impl core::ops::Sub for Tr {
-    type Output = Tr;
-    #[inline]
-    fn sub(self, o: Tr) -> Tr {
-        Tr {
-            v: self.v - o.v,
-            m: self.m + o.m,
-        }
-    }
-}
-
-impl core::ops::Mul for Tr {
-    type Output = Tr;
-    #[inline]
-    fn mul(self, o: Tr) -> Tr {
-        Tr {
-            v: self.v * o.v,
-            m: self.m * o.m,
-        }
-    }
+// Magnitudes add under `+` and `-`, multiply under `*`.
+tr_ops! {
+    Add add + +;
+    Sub sub - +;
+    Mul mul * *;
 }
 
 /// A vector of [`Tr`].
@@ -372,11 +362,7 @@ pub fn dot_nn_lin(
     bb: Vect2,
     eps: Sign,
 ) -> Result<Interval, DetectError> {
-    check_time(t)?;
-    finite_v(ww, "ww")?;
-    finite_v(vv, "vv")?;
-    finite_v(aa, "aa")?;
-    finite_v(bb, "bb")?;
+    check_edge_frame(t, [ww, vv, aa, bb])?;
     let l = TrV::leaf;
     let [a, b, c] = dot_coefficients_tr(l(ww), l(vv), l(aa), l(bb));
     let [lo, hi] = nonneg_superset(a.upper(1.0), b.upper(1.0), c.upper(1.0), t);

@@ -152,6 +152,32 @@ pub(crate) fn finite_v(v: crate::Vect2, arg: &'static str) -> Result<(), DetectE
     }
 }
 
+/// Checks that each vector argument is finite, in order (the first that is not is named).
+#[inline]
+pub(crate) fn finite_vs<const N: usize>(
+    args: [(crate::Vect2, &'static str); N],
+) -> Result<(), DetectError> {
+    args.into_iter().try_for_each(|(v, arg)| finite_v(v, arg))
+}
+
+/// Checks `T` and the point's motion `s + t·v`.
+#[inline]
+pub(crate) fn check_motion(t: f64, s: crate::Vect2, v: crate::Vect2) -> Result<(), DetectError> {
+    check_time(t)?;
+    finite_vs([(s, "s"), (v, "v")])
+}
+
+/// Checks `T` and the vectors of Eq. 2's frame: the point `ww + t·vv` relative to the edge's
+/// midpoint, the half edge `aa + t·bb`.
+#[inline]
+pub(crate) fn check_edge_frame(
+    t: f64,
+    [ww, vv, aa, bb]: [crate::Vect2; 4],
+) -> Result<(), DetectError> {
+    check_time(t)?;
+    finite_vs([(ww, "ww"), (vv, "vv"), (aa, "aa"), (bb, "bb")])
+}
+
 /// Checks `T`: finite and not negative.
 #[inline]
 pub(crate) fn check_time(t: f64) -> Result<(), DetectError> {
@@ -166,21 +192,22 @@ pub(crate) fn check_time(t: f64) -> Result<(), DetectError> {
 /// Checks `BUFF`: finite and positive.
 #[inline]
 pub(crate) fn check_buff(buff: f64) -> Result<(), DetectError> {
-    finite(buff, "buff")?;
-    if buff > 0.0 {
-        Ok(())
-    } else {
-        Err(DetectError::NonPositiveBuffer)
-    }
+    check_positive(buff, "buff", DetectError::NonPositiveBuffer)
 }
 
 /// Checks `F`: finite and positive.
 #[inline]
 pub(crate) fn check_fraction(f: f64) -> Result<(), DetectError> {
-    finite(f, "f")?;
-    if f > 0.0 {
+    check_positive(f, "f", DetectError::NonPositiveFraction)
+}
+
+/// Checks that the argument `arg` is finite, then that it is positive (else `not_positive`).
+#[inline]
+fn check_positive(x: f64, arg: &'static str, not_positive: DetectError) -> Result<(), DetectError> {
+    finite(x, arg)?;
+    if x > 0.0 {
         Ok(())
     } else {
-        Err(DetectError::NonPositiveFraction)
+        Err(not_positive)
     }
 }

@@ -169,6 +169,22 @@ impl Interval {
         self.mul(&other.recip()?)
     }
 
+    /// `f(self)`: an enclosure of `f` over the interval; `None` where it has none (outside the
+    /// domain, or unbounded).
+    pub fn apply(&self, f: Func) -> Option<Interval> {
+        match f {
+            Func::Abs => Some(self.abs()),
+            Func::Sin => self.sin(),
+            Func::Cos => self.cos(),
+            Func::Tan => self.tan(),
+            Func::Asin => self.asin(),
+            Func::Acos => self.acos(),
+            Func::Atan => self.atan(),
+            Func::Exp => self.exp(),
+            Func::Log => self.log(),
+        }
+    }
+
     /// `|self|`.
     pub fn abs(&self) -> Interval {
         if self.lo >= 0.0 {
@@ -562,20 +578,13 @@ impl Expr {
             Expr::Func(f, a) => {
                 let x = eval_interval(a, env)?;
                 match f {
-                    Func::Abs => Some(x.abs()),
-                    Func::Sin => x.sin(),
-                    Func::Cos => x.cos(),
-                    Func::Tan => x.tan(),
-                    Func::Asin => restrict(x, -1.0, 1.0, partial)?.asin(),
-                    Func::Acos => restrict(x, -1.0, 1.0, partial)?.acos(),
-                    Func::Atan => x.atan(),
-                    Func::Exp => x.exp(),
+                    Func::Asin | Func::Acos => restrict(x, -1.0, 1.0, partial)?.apply(*f),
                     Func::Log if x.lo <= 0.0 && x.hi > 0.0 && partial.is_some() => {
                         // Near 0 the logarithm is unbounded below.
                         restrict(x, f64::MIN_POSITIVE, f64::INFINITY, partial)?;
                         Interval::new(f64::NEG_INFINITY, x.log_of_upper()?)
                     }
-                    Func::Log => x.log(),
+                    _ => x.apply(*f),
                 }
             }
             Expr::Piecewise(branches) => {
@@ -646,50 +655,21 @@ impl Formula {
     }
 
     fn decide(&self, env: &dyn Fn(&str) -> Option<Interval>, partial: Partial) -> Option<bool> {
-        let eval_interval =
-            |p: &Formula, env: &dyn Fn(&str) -> Option<Interval>| p.decide(env, partial);
-        match self {
-            Formula::True => Some(true),
-            Formula::False => Some(false),
-            Formula::Rel(a, r, b) => {
-                let Some(flag) = partial else {
-                    let d = a.eval_interval(env)?.sub(&b.eval_interval(env)?)?;
-                    return rel_interval(&d, *r);
-                };
-                let outer = flag.replace(false);
-                let d = a.enclose(env, partial).zip(b.enclose(env, partial));
-                let left_out = flag.replace(outer);
-                let value = rel_interval(&d.and_then(|(a, b)| a.sub(&b))?, *r);
-                // Where a side is undefined the relation is `*r == Ne`.
-                match (left_out, value) {
-                    (false, v) => v,
-                    (true, Some(v)) if v == (*r == Rel::Ne) => Some(v),
-                    _ => None,
-                }
+        self.decide_with(&mut |a, r, b| {
+            let Some(flag) = partial else {
+                let d = a.eval_interval(env)?.sub(&b.eval_interval(env)?)?;
+                return rel_interval(&d, r);
+            };
+            let outer = flag.replace(false);
+            let d = a.enclose(env, partial).zip(b.enclose(env, partial));
+            let left_out = flag.replace(outer);
+            let value = rel_interval(&d.and_then(|(a, b)| a.sub(&b))?, r);
+            // Where a side is undefined the relation is `r == Ne`.
+            match (left_out, value) {
+                (false, v) => v,
+                (true, Some(v)) if v == (r == Rel::Ne) => Some(v),
+                _ => None,
             }
-            Formula::And(ps) => {
-                let mut all = Some(true);
-                for p in ps {
-                    match eval_interval(p, env) {
-                        Some(false) => return Some(false),
-                        Some(true) => {}
-                        None => all = None,
-                    }
-                }
-                all
-            }
-            Formula::Or(ps) => {
-                let mut any = Some(false);
-                for p in ps {
-                    match eval_interval(p, env) {
-                        Some(true) => return Some(true),
-                        Some(false) => {}
-                        None => any = None,
-                    }
-                }
-                any
-            }
-            Formula::Not(p) => eval_interval(p, env).map(|b| !b),
-        }
+        })
     }
 }

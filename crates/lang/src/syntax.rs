@@ -139,6 +139,15 @@ fn fail<T>(e: PErr) -> Result<T, nom::Err<PErr>> {
     Err(nom::Err::Error(e))
 }
 
+/// An unrecoverable "expected `what`" from the byte `start` to `at` (a number cut short).
+fn abort_expected<T>(start: usize, at: In<'_>, what: &str) -> Result<T, nom::Err<PErr>> {
+    let kind = PKind::Expected {
+        what: what.into(),
+        context: String::new(),
+    };
+    abort(start, at.location_offset(), kind)
+}
+
 /// An unrecoverable error.
 fn abort<T>(start: usize, end: usize, kind: PKind) -> Result<T, nom::Err<PErr>> {
     Err(nom::Err::Failure(PErr { start, end, kind }))
@@ -381,16 +390,7 @@ fn number(i: In<'_>) -> PResult<'_, Expr> {
                 scale = -i64::try_from(frac.fragment().len()).unwrap_or(i64::MAX);
                 j = k;
             }
-            Err(_) => {
-                return abort(
-                    start,
-                    k.location_offset(),
-                    PKind::Expected {
-                        what: "digits after the decimal point".into(),
-                        context: String::new(),
-                    },
-                )
-            }
+            Err(_) => return abort_expected(start, k, "digits after the decimal point"),
         }
     }
     if let Some(c) = j
@@ -423,16 +423,7 @@ fn number(i: In<'_>) -> PResult<'_, Expr> {
                 scale += if negative { -n } else { n };
                 j = k;
             }
-            Err(_) => {
-                return abort(
-                    start,
-                    k.location_offset(),
-                    PKind::Expected {
-                        what: "the digits of an exponent".into(),
-                        context: String::new(),
-                    },
-                )
-            }
+            Err(_) => return abort_expected(start, k, "the digits of an exponent"),
         }
     }
     let end = j.location_offset();
@@ -535,26 +526,32 @@ fn piecewise(i: In<'_>, d: u32) -> PResult<'_, Expr> {
 
 /// formula = conj { "or" conj }
 pub(crate) fn formula(i: In<'_>, d: u32) -> PResult<'_, Formula> {
-    let (mut i, first) = conj(i, d)?;
-    let mut parts = vec![first];
-    while let Ok((j, _)) = keyword("or").parse(i) {
-        let (k, p) = conj(j, d).map_err(|e| in_context(e, j, "a condition", " after `or`"))?;
-        parts.push(p);
-        i = k;
-    }
+    let (i, parts) = separated(i, d, "or", conj)?;
     Ok((i, Formula::or(parts)))
 }
 
 /// conj = neg { "and" neg }
 fn conj(i: In<'_>, d: u32) -> PResult<'_, Formula> {
-    let (mut i, first) = neg(i, d)?;
+    let (i, parts) = separated(i, d, "and", neg)?;
+    Ok((i, Formula::and(parts)))
+}
+
+/// `operand { word operand }`: the operands of a run of the connective `word`, in order.
+fn separated<'a>(
+    i: In<'a>,
+    d: u32,
+    word: &'static str,
+    operand: fn(In<'a>, u32) -> PResult<'a, Formula>,
+) -> PResult<'a, Vec<Formula>> {
+    let (mut i, first) = operand(i, d)?;
     let mut parts = vec![first];
-    while let Ok((j, _)) = keyword("and").parse(i) {
-        let (k, p) = neg(j, d).map_err(|e| in_context(e, j, "a condition", " after `and`"))?;
+    while let Ok((j, _)) = keyword(word).parse(i) {
+        let (k, p) = operand(j, d)
+            .map_err(|e| in_context(e, j, "a condition", &format!(" after `{word}`")))?;
         parts.push(p);
         i = k;
     }
-    Ok((i, Formula::and(parts)))
+    Ok((i, parts))
 }
 
 /// neg = "not" neg | fatom
@@ -597,16 +594,10 @@ fn fatom(i: In<'_>, d: u32) -> PResult<'_, Formula> {
 }
 
 /// A relation operator after blanks.
-fn rel_op(i: In<'_>) -> PResult<'_, Rel> {
-    for (s, r) in [
-        ("<=", Rel::Le),
-        (">=", Rel::Ge),
-        ("!=", Rel::Ne),
-        ("<", Rel::Lt),
-        (">", Rel::Gt),
-        ("=", Rel::Eq),
-    ] {
-        if let Ok((j, _)) = punct(s).parse(i) {
+pub(crate) fn rel_op(i: In<'_>) -> PResult<'_, Rel> {
+    // The two-character spellings first: `<=` is not `<` then `=`.
+    for r in [Rel::Le, Rel::Ge, Rel::Ne, Rel::Lt, Rel::Gt, Rel::Eq] {
+        if let Ok((j, _)) = punct(r.symbol()).parse(i) {
             return Ok((j, r));
         }
     }

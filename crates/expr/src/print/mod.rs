@@ -6,8 +6,16 @@ pub mod sympy;
 pub mod text;
 
 use crate::expr::Expr;
+use crate::formula::{Formula, Rel};
 use crate::number::Rational;
 use num_traits::{One, Signed};
+
+/// What `write` appends to an empty string.
+fn render(write: impl FnOnce(&mut String)) -> String {
+    let mut out = String::new();
+    write(&mut out);
+    out
+}
 
 /// The rational 1/2 (the exponent of `sqrt`).
 fn half() -> Rational {
@@ -162,6 +170,133 @@ impl PowerForm<'_> {
                 }
             }
             _ => PowerForm::Power,
+        }
+    }
+}
+
+/// Binding strength of a formula in the infix syntaxes (LaTeX, Mathematica): higher binds
+/// tighter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum FPrec {
+    Or,
+    And,
+    Not,
+}
+
+/// How an infix syntax (LaTeX, Mathematica) spells truth values, connectives and parentheses.
+struct FormulaSyntax {
+    /// `true` and `false`.
+    truth: (&'static str, &'static str),
+    /// The separators of `and` and `or` parts.
+    and: &'static str,
+    /// See `and`.
+    or: &'static str,
+    /// Negation, before the parenthesised formula.
+    not: &'static str,
+    /// Opening and closing parentheses.
+    paren: (&'static str, &'static str),
+    /// A relation's operator.
+    rel_op: fn(Rel) -> &'static str,
+}
+
+/// `f` in `syntax`, parenthesised when it binds looser than `min`; `side` prints a relation's
+/// operands. Nested connectives are parenthesised for the reader.
+fn write_infix_formula(
+    out: &mut String,
+    f: &Formula,
+    min: FPrec,
+    syntax: &FormulaSyntax,
+    side: fn(&mut String, &Expr),
+) {
+    let (open, close) = syntax.paren;
+    match f {
+        Formula::True => out.push_str(syntax.truth.0),
+        Formula::False => out.push_str(syntax.truth.1),
+        Formula::Rel(a, r, b) => {
+            side(out, a);
+            out.push(' ');
+            out.push_str((syntax.rel_op)(*r));
+            out.push(' ');
+            side(out, b);
+        }
+        Formula::And(ps) | Formula::Or(ps) => {
+            let (own, sep) = if matches!(f, Formula::And(_)) {
+                (FPrec::And, syntax.and)
+            } else {
+                (FPrec::Or, syntax.or)
+            };
+            let wrap = own < min;
+            if wrap {
+                out.push_str(open);
+            }
+            for (i, p) in ps.iter().enumerate() {
+                if i > 0 {
+                    out.push_str(sep);
+                }
+                write_infix_formula(out, p, FPrec::Not, syntax, side);
+            }
+            if wrap {
+                out.push_str(close);
+            }
+        }
+        Formula::Not(p) => {
+            out.push_str(syntax.not);
+            out.push_str(open);
+            write_infix_formula(out, p, FPrec::Or, syntax, side);
+            out.push_str(close);
+        }
+    }
+}
+
+/// How a linear syntax (SymPy, Mathematica) spells a power `b^x`.
+struct PowerSyntax {
+    /// The brackets around a function's argument.
+    call: (char, char),
+    /// The names of the square root, sign and absolute value functions.
+    sqrt: &'static str,
+    /// See `sqrt`.
+    sign: &'static str,
+    /// See `sqrt`.
+    abs: &'static str,
+    /// The power operator.
+    pow: &'static str,
+    /// A rational exponent as it follows `pow`.
+    exponent: fn(&Rational) -> String,
+}
+
+/// `b^x` in `syntax`, as [`PowerForm::of`] reads it; `write_expr` prints the operands.
+fn write_power(
+    out: &mut String,
+    b: &Expr,
+    x: &Expr,
+    syntax: &PowerSyntax,
+    write_expr: fn(&mut String, &Expr, Prec),
+) {
+    let call = |out: &mut String, name: &str, e: &Expr| {
+        out.push_str(name);
+        out.push(syntax.call.0);
+        write_expr(out, e, Prec::Lowest);
+        out.push(syntax.call.1);
+    };
+    match PowerForm::of(b, x) {
+        PowerForm::Sqrt => call(out, syntax.sqrt, b),
+        PowerForm::OddRoot { q, signed } => {
+            // Real odd root, as crate::eval.
+            if signed {
+                call(out, syntax.sign, b);
+                out.push('*');
+            }
+            call(out, syntax.abs, b);
+            out.push_str(syntax.pow);
+            out.push_str(&(syntax.exponent)(q));
+        }
+        PowerForm::Power => {
+            write_expr(out, b, Prec::Atom);
+            out.push_str(syntax.pow);
+            match x.as_rational() {
+                Some(q) => out.push_str(&(syntax.exponent)(q)),
+                None => write_expr(out, x, Prec::Atom),
+            }
         }
     }
 }
