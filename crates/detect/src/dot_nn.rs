@@ -328,12 +328,6 @@ pub(crate) fn nonneg_superset(a: f64, b: f64, c: f64, t: f64) -> [Interval; 2] {
     }
 }
 
-/// The coefficients `(A, B, C)` of `(ww + t·vv)·(aa + t·bb) = A·t² + B·t + C`.
-#[inline]
-pub(crate) fn dot_coefficients(ww: Vect2, vv: Vect2, aa: Vect2, bb: Vect2) -> (f64, f64, f64) {
-    (vv.dot(bb), ww.dot(bb) + aa.dot(vv), ww.dot(aa))
-}
-
 /// `dot_nn_lin(T, ww, vv, aa, bb, ε)` (Sec. II.I; its definition is omitted from the paper and
 /// derived here): one of the two closed intervals whose union is
 /// `{t ∈ [0, T] : (ww + t·vv)·(aa + t·bb) ≥ 0}`.

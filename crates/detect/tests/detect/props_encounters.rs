@@ -21,12 +21,35 @@ fn moved(p: Vect2, v: Vect2, t: f64) -> z::ZV {
     }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { max_global_rejects: 4 * cases(100_000), ..ProptestConfig::with_cases(cases(100_000)) })]
+/// A random encounter with its witness time `t*` (the point just inside an edge at `t*`,
+/// checked exactly by the test), at the scales of issue 11.
+#[derive(Debug, Clone)]
+struct Encounter {
+    poly: Vec<Vect2>,
+    vels: Vec<Vect2>,
+    s: Vect2,
+    v: Vect2,
+    t: f64,
+    ts: f64,
+    buff: f64,
+    f: f64,
+}
 
-    /// 100,000 encounters: zero missed detections, zero errors.
-    #[test]
-    fn encounters_with_an_exact_witness_are_detected(
+impl Encounter {
+    /// Whether the exact point is in the exact closed polygon at `t*`.
+    fn witnessed(&self) -> bool {
+        let zpoly: Vec<z::ZV> = self
+            .poly
+            .iter()
+            .zip(&self.vels)
+            .map(|(p, w)| moved(*p, *w, self.ts))
+            .collect();
+        z::inside_closed(&zpoly, &moved(self.s, self.v, self.ts))
+    }
+}
+
+prop_compose! {
+    fn encounter()(
         (poly, r) in polygon_far(),
         vc in (dir(), mag(-2.0, 3.0)),
         warp in proptest::collection::vec((dir(), 0.0f64..1.0), 16),
@@ -35,7 +58,7 @@ proptest! {
         edge in 0usize..16, along in 0.0f64..1.0, depth in mag(-12.0, -0.5),
         pv in (dir(), mag(-2.0, 3.0)), parallel in any::<bool>(),
         kb in mag(-9.0, -3.0), f in mag(-4.0, -2.0),
-    ) {
+    ) -> Encounter {
         let n = poly.len();
         let vc = vc.1 * vc.0;
         // kind 0: one velocity (statically shaped); 1: slow warping; 2: strong warping, which
@@ -57,50 +80,36 @@ proptest! {
         // The aircraft: any velocity, or nearly along the edge (a grazing path).
         let v = if parallel { vels[e] + ((1.0 + 1e-9 * pv.1) / t) * (b - a) } else { pv.1 * pv.0 };
         let s = target - ts * v;
-        // The exact witness check.
-        let zpoly: Vec<z::ZV> = poly.iter().zip(&vels).map(|(p, w)| moved(*p, *w, ts)).collect();
-        let zs = moved(s, v, ts);
-        prop_assume!(z::inside_closed(&zpoly, &zs));
-        let got = detect_3d(t, s, v, 0.0, 0.0, &poly, &vels, -1.0, 1.0, 0.0, buff, f);
+        Encounter { poly, vels, s, v, t, ts, buff, f }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { max_global_rejects: 4 * cases(100_000), ..ProptestConfig::with_cases(cases(100_000)) })]
+
+    /// 100,000 encounters: zero missed detections, zero errors.
+    #[test]
+    fn encounters_with_an_exact_witness_are_detected(x in encounter()) {
+        prop_assume!(x.witnessed());
+        let got = detect_3d(x.t, x.s, x.v, 0.0, 0.0, &x.poly, &x.vels, -1.0, 1.0, 0.0, x.buff, x.f);
         prop_assert!(got.is_ok(), "an error on a well-posed encounter: {:?}", got);
-        prop_assert!(got.unwrap(), "missed: the point is inside at t* = {}", ts);
+        prop_assert!(got.unwrap(), "missed: the point is inside at t* = {}", x.ts);
     }
 }
 
 proptest! {
     #![proptest_config(ProptestConfig { max_global_rejects: 4 * cases(20_000), ..ProptestConfig::with_cases(cases(20_000)) })]
 
-    /// KNOWN FAILURE (issue 11, open): `conflict_intervals` can miss the witness time of a
-    /// grazing path at large coordinates (7e6 m, the point 1e-10 m inside an edge it runs
-    /// along): its swap times are rounded roots, and a gap whose containment is not constant
-    /// after rounding is classified by one sample. `detect_3d` catches these encounters (the
-    /// test above). Run with `--ignored`; see proptest-regressions/props_encounters.txt.
+    /// 20,000 encounters (warping or not; grazing paths at 1e7 m included, the point as little
+    /// as 1e-12 of the polygon's size inside an edge it runs along): the witness time is in an
+    /// interval, and `detect_3d` on the same polygon agrees that there is a conflict
+    /// (regression: rounded swap times and a one-sample gap classification once missed these).
     #[test]
-    #[ignore]
-    fn conflict_intervals_contain_the_exact_witness(
-        (poly, r) in polygon_far(),
-        vc in (dir(), mag(-2.0, 3.0)),
-        t in mag(-1.0, 2.5), frac in 0.0f64..1.0,
-        edge in 0usize..16, along in 0.0f64..1.0, depth in mag(-12.0, -0.5),
-        pv in (dir(), mag(-2.0, 3.0)), parallel in any::<bool>(),
-        kb in mag(-9.0, -3.0), f in mag(-4.0, -2.0),
-    ) {
-        let n = poly.len();
-        let vels = vec![vc.1 * vc.0; n];
-        let buff = (r * kb).max(1e-9);
-        let ts = t * frac;
-        let at: Vec<Vect2> = poly.iter().zip(&vels).map(|(p, v)| p.linear(*v, ts)).collect();
-        let e = edge % n;
-        let (a, b) = (at[e], at[(e + 1) % n]);
-        let centroid = (1.0 / n as f64) * at.iter().fold(Vect2::ZERO, |acc, p| acc + *p);
-        let rim = a.linear(b - a, along);
-        let target = rim.linear(centroid - rim, depth);
-        let v = if parallel { vels[e] + ((1.0 + 1e-9 * pv.1) / t) * (b - a) } else { pv.1 * pv.0 };
-        let s = target - ts * v;
-        let zpoly: Vec<z::ZV> = poly.iter().zip(&vels).map(|(p, w)| moved(*p, *w, ts)).collect();
-        prop_assume!(z::inside_closed(&zpoly, &moved(s, v, ts)));
-        let p = Polygon3d::new(&poly, &vels, -1.0, 1.0, 0.0, buff, f, t).unwrap();
-        let l: IntervalList<64> = p.conflict_intervals(t, s, v, 0.0, 0.0).unwrap();
-        prop_assert!(l.contains(ts), "t* = {} not in {:?}", ts, l.as_slice());
+    fn conflict_intervals_contain_the_exact_witness(x in encounter()) {
+        prop_assume!(x.witnessed());
+        let p = Polygon3d::new(&x.poly, &x.vels, -1.0, 1.0, 0.0, x.buff, x.f, x.t).unwrap();
+        let l: IntervalList<64> = p.conflict_intervals(x.t, x.s, x.v, 0.0, 0.0).unwrap();
+        prop_assert!(l.contains(x.ts), "t* = {} not in {:?}", x.ts, l.as_slice());
+        prop_assert_eq!(p.detect_3d(x.t, x.s, x.v, 0.0, 0.0), Ok(true));
     }
 }
