@@ -1,14 +1,15 @@
 //! The generated Rust export of Figure 1 against the paper's Eq. 15 written by hand (issue #5:
-//! at most 1.5 times the hand-written cost), on the same points in one run.
+//! at most 1.5 times the hand-written cost), on the same points in one run; and the exports'
+//! `is_unsafe_conservative` against their `is_unsafe` (issue 11: at most 3 times).
 
 // criterion_group! defines an undocumented public function.
 #![allow(missing_docs)]
 
-use corners_codegen_example::{eq15, figure1};
+use corners_codegen_example::{eq15, figure1, transcendental, uav};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
-/// 1024 points in the box around Figure 1's region, a fixed sequence.
-fn points() -> Vec<(f64, f64)> {
+/// 1024 points in the box `[x0, x0 + w] x [y0, y0 + h]`, a fixed sequence.
+fn points_in(x0: f64, w: f64, y0: f64, h: f64) -> Vec<(f64, f64)> {
     let mut s = 0x2545_f491_4f6c_dd1d_u64;
     let mut next = move || {
         s ^= s << 13;
@@ -17,8 +18,43 @@ fn points() -> Vec<(f64, f64)> {
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
     (0..1024)
-        .map(|_| (-4.0 + 20.0 * next(), -14.0 + 18.0 * next()))
+        .map(|_| (x0 + w * next(), y0 + h * next()))
         .collect()
+}
+
+/// 1024 points in the box around Figure 1's region, a fixed sequence.
+fn points() -> Vec<(f64, f64)> {
+    points_in(-4.0, 20.0, -14.0, 18.0)
+}
+
+/// `is_unsafe` against `is_unsafe_conservative` of one export on the same points.
+fn plain_vs_conservative(
+    c: &mut Criterion,
+    group: &str,
+    pts: &[(f64, f64)],
+    plain: impl Fn(f64, f64) -> bool,
+    conservative: impl Fn(f64, f64) -> bool,
+) {
+    assert!(
+        pts.iter().all(|&(x, y)| conservative(x, y) || !plain(x, y)),
+        "{group}: conservative safe where plain is unsafe"
+    );
+    let mut g = c.benchmark_group(group);
+    g.bench_function("is_unsafe", |b| {
+        b.iter(|| {
+            pts.iter()
+                .filter(|&&(x, y)| plain(black_box(x), black_box(y)))
+                .count()
+        })
+    });
+    g.bench_function("is_unsafe_conservative", |b| {
+        b.iter(|| {
+            pts.iter()
+                .filter(|&&(x, y)| conservative(black_box(x), black_box(y)))
+                .count()
+        })
+    });
+    g.finish();
 }
 
 fn bench(c: &mut Criterion) {
@@ -44,6 +80,27 @@ fn bench(c: &mut Criterion) {
         })
     });
     g.finish();
+    plain_vs_conservative(
+        c,
+        "figure1_export_modes",
+        &pts,
+        figure1::is_unsafe,
+        figure1::is_unsafe_conservative,
+    );
+    plain_vs_conservative(
+        c,
+        "uav_export_modes",
+        &points_in(-10.0, 35.0, -5.0, 25.0),
+        uav::is_unsafe,
+        uav::is_unsafe_conservative,
+    );
+    plain_vs_conservative(
+        c,
+        "transcendental_export_modes",
+        &points_in(-2.0, 14.0, -4.0, 8.0),
+        |x, y| transcendental::is_unsafe(2.0, x, y),
+        |x, y| transcendental::is_unsafe_conservative(2.0, x, y),
+    );
 }
 
 criterion_group!(benches, bench);

@@ -12,7 +12,7 @@
 mod acasx {
     include!(concat!(env!("OUT_DIR"), "/acasx.rs"));
 }
-pub use acasx::is_unsafe;
+pub use acasx::{is_unsafe, is_unsafe_conservative};
 
 /// Figure 1 of the active-corners paper (`examples/figure1.corners`), generated the same way.
 pub mod figure1 {
@@ -29,6 +29,17 @@ pub mod acasx_symbolic {
 /// module embeds `corners-roots`' algorithm.
 pub mod quartic_symbolic {
     include!(concat!(env!("OUT_DIR"), "/quartic_symbolic.rs"));
+}
+
+/// The UAV turn (`examples/uav.corners`): square roots and piecewise pieces.
+pub mod uav {
+    include!(concat!(env!("OUT_DIR"), "/uav.rs"));
+}
+
+/// A sine wave then an exponential decay (`examples/transcendental.corners`): the
+/// conservative export's enclosures of `sin`, `cos`, `exp`, `acos` and `log`.
+pub mod transcendental {
+    include!(concat!(env!("OUT_DIR"), "/transcendental.rs"));
 }
 
 /// The paper's own Appendix A, Eq. 15, for Figure 1 (w = 2, h = 1), written by hand: the

@@ -965,6 +965,15 @@ fn check_export(ex: &examples::Example, loaded: &corners::load::Loaded, format: 
                 1,
                 "{name}: `is_unsafe(params..., xo, yo)` in declaration order"
             );
+            assert_eq!(
+                out.matches(&format!(
+                    "pub fn is_unsafe_conservative({}) -> bool {{",
+                    args.join(", ")
+                ))
+                .count(),
+                1,
+                "{name}: `is_unsafe_conservative` with the same arguments"
+            );
             assert!(
                 !out.contains("compile_error!"),
                 "{name}: every symbol is known"

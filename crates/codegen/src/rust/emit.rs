@@ -4,7 +4,7 @@
 use super::{EId, FId, Gen, SId};
 use crate::cost::half;
 use corners_expr::dag::{ENode, FNode};
-use corners_expr::{Func, Rel};
+use corners_expr::{Func, Rational, Rel};
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::fmt::Write;
 
@@ -50,32 +50,53 @@ impl Gen {
     pub(super) fn emit_formula(&self, f: FId, indent: usize) -> String {
         let s = self.f_scope.get(&f).copied();
         match &self.dag.formula(f) {
+            FNode::True if self.mode.get() == Mode::Tri => format!("{IV}Truth::of(true)"),
+            FNode::False if self.mode.get() == Mode::Tri => format!("{IV}Truth::of(false)"),
             FNode::True => "true".to_string(),
             FNode::False => "false".to_string(),
             FNode::Rel(a, r, b) => {
                 let inner = indent + usize::from(!self.bindings(s, 0).is_empty());
-                let body = format!(
-                    "{} {} {}",
-                    self.emit_at(*a, inner, P::Cmp),
-                    rel_op(*r),
-                    self.emit_at(*b, inner, P::Cmp)
-                );
+                let body = match self.mode.get() {
+                    Mode::Plain => format!(
+                        "{} {} {}",
+                        self.emit_at(*a, inner, P::Cmp),
+                        rel_op(*r),
+                        self.emit_at(*b, inner, P::Cmp)
+                    ),
+                    mode => format!(
+                        "{IV}{}({}, {}){}",
+                        rel_name(*r),
+                        bare(self.emit_at(*a, inner, P::Lowest)),
+                        bare(self.emit_at(*b, inner, P::Lowest)),
+                        if mode == Mode::May { ".may" } else { "" }
+                    ),
+                };
                 self.block(&self.bindings(s, 0), body, indent)
             }
             FNode::Not(p) => {
-                let inner = self.emit_formula(*p, indent);
-                let body = if inner.starts_with('(') && is_wrapped(&inner) {
-                    format!("!{inner}")
+                // "May be false" needs the operand's "must be true": a three-valued operand.
+                let may = self.mode.get() == Mode::May;
+                let inner = if may {
+                    self.with_mode(Mode::Tri, || self.emit_formula(*p, indent))
                 } else {
-                    format!("!({inner})")
+                    self.emit_formula(*p, indent)
+                };
+                let wrapped = inner.starts_with('(') && is_wrapped(&inner);
+                let body = match (may, wrapped) {
+                    (true, true) => format!("!{inner}.must"),
+                    (true, false) => format!("!({inner}).must"),
+                    (false, true) => format!("!{inner}"),
+                    (false, false) => format!("!({inner})"),
                 };
                 self.block(&self.bindings(s, 0), body, indent)
             }
             FNode::And(ps) | FNode::Or(ps) => {
-                let op = if matches!(self.dag.formula(f), FNode::And(_)) {
-                    "&&"
-                } else {
-                    "||"
+                let and = matches!(self.dag.formula(f), FNode::And(_));
+                let op = match (self.mode.get(), and) {
+                    (Mode::Tri, true) => "&",
+                    (Mode::Tri, false) => "|",
+                    (_, true) => "&&",
+                    (_, false) => "||",
                 };
                 self.emit_seq(s, ps, op, 0, indent)
             }
@@ -130,6 +151,11 @@ impl Gen {
     /// `e` as a Rust expression, parenthesised when it binds looser than `min`.
     fn emit_node(&self, e: EId, indent: usize, min: P) -> String {
         let (text, prec) = match &self.dag.expr(e) {
+            ENode::Num(q) if self.interval() => (lit_iv(q), P::Atom),
+            ENode::Pi if self.interval() => (
+                format!("{IV}Enclosure::constant(core::f64::consts::PI)"),
+                P::Atom,
+            ),
             ENode::Num(q) => {
                 let v = q.to_f64().unwrap_or(f64::NAN);
                 let t = f64_lit(v, min == P::Method);
@@ -142,7 +168,7 @@ impl Gen {
                 let mut out = String::new();
                 let first_is_nonzero_num =
                     matches!(&self.dag.expr(ts[0]), ENode::Num(q) if !q.is_zero());
-                if self.zero_sign[e] && !first_is_nonzero_num {
+                if self.zero_sign[e] && !first_is_nonzero_num && !self.interval() {
                     out.push_str("0.0");
                 }
                 for &t in ts {
@@ -177,7 +203,17 @@ impl Gen {
                 };
                 (format!("{arg}.{m}()"), P::Atom)
             }
+            ENode::Piecewise(bs) if self.interval() => {
+                (self.piecewise_iv(e, bs, 0, indent), P::Atom)
+            }
             ENode::Piecewise(bs) => (self.piecewise(e, bs, indent), P::Atom),
+            ENode::Root(cs, _) if self.interval() => {
+                let cs: Vec<String> = cs
+                    .iter()
+                    .map(|&c| bare(self.emit_at(c, indent, P::Lowest)))
+                    .collect();
+                (format!("{IV}unknown(&[{}])", cs.join(", ")), P::Atom)
+            }
             ENode::Root(cs, index) => {
                 let cs: Vec<String> = cs
                     .iter()
@@ -208,7 +244,7 @@ impl Gen {
             }
             if let ENode::Num(q) = &self.dag.expr(t) {
                 if q.is_negative() {
-                    return (true, f64_lit((-q).to_f64().unwrap_or(f64::NAN), false));
+                    return (true, self.lit(&-q));
                 }
             }
         }
@@ -226,7 +262,7 @@ impl Gen {
                         neg = true;
                         let m = -q;
                         if !m.is_one() {
-                            parts.push(f64_lit(m.to_f64().unwrap_or(f64::NAN), false));
+                            parts.push(self.lit(&m));
                         }
                         continue;
                     }
@@ -236,13 +272,26 @@ impl Gen {
             parts.push(self.emit_at(f, indent, if i == 0 { P::Product } else { P::Neg }));
         }
         if parts.is_empty() {
-            parts.push("1e0".to_string());
+            parts.push(self.lit(&Rational::one()));
         }
         (neg, parts.join(" * "))
     }
 
     fn power(&self, b: EId, x: EId, indent: usize) -> String {
         let base = self.emit_at(b, indent, P::Method);
+        if self.interval() {
+            // The same cases on enclosures (the methods of `corners_interval::Enclosure`).
+            return match self.rational(x) {
+                Some(q) if q.is_integer() => match q.to_integer().to_i32() {
+                    Some(n) => format!("{base}.powi({n})"),
+                    None => format!("{base}.powf({})", lit_iv(q)),
+                },
+                Some(q) if *q == half() => format!("{base}.sqrt()"),
+                Some(q) if !q.denom().bit(0) => format!("{base}.powf({})", lit_iv(q)),
+                Some(q) => format!("{base}.odd_root({}, {})", lit_iv(q), q.numer().bit(0)),
+                None => format!("{base}.powf({})", bare(self.emit_at(x, indent, P::Lowest))),
+            };
+        }
         match self.rational(x) {
             Some(q) if q.is_integer() => match q.to_integer().to_i32() {
                 Some(n) => format!("{base}.powi({n})"),
@@ -348,6 +397,106 @@ impl Gen {
             let _ = write!(out, "\n{}}}", pad(indent + k));
         }
         format!("({out})")
+    }
+}
+
+impl Gen {
+    /// Whether expressions are emitted on enclosures (`is_unsafe_conservative`).
+    pub(super) fn interval(&self) -> bool {
+        self.mode.get() != Mode::Plain
+    }
+
+    /// `f` with the formula mode set to `mode`.
+    pub(super) fn with_mode<T>(&self, mode: Mode, f: impl FnOnce() -> T) -> T {
+        let old = self.mode.replace(mode);
+        let out = f();
+        self.mode.set(old);
+        out
+    }
+
+    /// A number in the current mode: an `f64` literal, or its enclosure.
+    fn lit(&self, q: &Rational) -> String {
+        if self.interval() {
+            lit_iv(q)
+        } else {
+            f64_lit(q.to_f64().unwrap_or(f64::NAN), false)
+        }
+    }
+
+    /// The branches `from..` of a piecewise expression on enclosures: the first branch's value
+    /// where its condition must hold, the later branches' where it cannot, the hull of both
+    /// where it may (`corners_interval::pick`); no applicable branch is undefined.
+    fn piecewise_iv(&self, e: EId, bs: &[(EId, FId)], from: usize, indent: usize) -> String {
+        let Some(&(v, c)) = bs.get(from) else {
+            return format!("{IV}Enclosure::UNDEFINED");
+        };
+        let p = self.p_scope.get(&e).copied();
+        let mut lets = p.map_or_else(Vec::new, |p| {
+            let mut ids = self.bindings(Some(p), 2 * from);
+            ids.extend(self.bindings(Some(p), 2 * from + 1));
+            ids
+        });
+        lets.sort_unstable();
+        let value = match p.and_then(|_| self.v_scope.get(&(e, from))) {
+            Some(&vs) if !self.bindings(Some(vs), 0).is_empty() => format!(
+                "{{\n{}{}{}\n{}}}",
+                pad(indent + 2),
+                self.lets(&self.bindings(Some(vs), 0), indent + 2),
+                bare(self.emit_at(v, indent + 2, P::Lowest)),
+                pad(indent + 1)
+            ),
+            _ => bare(self.emit_at(v, indent + 1, P::Lowest)),
+        };
+        let body = if matches!(self.dag.formula(c), FNode::True) {
+            value
+        } else {
+            let cond = self.with_mode(Mode::Tri, || bare(self.emit_formula(c, indent + 1)));
+            let rest = bare(self.piecewise_iv(e, bs, from + 1, indent + 1));
+            format!("{IV}pick({cond}, || {value}, || {rest})")
+        };
+        if lets.is_empty() {
+            format!("({body})")
+        } else {
+            format!(
+                "({{\n{}{}{}\n{}}})",
+                pad(indent + 1),
+                self.lets(&lets, indent + 1),
+                body,
+                pad(indent)
+            )
+        }
+    }
+}
+
+/// The path of the embedded interval arithmetic in generated modules.
+pub(super) const IV: &str = "corners_interval::";
+
+/// How formulas are emitted: plain `bool`s, whether a formula on enclosures may hold (`bool`),
+/// or its three-valued truth (`corners_interval::Truth`: piecewise conditions, negations).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Mode {
+    Plain,
+    May,
+    Tri,
+}
+
+/// The enclosure of a rational constant: the point where the `f64` is exact, else every real
+/// that rounds to it.
+fn lit_iv(q: &Rational) -> String {
+    let v = q.to_f64().unwrap_or(f64::NAN);
+    let exact = Rational::from_float(v).is_some_and(|r| r == *q);
+    let f = if exact { "point" } else { "constant" };
+    format!("{IV}Enclosure::{f}({})", f64_lit(v, false))
+}
+
+fn rel_name(r: Rel) -> &'static str {
+    match r {
+        Rel::Lt => "lt",
+        Rel::Le => "le",
+        Rel::Eq => "eq",
+        Rel::Ne => "ne",
+        Rel::Ge => "ge",
+        Rel::Gt => "gt",
     }
 }
 

@@ -1,0 +1,28 @@
+//! Outward-rounded interval arithmetic for `no_std`: the enclosures of conservative region
+//! evaluation. A leaf crate (no dependency of ours), shared by the flight runtime
+//! (`corners-detect`'s `Program::eval_conservative`, which re-exports [`Enclosure`]) and the
+//! generated Rust modules' `is_unsafe_conservative`, which embed [`SOURCE`].
+//!
+//! ```
+//! use corners_interval::{le, Enclosure};
+//! // 3 * 0.1 rounds to 0.30000000000000004, but 3 * (1/10) = 0.3 exactly: undecided.
+//! let x = Enclosure::point(3.0) * Enclosure::constant(0.1);
+//! let t = le(x, Enclosure::point(0.30000000000000004));
+//! assert!(t.may && !t.must);
+//! ```
+#![no_std]
+
+/// The elementary functions the enclosures call: `libm`'s here; a generated module supplies
+/// std's under the same names.
+mod elementary {
+    pub use libm::{acos, asin, atan, cos, exp, log as ln, pow as powf, sin, sqrt, tan};
+}
+
+mod interval;
+
+pub use interval::*;
+
+/// The source of the arithmetic (`core` only; the elementary functions are named
+/// `super::elementary::NAME`), which generated Rust modules embed as
+/// `mod corners_interval { mod elementary { .. } mod interval { SOURCE } }`.
+pub const SOURCE: &str = include_str!("interval.rs");
