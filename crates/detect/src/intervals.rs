@@ -365,3 +365,46 @@ pub fn conflict_intervals<const N: usize>(
     check_time(t)?;
     Polygon3d::new(poly, vels, pmin, pmax, vsp, buff, f, t)?.conflict_intervals(t, s, v, sz, vz)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Random insertions, past the capacity too: the list stays sorted and disjoint, and
+    /// covers every interval inserted (merging only ever widens).
+    #[test]
+    fn uncertain_times_only_grow() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for round in 0..200 {
+            let mut u = Uncertain {
+                items: [Interval::EMPTY; UNCERTAIN_CAP],
+                len: 0,
+            };
+            let mut inserted = [Interval::EMPTY; 64];
+            let count = 1 + round % 64;
+            for slot in inserted.iter_mut().take(count) {
+                let lo = 100.0 * next();
+                let i = Interval::new(lo, lo + next() * next() * 10.0);
+                *slot = i;
+                u.insert(i);
+                let items = &u.items[..u.len];
+                assert!(items.windows(2).all(|w| w[0].hi < w[1].lo), "{items:?}");
+            }
+            for i in &inserted[..count] {
+                assert!(
+                    u.items[..u.len]
+                        .iter()
+                        .any(|x| x.lo <= i.lo && i.hi <= x.hi),
+                    "{i:?} not covered by {:?}",
+                    &u.items[..u.len]
+                );
+            }
+        }
+    }
+}
