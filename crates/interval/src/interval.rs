@@ -123,10 +123,13 @@ impl Enclosure {
     /// become [`Enclosure::UNKNOWN`], except the surely undefined value.
     #[inline(always)]
     pub fn normal(self) -> Enclosure {
-        if self.lo <= self.hi || (self.nan && self.lo == INF && self.hi == -INF) {
-            self
-        } else {
-            Enclosure::UNKNOWN
+        // Built from its fields, not copied whole: a whole copy of the struct (its padding
+        // included) through the stack cost store-forwarding stalls in `Program::eval_conservative`.
+        let keep = self.lo <= self.hi || (self.nan && self.lo == INF && self.hi == -INF);
+        Enclosure {
+            lo: if keep { self.lo } else { -INF },
+            hi: if keep { self.hi } else { INF },
+            nan: self.nan || !keep,
         }
     }
 }
@@ -491,6 +494,7 @@ impl Enclosure {
 }
 
 /// `x * x`: never negative.
+#[inline]
 pub fn square(x: Enclosure) -> Enclosure {
     let (l, h) = (x.lo * x.lo, x.hi * x.hi);
     if x.lo >= 0.0 {
@@ -504,6 +508,7 @@ pub fn square(x: Enclosure) -> Enclosure {
 
 /// The four end products; `0 * inf` (NaN) is skipped by `min`/`max`, as the product of 0 and
 /// any finite value is 0.
+#[inline]
 pub fn mul(x: Enclosure, y: Enclosure) -> Enclosure {
     let (a, b, c, d) = (x.lo * y.lo, x.lo * y.hi, x.hi * y.lo, x.hi * y.hi);
     Enclosure::new(
@@ -514,6 +519,7 @@ pub fn mul(x: Enclosure, y: Enclosure) -> Enclosure {
 }
 
 /// `x / y`: unknown when `y` may be 0.
+#[inline]
 pub fn div(x: Enclosure, y: Enclosure) -> Enclosure {
     if y.lo <= 0.0 && y.hi >= 0.0 {
         return Enclosure::UNKNOWN;
@@ -527,6 +533,7 @@ pub fn div(x: Enclosure, y: Enclosure) -> Enclosure {
 }
 
 /// `|x|`.
+#[inline]
 pub fn abs(x: Enclosure) -> Enclosure {
     if x.lo >= 0.0 {
         x
@@ -538,6 +545,7 @@ pub fn abs(x: Enclosure) -> Enclosure {
 }
 
 /// `v^m` for `v >= 0` by repeated squaring, each product rounded down (`up` false) or up.
+#[inline]
 pub fn pow_dir(v: f64, mut m: u32, upward: bool) -> f64 {
     let round = |x: f64| if upward { up(x) } else { dn(x).max(0.0) };
     let (mut acc, mut b) = (1.0, v);
@@ -554,6 +562,7 @@ pub fn pow_dir(v: f64, mut m: u32, upward: bool) -> f64 {
 }
 
 /// `x^n`, `n != 0`: `x^|n|` from the ends (monotone on each sign), then its reciprocal.
+#[inline]
 pub fn powi(x: Enclosure, n: i32) -> Enclosure {
     let m = n.unsigned_abs();
     let p = |v: f64, upward: bool| pow_dir(v, m, upward);
@@ -583,6 +592,7 @@ pub fn powi(x: Enclosure, n: i32) -> Enclosure {
 }
 
 /// `√x` on the nonnegative part of `x`.
+#[inline]
 pub fn sqrt(x: Enclosure) -> Enclosure {
     if x.hi < 0.0 {
         return Enclosure::UNDEFINED;
@@ -597,6 +607,7 @@ pub fn sqrt(x: Enclosure) -> Enclosure {
 
 /// `b^q` for `b >= 0` from the corners of the box: `b^q = exp(q ln b)` is monotone in `b` for
 /// each `q` and in `q` for each `b`, so its extremes over the box are at corners.
+#[inline]
 pub fn pow_corners(b: Enclosure, q: Enclosure) -> Enclosure {
     let (w, x, y, z) = (
         super::elementary::powf(b.lo, q.lo),
@@ -610,6 +621,7 @@ pub fn pow_corners(b: Enclosure, q: Enclosure) -> Enclosure {
 }
 
 /// An odd root: `|x|^q`, negated for a negative `x` when `odd`.
+#[inline]
 pub fn odd_root(x: Enclosure, q: Enclosure, odd: bool) -> Enclosure {
     let mag = |lo: f64, hi: f64| pow_corners(Enclosure::new(lo, hi, false), q);
     let sign = |e: Enclosure| if odd { e.negated() } else { e };
@@ -623,6 +635,7 @@ pub fn odd_root(x: Enclosure, q: Enclosure, odd: bool) -> Enclosure {
 }
 
 /// `x^y`: defined here only for a base surely positive.
+#[inline]
 pub fn pow_positive_base(x: Enclosure, y: Enclosure) -> Enclosure {
     if x.lo > 0.0 {
         pow_corners(x, y)
@@ -635,6 +648,7 @@ pub fn pow_positive_base(x: Enclosure, y: Enclosure) -> Enclosure {
 /// `df` surely of one sign at both ends has no zero inside, so `f` is monotone; otherwise an
 /// extremum may lie inside, a maximum only if `f > 0` at both ends (a minimum, where `f = -1`,
 /// is more than pi/2 from any point where `f > 0`), a minimum only if `f < 0` at both.
+#[inline]
 pub fn periodic(x: Enclosure, f: fn(f64) -> f64, df: fn(f64) -> f64) -> Enclosure {
     let all = Enclosure::new(-1.0, 1.0, false);
     let width = x.hi - x.lo;
@@ -658,6 +672,7 @@ pub fn periodic(x: Enclosure, f: fn(f64) -> f64, df: fn(f64) -> f64) -> Enclosur
 }
 
 /// `tan` between two poles (`cos` surely of one sign at both ends of an interval < pi).
+#[inline]
 pub fn tan(x: Enclosure) -> Enclosure {
     let width = x.hi - x.lo;
     if width.is_nan() || width >= 1.0 {
@@ -676,6 +691,7 @@ pub fn tan(x: Enclosure) -> Enclosure {
 }
 
 /// `asin` (increasing) or `acos` (`decreasing`) on the part of `x` in `[-1, 1]`.
+#[inline]
 pub fn arc(x: Enclosure, f: fn(f64) -> f64, decreasing: bool) -> Enclosure {
     if x.hi < -1.0 || x.lo > 1.0 {
         return Enclosure::UNDEFINED;
@@ -686,6 +702,7 @@ pub fn arc(x: Enclosure, f: fn(f64) -> f64, decreasing: bool) -> Enclosure {
 }
 
 /// `ln` on the positive part of `x` (`ln 0 = -inf`, as in plain evaluation).
+#[inline]
 pub fn ln(x: Enclosure) -> Enclosure {
     if x.hi < 0.0 {
         return Enclosure::UNDEFINED;

@@ -32,7 +32,7 @@
 //! hold". Its `false` ("safe") is therefore a proof over the reals that the formula is false at
 //! the exact point and parameters: rounding can only turn "safe" into "unsafe". Away from the
 //! boundary (and from domain edges, poles and transition points `root_k`, whose value is
-//! unknown on intervals) it equals `is_unsafe`. Cost: a few times `is_unsafe` (BENCHMARKS.md).
+//! unknown on intervals) it equals `is_unsafe`. Cost: 6-25 times `is_unsafe` (BENCHMARKS.md).
 //!
 //! A symbol that is neither a parameter nor `xo`/`yo` makes the module fail to compile with a
 //! `compile_error!` naming it.
@@ -167,7 +167,7 @@ pub fn module_with(
             &format!("[`{}`] with rounding resolved towards \"unsafe\": every operation on outward-rounded", rust_ident(fn_name)),
             "intervals (`corners_interval`), so `false` (safe) is a proof over the reals that the exact",
             "point is outside the region; `true` where some atom is undecided (within rounding of the",
-            "boundary, a domain edge, or a transition point `root_k`). A few times the cost.",
+            "boundary, a domain edge, or a transition point `root_k`). Costs 6-25 times `is_unsafe`.",
         ],
         false,
     );

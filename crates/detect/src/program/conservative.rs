@@ -242,36 +242,35 @@ fn all_paths(
 /// The destination and the enclosure of a value instruction (not a jump or terminator).
 #[inline(always)]
 fn step(op: Op, consts: &[f64], r: &[Enclosure]) -> (u32, Enclosure) {
-    let un = |a: u32, f: fn(Enclosure) -> Enclosure| iv::un(get(r, a), f);
-    let bin =
-        |a: u32, b: u32, f: fn(Enclosure, Enclosure) -> Enclosure| iv::bin(get(r, a), get(r, b), f);
+    // Each operation is passed as a function item (not a pointer), so that it is inlined.
+    let x = |a: u32| get(r, a);
     match op {
         Op::Const { dst, k } => (dst, Enclosure::constant(consts[k as usize])),
-        Op::Copy { dst, a } => (dst, get(r, a)),
-        Op::Add { dst, a, b } | Op::AddZ { dst, a, b } => (dst, bin(a, b, iv::add)),
-        Op::Sub { dst, a, b } | Op::SubZ { dst, a, b } => (dst, bin(a, b, iv::sub)),
-        Op::Mul { dst, a, b } if a == b => (dst, un(a, iv::square)),
-        Op::Mul { dst, a, b } => (dst, bin(a, b, iv::mul)),
-        Op::Div { dst, a, b } => (dst, bin(a, b, iv::div)),
-        Op::Neg { dst, a } => (dst, un(a, Enclosure::negated)),
-        Op::Abs { dst, a } => (dst, un(a, iv::abs)),
-        Op::Powi { dst, a, n } => (dst, get(r, a).powi(n)),
-        Op::Sqrt { dst, a } => (dst, un(a, iv::sqrt)),
+        Op::Copy { dst, a } => (dst, x(a)),
+        Op::Add { dst, a, b } | Op::AddZ { dst, a, b } => (dst, iv::bin(x(a), x(b), iv::add)),
+        Op::Sub { dst, a, b } | Op::SubZ { dst, a, b } => (dst, iv::bin(x(a), x(b), iv::sub)),
+        Op::Mul { dst, a, b } if a == b => (dst, iv::un(x(a), iv::square)),
+        Op::Mul { dst, a, b } => (dst, iv::bin(x(a), x(b), iv::mul)),
+        Op::Div { dst, a, b } => (dst, iv::bin(x(a), x(b), iv::div)),
+        Op::Neg { dst, a } => (dst, iv::un(x(a), Enclosure::negated)),
+        Op::Abs { dst, a } => (dst, iv::un(x(a), iv::abs)),
+        Op::Powi { dst, a, n } => (dst, x(a).powi(n)),
+        Op::Sqrt { dst, a } => (dst, iv::un(x(a), iv::sqrt)),
         Op::OddRoot { dst, a, k, odd } => {
             let q = consts[k as usize];
             let q = Enclosure::new(dn(q), up(q), false);
-            (dst, get(r, a).odd_root(q, odd))
+            (dst, x(a).odd_root(q, odd))
         }
-        Op::Powf { dst, a, b } => (dst, bin(a, b, iv::pow_positive_base)),
+        Op::Powf { dst, a, b } => (dst, iv::bin(x(a), x(b), iv::pow_positive_base)),
         Op::Root { dst, .. } => (dst, Enclosure::UNKNOWN),
-        Op::Sin { dst, a } => (dst, get(r, a).sin()),
-        Op::Cos { dst, a } => (dst, get(r, a).cos()),
-        Op::Tan { dst, a } => (dst, un(a, iv::tan)),
-        Op::Asin { dst, a } => (dst, get(r, a).asin()),
-        Op::Acos { dst, a } => (dst, get(r, a).acos()),
-        Op::Atan { dst, a } => (dst, un(a, iv::atan)),
-        Op::Exp { dst, a } => (dst, un(a, iv::exp)),
-        Op::Log { dst, a } => (dst, un(a, iv::ln)),
+        Op::Sin { dst, a } => (dst, x(a).sin()),
+        Op::Cos { dst, a } => (dst, x(a).cos()),
+        Op::Tan { dst, a } => (dst, iv::un(x(a), iv::tan)),
+        Op::Asin { dst, a } => (dst, x(a).asin()),
+        Op::Acos { dst, a } => (dst, x(a).acos()),
+        Op::Atan { dst, a } => (dst, iv::un(x(a), iv::atan)),
+        Op::Exp { dst, a } => (dst, iv::un(x(a), iv::exp)),
+        Op::Log { dst, a } => (dst, iv::un(x(a), iv::ln)),
         // Control instructions are handled by the callers.
         Op::Branch { .. } | Op::Jump { .. } | Op::Ret { .. } | Op::Fail => (0, r[0]),
     }
