@@ -7,8 +7,8 @@ use super::{
 };
 use crate::compile::{compile, CompiledRegion};
 use crate::detect::checker::{
-    Cell as RtCell, Checker, Leg, Manoeuvre, Obstacle as RtObstacle, Placement, Plane, Region,
-    StraightLeg, Target, Vehicle,
+    Bounded, Cell as RtCell, Checker, Leg, Manoeuvre, Obstacle as RtObstacle, Placement, Plane,
+    Rect, Region, StraightLeg, Target, Vehicle,
 };
 use crate::detect::Vect2;
 use nalgebra::{Point2, Point3};
@@ -17,9 +17,7 @@ use serde_json::Value;
 use std::fmt;
 use std::path::Path;
 
-/// The names of the obstacle half-sizes added to a manoeuvre's spec for its area region.
-const WO: &str = "obstacle_hw";
-const HO: &str = "obstacle_hh";
+use super::regions::{area_spec, unsafe_rect, HO, WO};
 
 /// What `corners plan` reports: a waypoint plan (the original format) or a mission.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -118,6 +116,7 @@ impl fmt::Display for MissionReport {
 struct ManoeuvreLeg {
     point: CompiledRegion,
     area: CompiledRegion,
+    rect: Option<Rect>,
     t0: f64,
     t1: f64,
     place: Placement,
@@ -159,11 +158,12 @@ fn range(v: &Value, path: &str) -> Result<[f64; 2], PlanError> {
     Ok(r)
 }
 
-/// The manoeuvre's spec, instantiated, and its point and area regions, compiled.
+/// The manoeuvre's spec, instantiated, its point and area regions, compiled, and the bound of
+/// its swept vehicle.
 fn manoeuvre_regions(
     o: &Obj<'_>,
     base: &Path,
-) -> Result<(CompiledRegion, CompiledRegion), PlanError> {
+) -> Result<(CompiledRegion, CompiledRegion, Option<Rect>), PlanError> {
     let spec_path = match o.req("spec")? {
         Value::String(s) => base.join(s),
         v => {
@@ -234,30 +234,14 @@ fn manoeuvre_regions(
         compile(&r.formula, &r.params).map_err(|e| field_err(&o.sub("spec"), e.to_string()))
     };
     let point = gen(&spec)?;
-    let mut area = spec.clone();
-    for name in [WO, HO] {
-        area.params.push(crate::lang::spec::Param {
-            name: name.into(),
-            assumptions: vec![crate::lang::parse_formula(&format!("{name} > 0"))
-                .map_err(|e| field_err("spec", e.to_string()))?],
-            span: Default::default(),
-        });
-    }
-    let two = |n: &str| {
-        crate::lang::parse_expr(&format!("2*{n}")).map_err(|e| field_err("spec", e.to_string()))
-    };
-    area.obstacle = crate::lang::Shape::Rectangle {
-        w: two(WO)?,
-        h: two(HO)?,
-    };
-    let area = gen(&area)?;
+    let area = gen(&area_spec(&spec).map_err(|e| field_err("spec", e))?)?;
     if area.params != [WO, HO] {
         return Err(field_err(
             &o.sub("spec"),
             "the area region must take only the obstacle half-sizes",
         ));
     }
-    Ok((point, area))
+    Ok((point, area, unsafe_rect(&spec)))
 }
 
 fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
@@ -323,10 +307,11 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
             ))
         }
     };
-    let (point, area) = manoeuvre_regions(&o, base)?;
+    let (point, area, rect) = manoeuvre_regions(&o, base)?;
     Ok(ParsedLeg::Manoeuvre(Box::new(ManoeuvreLeg {
         point,
         area,
+        rect,
         t0,
         t1,
         place: Placement::new(Point2::from(at), heading, plane),
@@ -460,15 +445,29 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
             ParsedLeg::Straight(_) => Ok(None),
         })
         .collect::<Result<_, PlanError>>()?;
-    let rt_legs: Vec<Leg<'_>> = legs
+    // The point regions with the bound of their swept vehicle (the broad phase).
+    let bounded: Vec<Option<Bounded<'_>>> = legs
         .iter()
         .zip(&programs)
         .map(|(l, p)| match (l, p) {
+            (ParsedLeg::Manoeuvre(m), Some((point, _))) => m.rect.map(|rect| Bounded {
+                region: point as &dyn Region,
+                rect,
+            }),
+            _ => None,
+        })
+        .collect();
+    let rt_legs: Vec<Leg<'_>> = legs
+        .iter()
+        .zip(programs.iter().zip(&bounded))
+        .map(|(l, (p, b))| match (l, p) {
             (ParsedLeg::Manoeuvre(m), Some((point, area))) => Leg::Manoeuvre(Manoeuvre {
                 t0: m.t0,
                 t1: m.t1,
                 place: m.place,
-                region: point as &dyn Region,
+                region: b
+                    .as_ref()
+                    .map_or(point as &dyn Region, |b| b as &dyn Region),
                 params: &[],
                 area: Some(area as &dyn Region),
             }),

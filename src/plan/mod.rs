@@ -98,6 +98,7 @@ use serde_json::{Map, Value};
 use std::fmt;
 
 pub mod mission;
+pub mod regions;
 pub use mission::{run_plan_in, Report};
 
 /// The most conflict intervals reported per (segment, cell) pair (more are merged).

@@ -8,9 +8,11 @@
 
 use corners::compile::{compile, CompiledRegion};
 use corners::detect::checker::{
-    Cell, Checker, Leg, Manoeuvre, Obstacle, Placement, Plane, Region, StraightLeg, Target, Vehicle,
+    Bounded, Cell, Checker, Leg, Manoeuvre, Obstacle, Placement, Plane, Region, StraightLeg,
+    Target, Vehicle,
 };
 use corners::detect::Vect2;
+use corners::plan::regions::unsafe_rect;
 use nalgebra::{Point2, Point3};
 
 use crate::rng::Rng;
@@ -39,7 +41,7 @@ const TURNS: [Turn; 2] = [
     },
 ];
 
-fn region(trajectory: &str, area: bool) -> CompiledRegion {
+fn spec_of(trajectory: &str, area: bool) -> corners::lang::Spec {
     let src = format!(
         "{}vehicle rectangle(40, 20)\n{}trajectory\n    {trajectory}\n",
         if area { "param wo > 0, ho > 0\n" } else { "" },
@@ -49,7 +51,11 @@ fn region(trajectory: &str, area: bool) -> CompiledRegion {
             ""
         },
     );
-    let spec = corners::lang::parse(&src, "test.corners").expect("spec parses");
+    corners::lang::parse(&src, "test.corners").expect("spec parses")
+}
+
+fn region(trajectory: &str, area: bool) -> CompiledRegion {
+    let spec = spec_of(trajectory, area);
     let r = corners::region::generate(&spec).expect("region generates");
     compile(&r.formula, &r.params).expect("region compiles")
 }
@@ -322,6 +328,15 @@ fn missions_never_miss_a_conflict_brute_force() {
     let point: Vec<CompiledRegion> = TURNS.iter().map(|t| region(t.spec, false)).collect();
     let area: Vec<CompiledRegion> = TURNS.iter().map(|t| region(t.spec, true)).collect();
     let progs: Vec<_> = point.iter().map(|r| r.program().unwrap()).collect();
+    // The point regions with the bound of their swept vehicle: the broad phase.
+    let bounded: Vec<Bounded> = TURNS
+        .iter()
+        .zip(&progs)
+        .map(|(t, p)| Bounded {
+            region: p as &dyn Region,
+            rect: unsafe_rect(&spec_of(t.spec, false)).expect("a bounded trajectory"),
+        })
+        .collect();
     let area_progs: Vec<_> = area.iter().map(|r| r.program().unwrap()).collect();
     let vehicle_poly = rect_at([0.0, 0.0]).map(Vect2::from);
     let vehicle = Vehicle {
@@ -331,7 +346,7 @@ fn missions_never_miss_a_conflict_brute_force() {
     };
     let mut rng = Rng(0x5eed_c0de_0012_0012);
     let (mut reported, mut brute_hits, mut samples) = (0usize, 0usize, 0usize);
-    let (mut turn_reported, mut turn_near) = (0usize, 0usize);
+    let (mut turn_reported, mut turn_near, mut pruned) = (0usize, 0usize, 0usize);
     let mut scratch = vec![0.0; 4096];
     for case in 0..missions {
         let m = random_mission(&mut rng);
@@ -355,7 +370,7 @@ fn missions_never_miss_a_conflict_brute_force() {
                     t0: window[0],
                     t1: window[1],
                     place: Placement::new(Point2::from(at), heading, Plane::Horizontal { z }),
-                    region: &progs[turn] as &dyn Region,
+                    region: &bounded[turn] as &dyn Region,
                     params: &[],
                     area: Some(&area_progs[turn] as &dyn Region),
                 }),
@@ -401,6 +416,24 @@ fn missions_never_miss_a_conflict_brute_force() {
                 ));
             })
             .unwrap_or_else(|e| panic!("case {case}: {e}"));
+        // Without the broad phase, the narrow phase alone reports at least as much.
+        let mut all = checker;
+        all.broad_phase = false;
+        let mut narrow: Vec<(usize, Target)> = Vec::new();
+        all.check(&mut scratch, |c| narrow.push((c.leg, c.target)))
+            .unwrap_or_else(|e| panic!("case {case}: {e}"));
+        for f in &found {
+            let t = if f.1 < m.n_cells {
+                Target::Cell(f.1)
+            } else {
+                Target::Obstacle(f.1 - m.n_cells)
+            };
+            assert!(
+                narrow.contains(&(f.0, t)),
+                "case {case}: the broad phase added {f:?}"
+            );
+        }
+        pruned += narrow.len() - found.len();
         reported += found.len();
         for (k, leg) in m.legs.iter().enumerate() {
             for (bi, b) in m.bodies.iter().enumerate() {
@@ -514,7 +547,8 @@ fn missions_never_miss_a_conflict_brute_force() {
     eprintln!(
         "{missions} missions: {reported} conflicts reported ({turn_reported} on manoeuvres), \
          {brute_hits} brute-force hits on straight legs in {samples} samples, \
-         {turn_near} unreported manoeuvre pairs near enough to step"
+         {turn_near} unreported manoeuvre pairs near enough to step, \
+         {pruned} narrow-phase reports the broad phase removed"
     );
     assert!(
         brute_hits > 10 * missions

@@ -435,6 +435,39 @@ impl Expr {
     /// A sound enclosure of the value when every symbol lies in the interval `env` gives it;
     /// `None` when none can be given (unset symbol, possible domain violation).
     pub fn eval_interval(&self, env: &dyn Fn(&str) -> Option<Interval>) -> Option<Interval> {
+        self.enclose(env, false)
+    }
+
+    /// A sound enclosure of the values the expression takes where it is defined, when every
+    /// symbol lies in the interval `env` gives it: an even root or `asin`/`acos` whose operand
+    /// is partly outside its domain is taken on the part inside (as the trajectory of a piece
+    /// `y = f(x)` exists only where `f` is defined). `None` as [`Expr::eval_interval`] otherwise.
+    ///
+    /// ```
+    /// use corners_expr::{Expr, Interval};
+    /// // sqrt(1 - x^2) for x in [0.5, 1]: 1 - x^2 rounds outward below 0 at x = 1.
+    /// let e = (Expr::int(1) - Expr::sym("x").powi(2)).sqrt();
+    /// let x = Interval::new(0.5, 1.0).unwrap();
+    /// assert_eq!(e.eval_interval(&|_| Some(x)), None);
+    /// let v = e.eval_interval_defined(&|_| Some(x)).unwrap();
+    /// assert!(v.lo == 0.0 && v.hi >= 0.75_f64.sqrt());
+    /// ```
+    pub fn eval_interval_defined(
+        &self,
+        env: &dyn Fn(&str) -> Option<Interval>,
+    ) -> Option<Interval> {
+        self.enclose(env, true)
+    }
+
+    fn enclose(&self, env: &dyn Fn(&str) -> Option<Interval>, defined: bool) -> Option<Interval> {
+        // The part of `x` inside `[lo, hi]` when `defined`; `None` if none is.
+        let clamp = |x: Interval, lo: f64, hi: f64| -> Option<Interval> {
+            if defined {
+                Interval::new(x.lo.max(lo), x.hi.min(hi))
+            } else {
+                Some(x)
+            }
+        };
         match self {
             Expr::Num(q) => Interval::of_rational(q),
             Expr::Pi => Some(Interval::pi()),
@@ -442,38 +475,41 @@ impl Expr {
             Expr::Add(ts) => {
                 let mut acc = Interval::point(0.0)?;
                 for t in ts {
-                    acc = acc.add(&t.eval_interval(env)?)?;
+                    acc = acc.add(&t.enclose(env, defined)?)?;
                 }
                 Some(acc)
             }
             Expr::Mul(fs) => {
                 let mut acc = Interval::point(1.0)?;
                 for f in fs {
-                    acc = acc.mul(&f.eval_interval(env)?)?;
+                    acc = acc.mul(&f.enclose(env, defined)?)?;
                 }
                 Some(acc)
             }
             Expr::Pow(b, e) => {
-                let base = b.eval_interval(env)?;
+                let base = b.enclose(env, defined)?;
                 match e.as_rational() {
+                    Some(q) if q.denom().to_u64().is_some_and(|d| d % 2 == 0) => {
+                        clamp(base, 0.0, f64::INFINITY)?.pow_rational(q)
+                    }
                     Some(q) => base.pow_rational(q),
                     None => {
                         if base.lo <= 0.0 {
                             return None;
                         }
-                        e.eval_interval(env)?.mul(&base.log()?)?.exp()
+                        e.enclose(env, defined)?.mul(&base.log()?)?.exp()
                     }
                 }
             }
             Expr::Func(f, a) => {
-                let x = a.eval_interval(env)?;
+                let x = a.enclose(env, defined)?;
                 match f {
                     Func::Abs => Some(x.abs()),
                     Func::Sin => x.sin(),
                     Func::Cos => x.cos(),
                     Func::Tan => x.tan(),
-                    Func::Asin => x.asin(),
-                    Func::Acos => x.acos(),
+                    Func::Asin => clamp(x, -1.0, 1.0)?.asin(),
+                    Func::Acos => clamp(x, -1.0, 1.0)?.acos(),
                     Func::Atan => x.atan(),
                     Func::Exp => x.exp(),
                     Func::Log => x.log(),
@@ -485,7 +521,7 @@ impl Expr {
                     match cond.eval_interval(env) {
                         Some(false) => continue,
                         decided => {
-                            let v = value.eval_interval(env)?;
+                            let v = value.enclose(env, defined)?;
                             acc = Some(match acc {
                                 Some(a) => a.hull(&v),
                                 None => v,
@@ -502,7 +538,7 @@ impl Expr {
             Expr::Root { coeffs, index } => {
                 let c = coeffs
                     .iter()
-                    .map(|k| k.eval_interval(env))
+                    .map(|k| k.enclose(env, defined))
                     .collect::<Option<Vec<_>>>()?;
                 crate::root::enclose_root(&c, *index)
             }

@@ -44,7 +44,16 @@ impl Checker<'_> {
             params[np + 1] = (b.hi.y - cy).max(cy - b.lo.y) + e + f64::MIN_POSITIVE;
             verdict(area.is_unsafe(&params[..np + 2], cx, cy, scratch))
         };
+        // The broad phase: the world box of the swept vehicle, when the region bounds it.
+        let near = match (self.broad_phase, m.region.unsafe_box()) {
+            (true, Some(r)) => Some(broad::manoeuvre_box(&m.place, &r)),
+            _ => None,
+        };
+        let far = |b: broad::Aabb| near.is_some_and(|n| n.apart(&b));
         for (i, c) in self.cells.iter().enumerate() {
+            if far(broad::cell_box(c, m.t0, m.t1)) {
+                continue;
+            }
             let (d0, d1) = (m.t0 - c.time, m.t1 - c.time);
             let ends = c.vertices.iter().zip(c.velocities).flat_map(|(p, w)| {
                 [p.linear(*w, d0), p.linear(*w, d1)].map(|q| Point2::new(q.x, q.y))
@@ -65,6 +74,9 @@ impl Checker<'_> {
             }
         }
         for (i, o) in self.obstacles.iter().enumerate() {
+            if far(broad::obstacle_box(o)) {
+                continue;
+            }
             let hit = match o {
                 Obstacle::Point { at, z } => match (m.place.plane, m.area) {
                     (Plane::Horizontal { .. }, None) => {

@@ -87,6 +87,7 @@
 //! assert_eq!((found[1].0, found[1].1, found[1].2.lo), (1, Target::Cell(0), 100.0));
 //! ```
 
+mod broad;
 mod frame;
 mod hull;
 mod manoeuvre;
@@ -94,7 +95,7 @@ mod region;
 mod straight;
 
 pub use frame::{Placement, Plane};
-pub use region::{FnRegion, Region};
+pub use region::{Bounded, FnRegion, Rect, Region};
 
 use crate::program::ProgramError;
 use crate::{DetectError, Interval, IntervalList, Polygon3d, Vect2};
@@ -356,6 +357,9 @@ pub struct Checker<'a> {
     f: f64,
     /// The most a warping cell's sub-window hull may add to the cell on a straight leg.
     pub warp_growth: f64,
+    /// Whether pairs whose world boxes are apart skip the narrow phase (default `true`;
+    /// `false` only to measure or test the broad phase).
+    pub broad_phase: bool,
 }
 
 impl<'a> Checker<'a> {
@@ -520,6 +524,7 @@ impl<'a> Checker<'a> {
             buff,
             f,
             warp_growth: 100.0 * buff,
+            broad_phase: true,
         })
     }
 

@@ -3,6 +3,16 @@
 //! (`corners region --format rust`, or `corners_codegen::build`).
 
 use crate::program::{Program, ProgramError};
+use nalgebra::Point2;
+
+/// A closed rectangle `lo..=hi` in a region's frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rect {
+    /// The least corner.
+    pub lo: Point2<f64>,
+    /// The greatest corner.
+    pub hi: Point2<f64>,
+}
 
 /// A generated region `unsafe(params, xo, yo)` (active-corners paper, Eq. 6).
 pub trait Region {
@@ -19,6 +29,57 @@ pub trait Region {
         yo: f64,
         scratch: &mut [f64],
     ) -> Result<bool, ProgramError>;
+
+    /// A rectangle holding, over the reals, every obstacle point the vehicle meets on the
+    /// trajectory (the swept vehicle, for a point obstacle), with the parameters it is given; `None` when
+    /// unknown or unbounded. The checker's broad phase skips what lies outside it, so it must
+    /// hold the true geometry, not only the region's verdicts. Default: `None`.
+    fn unsafe_box(&self) -> Option<Rect> {
+        None
+    }
+}
+
+/// A region with a known bound of its unsafe set ([`Region::unsafe_box`]), for example the
+/// trajectory's box grown by the vehicle's, computed at plan-load time.
+///
+/// ```
+/// use corners_detect::checker::{Bounded, FnRegion, Rect, Region};
+/// use nalgebra::Point2;
+/// let disc = FnRegion { n_params: 0, f: |_, x, y| x * x + y * y <= 1.0 };
+/// let b = Bounded { region: &disc, rect: Rect { lo: Point2::new(-1.0, -1.0), hi: Point2::new(1.0, 1.0) } };
+/// assert_eq!(b.unsafe_box(), Some(b.rect));
+/// assert_eq!(b.is_unsafe(&[], 0.5, 0.5, &mut []), Ok(true));
+/// ```
+#[derive(Clone, Copy)]
+pub struct Bounded<'r> {
+    /// The region.
+    pub region: &'r dyn Region,
+    /// The bound of its unsafe set.
+    pub rect: Rect,
+}
+
+impl Region for Bounded<'_> {
+    fn n_params(&self) -> usize {
+        self.region.n_params()
+    }
+
+    fn n_scratch(&self) -> usize {
+        self.region.n_scratch()
+    }
+
+    fn is_unsafe(
+        &self,
+        params: &[f64],
+        xo: f64,
+        yo: f64,
+        scratch: &mut [f64],
+    ) -> Result<bool, ProgramError> {
+        self.region.is_unsafe(params, xo, yo, scratch)
+    }
+
+    fn unsafe_box(&self) -> Option<Rect> {
+        Some(self.rect)
+    }
 }
 
 impl Region for Program<'_> {

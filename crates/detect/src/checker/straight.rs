@@ -4,6 +4,13 @@
 use super::*;
 
 impl Checker<'_> {
+    /// The broad phase's margin on straight legs: what the narrow phase may add to a cell (its
+    /// over-approximation), so that skipping changes almost no report (past
+    /// [`MAX_SUB_WINDOWS`] the narrow phase adds more).
+    fn broad_margin(&self) -> f64 {
+        4.0 * self.buff + self.warp_growth
+    }
+
     /// The vehicle reflected (`−V`) and grown by the rounding square for magnitude `mag`.
     pub(super) fn reflected_vehicle(&self, mag: f64) -> Convex<{ MAX_VEHICLE_VERTICES + 4 }> {
         let mut mv = mag;
@@ -44,7 +51,12 @@ impl Checker<'_> {
         let v = Vect2::new((s.to.x - s.from.x) / dt, (s.to.y - s.from.y) / dt);
         let vz = (s.to.z - s.from.z) / dt;
         let start = Vect2::new(s.from.x, s.from.y);
+        let leg = broad::leg_box(s, &self.vehicle, self.broad_margin());
+        let far = |b: broad::Aabb| self.broad_phase && leg.apart(&b);
         for (i, c) in self.cells.iter().enumerate() {
+            if far(broad::cell_box(c, s.t0, s.t1)) {
+                continue;
+            }
             let list = self.straight_cell(k, s, start, v, vz, c, Where::Cell(i))?;
             if !list.is_empty() {
                 sink(Conflict {
@@ -56,6 +68,9 @@ impl Checker<'_> {
             }
         }
         for (i, o) in self.obstacles.iter().enumerate() {
+            if far(broad::obstacle_box(o)) {
+                continue;
+            }
             let one;
             let (vertices, z): (&[Vect2], [f64; 2]) = match o {
                 Obstacle::Point { at, z } => {
@@ -138,6 +153,13 @@ impl Checker<'_> {
                 s.t0 + dt * ((j + 1) as f64) / (subs as f64)
             };
             let h = b - a;
+            // The broad phase per sub-window: the leg's part and the cell's sweep over [a, b].
+            if self.broad_phase && subs > 1 {
+                let leg = broad::sub_leg_box(s, a, b, &self.vehicle, self.broad_margin());
+                if leg.apart(&broad::cell_box(c, a, b)) {
+                    continue;
+                }
+            }
             // The cell's vertices at `a`, and their drift relative to the mean over [a, b].
             let mut pts = [Vect2::ZERO; MAX_POINTS];
             let mut m = 0;
