@@ -13,9 +13,10 @@
 #![allow(missing_docs)]
 
 use corners::detect::checker::{
-    Bounded, Cell, Checker, Leg, Manoeuvre, Obstacle, Placement, Plane, Region, StraightLeg,
-    Vehicle,
+    Bounded, Cell, Checker, Leg, Manoeuvre, Obstacle, Placement, Plane, Region, Scratch,
+    StraightLeg, Vehicle,
 };
+use corners::detect::program::Enclosure;
 use corners::detect::Vect2;
 use corners::plan::regions::ManoeuvreRegions;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -212,8 +213,13 @@ fn bench_checker(c: &mut Criterion) {
     let checker = Checker::new(&legs, &cells, &obstacles, vehicle, 0.1, 1e-3).unwrap();
     let mut narrow = checker;
     narrow.broad_phase = false;
-    let mut scratch = vec![0.0; checker.scratch_len()];
-    let count = |ch: &Checker, scratch: &mut [f64]| {
+    let len = checker.scratch_len();
+    let (mut regs, mut reach) = (vec![Enclosure::UNWRITTEN; len.regs], vec![false; len.reach]);
+    let mut scratch = Scratch {
+        regs: &mut regs,
+        reach: &mut reach,
+    };
+    let count = |ch: &Checker, scratch: &mut Scratch| {
         let mut n = 0usize;
         ch.check(scratch, |_| n += 1).unwrap();
         n

@@ -8,8 +8,9 @@ use super::{
 use crate::compile::{compile, CompiledRegion};
 use crate::detect::checker::{
     Bounded, Cell as RtCell, Checker, Leg, Manoeuvre, Obstacle as RtObstacle, Placement, Plane,
-    Rect, Region, StraightLeg, Target, Vehicle,
+    Rect, Region, Scratch, StraightLeg, Target, Vehicle,
 };
+use crate::detect::program::Enclosure;
 use crate::detect::Vect2;
 use nalgebra::{Point2, Point3};
 use serde::Serialize;
@@ -516,7 +517,12 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
     };
     let checker = Checker::new(&rt_legs, &rt_cells, &rt_obstacles, vehicle, buff, f)
         .map_err(|e| field_err("PLAN.json", e.to_string()))?;
-    let mut scratch = vec![0.0; checker.scratch_len()];
+    let len = checker.scratch_len();
+    let (mut regs, mut reach) = (vec![Enclosure::UNWRITTEN; len.regs], vec![false; len.reach]);
+    let mut scratch = Scratch {
+        regs: &mut regs,
+        reach: &mut reach,
+    };
     let mut conflicts = Vec::new();
     checker
         .check(&mut scratch, |c| {

@@ -8,9 +8,10 @@
 
 use corners::compile::{compile, CompiledRegion};
 use corners::detect::checker::{
-    Bounded, Cell, Checker, Leg, Manoeuvre, Obstacle, Placement, Plane, Region, StraightLeg,
-    Target, Vehicle,
+    Bounded, Cell, Checker, Leg, Manoeuvre, Obstacle, Placement, Plane, Region, Scratch,
+    StraightLeg, Target, Vehicle,
 };
+use corners::detect::program::Enclosure;
 use corners::detect::Vect2;
 use corners::plan::regions::unsafe_rect;
 use nalgebra::{Point2, Point3};
@@ -347,7 +348,11 @@ fn missions_never_miss_a_conflict_brute_force() {
     let mut rng = Rng(0x5eed_c0de_0012_0012);
     let (mut reported, mut brute_hits, mut samples) = (0usize, 0usize, 0usize);
     let (mut turn_reported, mut turn_near, mut pruned) = (0usize, 0usize, 0usize);
-    let mut scratch = vec![0.0; 4096];
+    let (mut regs, mut reach) = (vec![Enclosure::UNWRITTEN; 4096], vec![false; 8192]);
+    let mut scratch = Scratch {
+        regs: &mut regs,
+        reach: &mut reach,
+    };
     for case in 0..missions {
         let m = random_mission(&mut rng);
         let legs: Vec<Leg> = m
@@ -594,7 +599,12 @@ fn placed_verdict(
     }];
     let checker = Checker::new(&legs, &[], &obstacles, Vehicle::POINT, 0.1, 1e-3).unwrap();
     let mut hit = false;
-    checker.check(&mut vec![0.0; 4096], |_| hit = true).unwrap();
+    let (mut regs, mut reach) = (vec![Enclosure::UNWRITTEN; 4096], vec![false; 8192]);
+    let mut scratch = Scratch {
+        regs: &mut regs,
+        reach: &mut reach,
+    };
+    checker.check(&mut scratch, |_| hit = true).unwrap();
     hit
 }
 
@@ -604,7 +614,11 @@ fn a_placed_manoeuvre_is_the_region_of_the_moved_trajectory() {
     let base_area = region("y = x^2/2000 for 0 <= x <= 800", true);
     let (prog, area) = (base.program().unwrap(), base_area.program().unwrap());
     let mut rng = Rng(0xf7a3_e5ee_d000_0001);
-    let mut scratch = vec![0.0; 4096];
+    let (mut regs, mut reach) = (vec![Enclosure::UNWRITTEN; 4096], vec![false; 8192]);
+    let mut scratch = Scratch {
+        regs: &mut regs,
+        reach: &mut reach,
+    };
     let (mut unsafe_points, mut compared) = (0, 0);
     for (a, b) in [(0i32, 0i32), (1500, -700), (-4321, 2500)] {
         // The trajectory turned by k quarter turns about the origin, then moved by (a, b).
@@ -644,7 +658,8 @@ fn a_placed_manoeuvre_is_the_region_of_the_moved_trajectory() {
                 };
                 let (c, s) = (heading.cos().round(), heading.sin().round());
                 let p = [a as f64 + c * u - s * v, b as f64 + s * u + c * v];
-                let truth = |q: [f64; 2], sc: &mut [f64]| exact.eval(&[], q[0], q[1], sc).unwrap();
+                let truth =
+                    |q: [f64; 2], sc: &mut Scratch| exact.is_unsafe(&[], q[0], q[1], sc).unwrap();
                 let here = truth(p, &mut scratch);
                 unsafe_points += usize::from(here);
                 // Near the boundary (within 1e-6), the two may differ by rounding only.

@@ -9,7 +9,7 @@ impl Checker<'_> {
         &self,
         k: usize,
         m: &Manoeuvre<'_>,
-        scratch: &mut [f64],
+        scratch: &mut Scratch<'_>,
         sink: &mut impl FnMut(Conflict<'_>),
     ) -> Result<(), CheckError> {
         let window = [Interval::new(m.t0, m.t1)];
@@ -30,20 +30,21 @@ impl Checker<'_> {
         let mut params = [0.0; MAX_PARAMS];
         params[..np].copy_from_slice(m.params);
         // An obstacle box through the area region: its centre and half-sizes (> 0).
-        let mut boxed = |b: frame::FrameBox, scratch: &mut [f64]| -> Result<bool, CheckError> {
-            let Some(area) = m.area else {
-                return Ok(true); // unreachable: `new` requires it
+        let mut boxed =
+            |b: frame::FrameBox, scratch: &mut Scratch<'_>| -> Result<bool, CheckError> {
+                let Some(area) = m.area else {
+                    return Ok(true); // unreachable: `new` requires it
+                };
+                let (cx, cy) = (0.5 * b.lo.x + 0.5 * b.hi.x, 0.5 * b.lo.y + 0.5 * b.hi.y);
+                // Half-sizes from the centre to the far side, rounded up by an ulp of the
+                // coordinates (the centre itself is rounded).
+                let e = 2.0
+                    * f64::EPSILON
+                    * (cx.abs().max(cy.abs()) + (b.hi.x - b.lo.x) + (b.hi.y - b.lo.y));
+                params[np] = (b.hi.x - cx).max(cx - b.lo.x) + e + f64::MIN_POSITIVE;
+                params[np + 1] = (b.hi.y - cy).max(cy - b.lo.y) + e + f64::MIN_POSITIVE;
+                verdict(area.is_unsafe(&params[..np + 2], cx, cy, scratch))
             };
-            let (cx, cy) = (0.5 * b.lo.x + 0.5 * b.hi.x, 0.5 * b.lo.y + 0.5 * b.hi.y);
-            // Half-sizes from the centre to the far side, rounded up by an ulp of the
-            // coordinates (the centre itself is rounded).
-            let e = 2.0
-                * f64::EPSILON
-                * (cx.abs().max(cy.abs()) + (b.hi.x - b.lo.x) + (b.hi.y - b.lo.y));
-            params[np] = (b.hi.x - cx).max(cx - b.lo.x) + e + f64::MIN_POSITIVE;
-            params[np + 1] = (b.hi.y - cy).max(cy - b.lo.y) + e + f64::MIN_POSITIVE;
-            verdict(area.is_unsafe(&params[..np + 2], cx, cy, scratch))
-        };
         // The broad phase: the world box of the swept vehicle, when the region bounds it.
         let near = match (self.broad_phase, m.region.unsafe_box()) {
             (true, Some(r)) => Some(broad::manoeuvre_box(&m.place, &r)),

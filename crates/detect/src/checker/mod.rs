@@ -51,15 +51,23 @@
 //!   the bounding box; a polygon obstacle adds the corners of its box.
 //!
 //! A region undefined at an obstacle ([`ProgramError::NoBranch`]) counts as a conflict.
-//! Rounding inside the region's own evaluation is the region's business (the conservative
-//! evaluation of issue 11, where the [`Region`] provides it).
+//! Rounding inside the region's own evaluation is the region's business: a compiled
+//! [`Program`](crate::program::Program) is evaluated by
+//! [`Program::eval_conservative`](crate::program::Program::eval_conservative) (outward-rounded
+//! enclosures, issue 11), so its "safe" is a proof over the reals at the point or box it is
+//! given; with the area region that box covers the frame change's rounding (the ulps
+//! above), while a point region alone (no area region) is given the rounded frame point. What
+//! it adds to the
+//! exact region is a band of a few ulps of the coordinates around the region's boundary
+//! (where an atom is undecided), and the whole undecided part of a `root_k` transition.
+//! An [`FnRegion`] is as sound as its function.
 //!
 //! Nothing allocates: polygons are borrowed slices, the grown polygons live in fixed buffers
 //! (cells up to [`MAX_CELL_VERTICES`] vertices, vehicles up to [`MAX_VEHICLE_VERTICES`]), the
-//! registers in a caller-provided scratch slice, and conflicts go to a callback.
+//! registers in a caller-provided [`Scratch`], and conflicts go to a callback.
 //!
 //! ```
-//! use corners_detect::checker::{Checker, Target, FnRegion, Leg, Manoeuvre, Placement, Plane, StraightLeg, Cell, Vehicle};
+//! use corners_detect::checker::{Checker, Target, FnRegion, Leg, Manoeuvre, Placement, Plane, Scratch, StraightLeg, Cell, Vehicle};
 //! use corners_detect::Vect2;
 //! use nalgebra::{Point2, Point3};
 //! // A manoeuvre whose unsafe region is the disc of radius 50 around its start (a hover),
@@ -78,9 +86,8 @@
 //! let vels = [Vect2::new(-5.0, 0.0); 4];
 //! let cells = [Cell { vertices: &square, velocities: &vels, floor: 0.0, ceiling: 10000.0, vertical_speed: 0.0, time: 0.0 }];
 //! let checker = Checker::new(&legs, &cells, &[], Vehicle::POINT, 0.1, 1e-3).unwrap();
-//! let mut scratch = [0.0; 0];
 //! let mut found = Vec::new();
-//! checker.check(&mut scratch, |c| found.push((c.leg, c.target, c.intervals[0]))).unwrap();
+//! checker.check(&mut Scratch::none(), |c| found.push((c.leg, c.target, c.intervals[0]))).unwrap();
 //! // The leg enters the cell at t = 9000/105 (closing at 105 m/s); the hover is in its sweep.
 //! assert_eq!(found.len(), 2);
 //! assert!((found[0].2.lo - 9000.0 / 105.0).abs() < 1e-6 && found[0].2.hi == 100.0);
@@ -95,7 +102,7 @@ mod region;
 mod straight;
 
 pub use frame::{Placement, Plane};
-pub use region::{Bounded, FnRegion, Rect, Region};
+pub use region::{Bounded, FnRegion, Rect, Region, Scratch, ScratchLen};
 
 use crate::program::ProgramError;
 use crate::{DetectError, Interval, IntervalList, Polygon3d, Vect2};
@@ -528,20 +535,19 @@ impl<'a> Checker<'a> {
         })
     }
 
-    /// The scratch length [`Checker::check`] needs: the largest region's.
-    pub fn scratch_len(&self) -> usize {
+    /// The scratch [`Checker::check`] needs: the largest region's.
+    pub fn scratch_len(&self) -> ScratchLen {
         self.legs
             .iter()
             .filter_map(|l| match l {
                 Leg::Manoeuvre(m) => Some(
                     m.region
                         .n_scratch()
-                        .max(m.area.map_or(0, |a| a.n_scratch())),
+                        .max(m.area.map_or(ScratchLen::default(), |a| a.n_scratch())),
                 ),
                 Leg::Straight(_) => None,
             })
-            .max()
-            .unwrap_or(0)
+            .fold(ScratchLen::default(), ScratchLen::max)
     }
 
     /// Checks every leg against every cell and obstacle, in leg then cell then obstacle
@@ -549,7 +555,7 @@ impl<'a> Checker<'a> {
     /// [`Checker::scratch_len`] long. Allocation-free.
     pub fn check(
         &self,
-        scratch: &mut [f64],
+        scratch: &mut Scratch<'_>,
         mut sink: impl FnMut(Conflict<'_>),
     ) -> Result<(), CheckError> {
         for (k, leg) in self.legs.iter().enumerate() {
