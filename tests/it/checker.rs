@@ -4,19 +4,27 @@
 //! intersection (written here, independently of the checker); and the frames: a region placed
 //! by an isometry equals the region generated for the moved trajectory.
 //!
-//! 10,000 missions by default; `CORNERS_HEAVY=1` runs 100,000.
+//! 10,000 missions by default; `CORNERS_HEAVY=1` runs 100,000. Each is also checked under a
+//! counting global allocator (installed here, for the whole `it` binary; it counts only on
+//! the thread that asks): `Checker::check` allocates nothing.
 
 use corners::compile::{compile, CompiledRegion};
 use corners::detect::checker::{
     Bounded, Cell, Checker, Leg, Manoeuvre, Obstacle, Placement, Plane, Region, Scratch,
     StraightLeg, Target, Vehicle,
 };
-use corners::detect::program::Enclosure;
+use corners::detect::program::{Enclosure, Program};
 use corners::detect::Vect2;
 use corners::plan::regions::unsafe_rect;
+use corners_alloc_count::{count_allocations, Counting};
 use nalgebra::{Point2, Point3};
 
 use crate::rng::Rng;
+
+// Counts this thread's allocations where a test asks (`count_allocations`); elsewhere it is
+// the system allocator plus a thread-local flag test per allocation.
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
 
 /// The vehicle: a rectangle 40 wide, 20 high (half-sizes 20, 10), reaching 5 below and above.
 const HW: f64 = 20.0;
@@ -132,6 +140,50 @@ fn seg_dist(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
         (((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / l2).clamp(0.0, 1.0)
     };
     (p[0] - a[0] - r * ex).hypot(p[1] - a[1] - r * ey)
+}
+
+/// The convex hull of `p` (monotone chain; plain f64, for the clearance).
+fn convex_hull(p: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let mut pts = p.to_vec();
+    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    pts.dedup();
+    if pts.len() < 3 {
+        return pts;
+    }
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
+        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    };
+    let mut h: Vec<[f64; 2]> = Vec::new();
+    for pass in 0..2 {
+        let start = h.len();
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &q in iter {
+            while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], q) <= 0.0 {
+                h.pop();
+            }
+            h.push(q);
+        }
+        h.pop();
+    }
+    h
+}
+
+/// The distance between two convex polygons (0 when they meet): the least vertex-to-edge
+/// distance either way.
+fn convex_distance(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    if polygons_meet(a, b, 0.0) {
+        return 0.0;
+    }
+    let one_way = |p: &[[f64; 2]], q: &[[f64; 2]]| {
+        p.iter()
+            .flat_map(|&v| (0..q.len()).map(move |i| seg_dist(v, q[i], q[(i + 1) % q.len()])))
+            .fold(f64::INFINITY, f64::min)
+    };
+    one_way(a, b).min(one_way(b, a))
 }
 
 fn rect_at(c: [f64; 2]) -> [[f64; 2]; 4] {
@@ -311,6 +363,37 @@ fn meets(b: &Body, t: f64, c: [f64; 2], z: [f64; 2]) -> bool {
     polygons_meet(&veh, &poly, 1e-6)
 }
 
+/// The checker's buffer distance in these missions.
+const BUFF: f64 = 0.1;
+
+/// What a warping body's sub-window hulls may add on a straight leg of `dt` (the checker's
+/// `warp_growth`, 100 buff, or past its 64 sub-windows the drift of one): 0 when it translates.
+fn warp_extra(b: &Body, dt: f64) -> f64 {
+    let n = b.vels.len() as f64;
+    let mean = b
+        .vels
+        .iter()
+        .fold([0.0, 0.0], |m, v| [m[0] + v.x / n, m[1] + v.y / n]);
+    let dev = b
+        .vels
+        .iter()
+        .map(|v| (v.x - mean[0]).hypot(v.y - mean[1]))
+        .fold(0.0, f64::max);
+    if b.vels.iter().all(|v| *v == b.vels[0]) {
+        0.0
+    } else {
+        (100.0 * BUFF).max(dev * dt / 64.0) + 1e-9 * dev * dt
+    }
+}
+
+/// The clearance at `t` between the vehicle polygon `veh` (altitudes `z`) and body `b`: the
+/// larger of the horizontal distance to the body's convex hull and the vertical gap.
+fn clearance(b: &Body, t: f64, veh: &[[f64; 2]], z: [f64; 2]) -> f64 {
+    let (poly, lo, hi) = b.at(t);
+    let gap_z = (lo - z[1]).max(z[0] - hi).max(0.0);
+    convex_distance(veh, &convex_hull(&poly)).max(gap_z)
+}
+
 /// The swept bounding box of body `b` over `[t0, t1]` (vertices move linearly).
 fn swept_box(b: &Body, t0: f64, t1: f64) -> [f64; 4] {
     let (p0, _, _) = b.at(t0);
@@ -320,6 +403,66 @@ fn swept_box(b: &Body, t0: f64, t1: f64) -> [f64; 4] {
 
 fn grow(b: [f64; 4], d: f64) -> [f64; 4] {
     [b[0] - d, b[1] + d, b[2] - d, b[3] + d]
+}
+
+/// The checker's view of mission `m`: manoeuvres through the bounded point regions and the
+/// area regions (indexed by turn).
+fn runtime<'a>(
+    m: &'a Mission,
+    bounded: &'a [Bounded<'a>],
+    area_progs: &'a [Program<'a>],
+) -> (Vec<Leg<'a>>, Vec<Cell<'a>>, Vec<Obstacle<'a>>) {
+    let legs: Vec<Leg> = m
+        .legs
+        .iter()
+        .map(|l| match *l {
+            MLeg::Straight(w, a, b) => Leg::Straight(StraightLeg {
+                t0: w[0],
+                t1: w[1],
+                from: Point3::from(a),
+                to: Point3::from(b),
+            }),
+            MLeg::Turn {
+                window,
+                turn,
+                at,
+                heading,
+                z,
+            } => Leg::Manoeuvre(Manoeuvre {
+                t0: window[0],
+                t1: window[1],
+                place: Placement::new(Point2::from(at), heading, Plane::Horizontal { z }),
+                region: &bounded[turn] as &dyn Region,
+                params: &[],
+                area: Some(&area_progs[turn] as &dyn Region),
+            }),
+        })
+        .collect();
+    let cells: Vec<Cell> = m.bodies[..m.n_cells]
+        .iter()
+        .map(|b| Cell {
+            vertices: &b.verts,
+            velocities: &b.vels,
+            floor: b.z[0],
+            ceiling: b.z[1],
+            vertical_speed: b.vsp,
+            time: b.time,
+        })
+        .collect();
+    let obstacles: Vec<Obstacle> = m.bodies[m.n_cells..]
+        .iter()
+        .map(|b| match b.verts.len() {
+            1 => Obstacle::Point {
+                at: Point2::new(b.verts[0].x, b.verts[0].y),
+                z: b.z,
+            },
+            _ => Obstacle::Polygon {
+                vertices: &b.verts,
+                z: b.z,
+            },
+        })
+        .collect();
+    (legs, cells, obstacles)
 }
 
 #[test]
@@ -348,6 +491,7 @@ fn missions_never_miss_a_conflict_brute_force() {
     let mut rng = Rng(0x5eed_c0de_0012_0012);
     let (mut reported, mut brute_hits, mut samples) = (0usize, 0usize, 0usize);
     let (mut turn_reported, mut turn_near, mut pruned) = (0usize, 0usize, 0usize);
+    let (mut worst_straight, mut worst_turn) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
     let (mut regs, mut reach) = (vec![Enclosure::UNWRITTEN; 4096], vec![false; 8192]);
     let mut scratch = Scratch {
         regs: &mut regs,
@@ -355,57 +499,8 @@ fn missions_never_miss_a_conflict_brute_force() {
     };
     for case in 0..missions {
         let m = random_mission(&mut rng);
-        let legs: Vec<Leg> = m
-            .legs
-            .iter()
-            .map(|l| match *l {
-                MLeg::Straight(w, a, b) => Leg::Straight(StraightLeg {
-                    t0: w[0],
-                    t1: w[1],
-                    from: Point3::from(a),
-                    to: Point3::from(b),
-                }),
-                MLeg::Turn {
-                    window,
-                    turn,
-                    at,
-                    heading,
-                    z,
-                } => Leg::Manoeuvre(Manoeuvre {
-                    t0: window[0],
-                    t1: window[1],
-                    place: Placement::new(Point2::from(at), heading, Plane::Horizontal { z }),
-                    region: &bounded[turn] as &dyn Region,
-                    params: &[],
-                    area: Some(&area_progs[turn] as &dyn Region),
-                }),
-            })
-            .collect();
-        let cells: Vec<Cell> = m.bodies[..m.n_cells]
-            .iter()
-            .map(|b| Cell {
-                vertices: &b.verts,
-                velocities: &b.vels,
-                floor: b.z[0],
-                ceiling: b.z[1],
-                vertical_speed: b.vsp,
-                time: b.time,
-            })
-            .collect();
-        let obstacles: Vec<Obstacle> = m.bodies[m.n_cells..]
-            .iter()
-            .map(|b| match b.verts.len() {
-                1 => Obstacle::Point {
-                    at: Point2::new(b.verts[0].x, b.verts[0].y),
-                    z: b.z,
-                },
-                _ => Obstacle::Polygon {
-                    vertices: &b.verts,
-                    z: b.z,
-                },
-            })
-            .collect();
-        let checker = Checker::new(&legs, &cells, &obstacles, vehicle, 0.1, 1e-3)
+        let (legs, cells, obstacles) = runtime(&m, &bounded, &area_progs);
+        let checker = Checker::new(&legs, &cells, &obstacles, vehicle, BUFF, 1e-3)
             .unwrap_or_else(|e| panic!("case {case}: {e}"));
         let mut found: Vec<(usize, usize, Vec<[f64; 2]>)> = Vec::new();
         checker
@@ -421,6 +516,16 @@ fn missions_never_miss_a_conflict_brute_force() {
                 ));
             })
             .unwrap_or_else(|e| panic!("case {case}: {e}"));
+        // The checking loop allocates nothing (the counting allocator of this binary).
+        let (allocs, counted) = count_allocations(|| {
+            let mut n = 0usize;
+            checker.check(&mut scratch, |_| n += 1).map(|()| n)
+        });
+        assert_eq!(
+            (allocs, counted),
+            (0, Ok(found.len())),
+            "case {case}: allocations in Checker::check"
+        );
         // Without the broad phase, the narrow phase alone reports at least as much.
         let mut all = checker;
         all.broad_phase = false;
@@ -447,6 +552,24 @@ fn missions_never_miss_a_conflict_brute_force() {
                     MLeg::Straight(w, a, e) => {
                         for iv in rep.into_iter().flatten() {
                             assert!(w[0] <= iv[0] && iv[0] <= iv[1] && iv[1] <= w[1]);
+                        }
+                        // No false alarm beyond the documented over-approximation: at every
+                        // reported time (sampled) the vehicle is within 3 buff of the body's
+                        // hull, plus a warping cell's sub-window growth, or its slab.
+                        let bound = 3.0 * BUFF + warp_extra(b, w[1] - w[0]) + 1e-6;
+                        for iv in rep.into_iter().flatten() {
+                            for s in 0..=8 {
+                                let t = iv[0] + (iv[1] - iv[0]) * s as f64 / 8.0;
+                                let r = (t - w[0]) / (w[1] - w[0]);
+                                let p: [f64; 3] = std::array::from_fn(|k| a[k] + r * (e[k] - a[k]));
+                                let c =
+                                    clearance(b, t, &rect_at([p[0], p[1]]), [p[2] - VZ, p[2] + VZ]);
+                                worst_straight = worst_straight.max(c - bound + 1e-6);
+                                assert!(
+                                    c <= bound,
+                                    "case {case}: straight leg {k} reports body {bi} at t = {t}, clearance {c} > {bound}"
+                                );
+                            }
                         }
                         // Chunks of 5 s, skipped when the swept boxes are apart; else 0.02 s steps.
                         let chunks = ((w[1] - w[0]) / 5.0).ceil() as usize;
@@ -492,11 +615,43 @@ fn missions_never_miss_a_conflict_brute_force() {
                         heading,
                         z,
                     } => {
+                        let (c, s) = (heading.cos(), heading.sin());
                         if rep.is_some() {
                             turn_reported += 1;
-                            continue; // reported: nothing can be missed
+                            // Nothing can be missed. No false alarm beyond the documented
+                            // over-approximation: the frame box of the body's sweep over the
+                            // window meets the swept vehicle (its slab the vehicle's band).
+                            let (p0, lo0, hi0) = b.at(window[0]);
+                            let (p1, lo1, hi1) = b.at(window[1]);
+                            let frame: Vec<[f64; 2]> = p0
+                                .iter()
+                                .chain(&p1)
+                                .map(|q| {
+                                    let (dx, dy) = (q[0] - at[0], q[1] - at[1]);
+                                    [c * dx + s * dy, -s * dx + c * dy]
+                                })
+                                .collect();
+                            let r = bbox(&frame);
+                            let gap_z = (lo0.min(lo1) - z[1]).max(z[0] - hi0.max(hi1)).max(0.0);
+                            // The swept vehicle sampled every metre of x: the vehicle moves at
+                            // most |(1, f')| <= 1.7 per unit of x, so 0.85 off between samples.
+                            let near = (0..=800)
+                                .map(|i| {
+                                    let x = X_END * i as f64 / 800.0;
+                                    let y = (TURNS[turn].f)(x);
+                                    let dx = (r[0] - (x + HW)).max((x - HW) - r[1]).max(0.0);
+                                    let dy = (r[2] - (y + HH)).max((y - HH) - r[3]).max(0.0);
+                                    dx.hypot(dy)
+                                })
+                                .fold(f64::INFINITY, f64::min);
+                            let lower = (near - 0.85).max(gap_z);
+                            worst_turn = worst_turn.max(lower);
+                            assert!(
+                                lower <= 1e-6,
+                                "case {case}: manoeuvre leg {k} reports body {bi} at clearance {lower}"
+                            );
+                            continue;
                         }
-                        let (c, s) = (heading.cos(), heading.sin());
                         let place = |x: f64| {
                             let y = (TURNS[turn].f)(x);
                             [at[0] + c * x - s * y, at[1] + s * x + c * y]
@@ -553,7 +708,9 @@ fn missions_never_miss_a_conflict_brute_force() {
         "{missions} missions: {reported} conflicts reported ({turn_reported} on manoeuvres), \
          {brute_hits} brute-force hits on straight legs in {samples} samples, \
          {turn_near} unreported manoeuvre pairs near enough to step, \
-         {pruned} narrow-phase reports the broad phase removed"
+         {pruned} narrow-phase reports the broad phase removed; \
+         worst reported clearance: {worst_straight:.3} past the bound (straight legs), \
+         {worst_turn:.3} (manoeuvres, lower bound)"
     );
     assert!(
         brute_hits > 10 * missions
@@ -753,4 +910,12 @@ fn bad_missions_name_the_field() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("legs[0].spec"), "{e}");
+}
+
+#[test]
+fn the_counting_allocator_counts_this_thread() {
+    let (n, v) = count_allocations(|| vec![0u8; 8]);
+    assert!(n >= 1 && v.len() == 8, "{n} allocations counted");
+    let (n, ()) = count_allocations(|| ());
+    assert_eq!(n, 0);
 }
