@@ -62,6 +62,18 @@
 //! (where an atom is undecided), and the whole undecided part of a `root_k` transition.
 //! An [`FnRegion`] is as sound as its function.
 //!
+//! # Broad phase
+//! Before the narrow phase above, a pair is skipped when conservative world boxes say the
+//! two cannot meet during the leg's window ([`Checker::broad_phase`], on by default): a
+//! straight leg's segment grown by the vehicle and by the narrow phase's own
+//! over-approximation (`4·buff + warp_growth`, so that skipping changes almost no report),
+//! and each sub-window of it against a warping cell; a cell's vertices at both ends of the
+//! window (every position between is a convex combination of them); an obstacle's exact box;
+//! a manoeuvre's swept vehicle, when its region bounds it ([`Region::unsafe_box`], e.g. a
+//! [`Bounded`] region with the box computed at plan-load time), placed by the isometry. Each
+//! box is widened by the rounding of its own computation, so a skipped pair is apart over the
+//! reals.
+//!
 //! Nothing allocates: polygons are borrowed slices, the grown polygons live in fixed buffers
 //! (cells up to [`MAX_CELL_VERTICES`] vertices, vehicles up to [`MAX_VEHICLE_VERTICES`]), the
 //! registers in a caller-provided [`Scratch`], and conflicts go to a callback.
