@@ -52,9 +52,11 @@ enum Command {
         #[arg(long)]
         conservative: bool,
     },
-    /// Draw the unsafe region, the trajectory, transition points and notches (SVG or PNG).
+    /// Draw the unsafe region, the trajectory, transition points and notches (SVG or PNG); or a
+    /// whole plan in the world frame.
     Plot {
-        /// A `.corners` spec or a `.json` formula written by `region --format json`.
+        /// A `.corners` spec, a `.json` formula written by `region --format json`, or a plan
+        /// (a `.json` object with `legs` or `waypoints`, docs/plan.md).
         spec: PathBuf,
         /// Instantiate a parameter: NAME=VALUE.
         #[arg(long = "set", value_name = "NAME=VALUE")]
@@ -65,6 +67,10 @@ enum Command {
         /// The window shown (default: from the trajectory and the polygon).
         #[arg(long, num_args = 4, value_names = ["XMIN", "XMAX", "YMIN", "YMAX"], allow_negative_numbers = true)]
         window: Option<Vec<f64>>,
+        /// Plans only: the time of the cells and the vehicle drawn (default: the first
+        /// conflict's start, else the plan's start).
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        at: Option<f64>,
     },
     /// Check with an SMT solver that the formula equals the implicit formulation.
     Verify {
@@ -86,6 +92,16 @@ enum Command {
         /// Seconds per query (at most 1000000).
         #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
         timeout: f64,
+        /// Prove by interval branch and bound instead of SMT (the default for specs with
+        /// sin, exp, pi, ...).
+        #[arg(long)]
+        certificate: bool,
+        /// Certificate: cells may stay undecided only within this distance of the boundary.
+        #[arg(long, value_name = "DELTA", allow_negative_numbers = true)]
+        delta: Option<f64>,
+        /// Certificate: the window of obstacle positions (default: the plot's).
+        #[arg(long, num_args = 4, value_names = ["XMIN", "XMAX", "YMIN", "YMAX"], allow_negative_numbers = true)]
+        window: Option<Vec<f64>>,
     },
     /// Check a flight plan of straight segments against moving weather cells.
     Plan {
@@ -141,9 +157,25 @@ fn run(command: Command) -> Result<(), String> {
             sets,
             output,
             window,
+            at,
         } => {
-            let (spec, region) = spec_and_region(&spec, &sets)?;
             let window = window.map(|w| [w[0], w[1], w[2], w[3]]);
+            if let Some(text) = plan_text(&spec)? {
+                if !sets.is_empty() {
+                    return Err(format!(
+                        "{}: --set is for specs; a plan's manoeuvres take their values from `set` in the plan",
+                        spec.display()
+                    ));
+                }
+                return plot_plan(&spec, &text, &output, at, window);
+            }
+            if at.is_some() {
+                return Err(format!(
+                    "{}: --at is for plans (a .json object with `legs` or `waypoints`)",
+                    spec.display()
+                ));
+            }
+            let (spec, region) = spec_and_region(&spec, &sets)?;
             corners::plot::plot(&spec, &region, &output, window).map_err(|e| e.to_string())
         }
         Command::Verify {
@@ -153,10 +185,32 @@ fn run(command: Command) -> Result<(), String> {
             formula,
             solver,
             timeout,
+            certificate,
+            delta,
+            window,
         } => {
             let (spec, mut region) = spec_and_region(&spec, &sets)?;
             if let Some(path) = formula {
                 region.formula = formula_file(&path, &sets)?;
+            }
+            let smt_unsupported = matches!(
+                corners::verify::smt_queries(&spec, &region),
+                Err(corners::verify::VerifyError::Unsupported(_))
+            );
+            if certificate || (smt_unsupported && dir.is_none()) {
+                let opts = corners::verify::CertificateOptions {
+                    window: window.map(|w| [w[0], w[1], w[2], w[3]]),
+                    delta,
+                    ..Default::default()
+                };
+                let cert =
+                    corners::verify::certify(&spec, &region, &opts).map_err(|e| e.to_string())?;
+                emit(None, &format!("{cert}\n"))?;
+                return if cert.passed() {
+                    Ok(())
+                } else {
+                    Err("not verified: the interval certificate does not hold".into())
+                };
             }
             if let Some(dir) = dir {
                 let queries =
@@ -283,6 +337,46 @@ fn spec_and_region(
 ) -> Result<(corners::lang::Spec, corners::region::Region), String> {
     // A JSON formula is read back through the spec it embeds (`region --format json`).
     corners::load::load_spec(path, &parse_sets(sets)?)
+}
+
+/// The text of `path` when it is a plan: a `.json` file whose object has `legs` or
+/// `waypoints` (a formula file has neither).
+fn plan_text(path: &Path) -> Result<Option<String>, String> {
+    if path
+        .extension()
+        .is_none_or(|e| !e.eq_ignore_ascii_case("json"))
+    {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let is_plan = serde_json::from_str::<serde_json::Value>(&text)
+        .ok()
+        .and_then(|v| {
+            v.as_object()
+                .map(|m| m.contains_key("legs") || m.contains_key("waypoints"))
+        })
+        .unwrap_or(false);
+    Ok(is_plan.then_some(text))
+}
+
+/// `corners plot PLAN.json`: the plan checked as `corners plan` does, then drawn.
+fn plot_plan(
+    path: &Path,
+    text: &str,
+    output: &Path,
+    at: Option<f64>,
+    window: Option<[f64; 4]>,
+) -> Result<(), String> {
+    if at.is_some_and(|t| !t.is_finite()) {
+        return Err("--at: expected a finite time".to_string());
+    }
+    let base = path.parent().unwrap_or(Path::new("."));
+    let located = |e: corners::plan::PlanError| format!("{}: {e}", path.display());
+    let (mission, conflicts) = corners::plan::mission_or_plan(text, base).map_err(located)?;
+    let title = path.display().to_string();
+    corners::plot::plot_mission(&mission, &conflicts, &title, output, at, window)
+        .map_err(|e| e.to_string())
 }
 
 fn emit(output: Option<&Path>, text: &str) -> Result<(), String> {

@@ -1,6 +1,7 @@
 //! Missions: `corners plan` with `"legs"` (straight legs and placed manoeuvres), ground
 //! `"obstacles"` and a `"vehicle"`, checked by [`corners_detect::checker`]. See docs/plan.md.
 
+use super::geodetic::{projection_error, Frame, GeodeticNote, MAX_EXTENT};
 use super::{
     as_obj, field_err, kind, millis, number, parse_cells, vect, vects, write_intervals, Obj,
     PlanError, PlanReport,
@@ -8,7 +9,7 @@ use super::{
 use crate::compile::{compile, CompiledRegion};
 use crate::detect::checker::{
     Bounded, Cell as RtCell, Checker, Leg, Manoeuvre, Obstacle as RtObstacle, Placement, Plane,
-    Rect, Region, Scratch, StraightLeg, Target, Vehicle,
+    Rect, Region, Scratch, ScratchLen, StraightLeg, Target, Vehicle, MAX_PARAMS,
 };
 use crate::detect::program::Enclosure;
 use crate::detect::Vect2;
@@ -80,10 +81,16 @@ pub struct MissionReport {
     pub obstacles: usize,
     /// The conflicts, in leg, then cell, then obstacle order.
     pub conflicts: Vec<MissionConflict>,
+    /// A geodetic plan's frame and projection error.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub geodetic: Option<GeodeticNote>,
 }
 
 impl fmt::Display for MissionReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(g) = &self.geodetic {
+            g.fmt(f)?;
+        }
         if self.conflicts.is_empty() {
             return writeln!(f, "no conflict");
         }
@@ -113,28 +120,42 @@ impl fmt::Display for MissionReport {
     }
 }
 
-/// A manoeuvre leg as read: its regions compiled, and where it is.
-struct ManoeuvreLeg {
-    point: CompiledRegion,
-    area: CompiledRegion,
-    rect: Option<Rect>,
-    t0: f64,
-    t1: f64,
-    place: Placement,
+/// A manoeuvre leg as read: its spec (instantiated), its regions compiled, and where it is.
+pub(crate) struct ManoeuvreLeg {
+    pub(crate) spec: crate::lang::Spec,
+    pub(crate) point: CompiledRegion,
+    pub(crate) area: CompiledRegion,
+    pub(crate) t0: f64,
+    pub(crate) t1: f64,
+    pub(crate) place: Placement,
 }
 
-enum ParsedLeg {
+/// A leg as read.
+pub(crate) enum ParsedLeg {
     Straight(StraightLeg),
     Manoeuvre(Box<ManoeuvreLeg>),
 }
 
-struct ParsedObstacle {
-    name: String,
-    vertices: Vec<Vect2>,
-    z: [f64; 2],
+/// A ground obstacle as read: one vertex for a point.
+pub(crate) struct ParsedObstacle {
+    pub(crate) name: String,
+    pub(crate) vertices: Vec<Vect2>,
+    pub(crate) z: [f64; 2],
 }
 
-fn point3(v: &Value, path: &str) -> Result<[f64; 3], PlanError> {
+/// A parsed, validated mission (a `"legs"` plan): what [`Mission::check`] checks and
+/// `corners plot` draws.
+pub struct Mission {
+    pub(crate) buff: f64,
+    pub(crate) f: f64,
+    pub(crate) legs: Vec<ParsedLeg>,
+    pub(crate) cells: Vec<super::Cell>,
+    pub(crate) obstacles: Vec<ParsedObstacle>,
+    pub(crate) vehicle: (Vec<Vect2>, f64, f64),
+    pub(crate) geodetic: Option<GeodeticNote>,
+}
+
+pub(crate) fn point3(v: &Value, path: &str) -> Result<[f64; 3], PlanError> {
     match v.as_array().map(Vec::as_slice) {
         Some([x, y, z]) => Ok([
             number(x, &format!("{path}[0]"))?,
@@ -159,12 +180,11 @@ fn range(v: &Value, path: &str) -> Result<[f64; 2], PlanError> {
     Ok(r)
 }
 
-/// The manoeuvre's spec, instantiated, its point and area regions, compiled, and the bound of
-/// its swept vehicle.
+/// The manoeuvre's spec, instantiated, and its point and area regions, compiled.
 fn manoeuvre_regions(
     o: &Obj<'_>,
     base: &Path,
-) -> Result<(CompiledRegion, CompiledRegion, Option<Rect>), PlanError> {
+) -> Result<(crate::lang::Spec, CompiledRegion, CompiledRegion), PlanError> {
     let spec_path = match o.req("spec")? {
         Value::String(s) => base.join(s),
         v => {
@@ -242,10 +262,10 @@ fn manoeuvre_regions(
             "the area region must take only the obstacle half-sizes",
         ));
     }
-    Ok((point, area, unsafe_rect(&spec)))
+    Ok((spec, point, area))
 }
 
-fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
+fn parse_leg(v: &Value, k: usize, base: &Path, frame: &Frame) -> Result<ParsedLeg, PlanError> {
     let o = as_obj(v, &format!("legs[{k}]"))?;
     let t0 = o.num("t0")?;
     let t1 = o.num("t1")?;
@@ -260,8 +280,8 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
         return Ok(ParsedLeg::Straight(StraightLeg {
             t0,
             t1,
-            from: Point3::from(point3(o.req("from")?, &o.sub("from"))?),
-            to: Point3::from(point3(o.req("to")?, &o.sub("to"))?),
+            from: Point3::from(frame.xyz(o.req("from")?, &o.sub("from"))?),
+            to: Point3::from(frame.xyz(o.req("to")?, &o.sub("to"))?),
         }));
     }
     o.only(&[
@@ -282,7 +302,7 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
             format!("must not be before t0 = {t0}, found {t1}"),
         ));
     }
-    let at = vect(o.req("at")?, &o.sub("at"))?;
+    let at = frame.xy(o.req("at")?, &o.sub("at"))?;
     let heading = o.num("heading")?.to_radians();
     let plane = match o.opt("plane") {
         None => Plane::Horizontal {
@@ -308,11 +328,11 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
             ))
         }
     };
-    let (point, area, rect) = manoeuvre_regions(&o, base)?;
+    let (spec, point, area) = manoeuvre_regions(&o, base)?;
     Ok(ParsedLeg::Manoeuvre(Box::new(ManoeuvreLeg {
+        spec,
         point,
         area,
-        rect,
         t0,
         t1,
         place: Placement::new(Point2::from(at), heading, plane),
@@ -321,13 +341,28 @@ fn parse_leg(v: &Value, k: usize, base: &Path) -> Result<ParsedLeg, PlanError> {
 
 /// Checks a mission plan (a `"legs"` plan), with manoeuvre specs relative to `base`.
 pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> {
+    parse_mission(text, base)?.check()
+}
+
+/// Parses and validates a mission plan (a `"legs"` plan), with manoeuvre specs relative to
+/// `base`: every spec is read, generated and compiled.
+pub fn parse_mission(text: &str, base: &Path) -> Result<Mission, PlanError> {
     let root: Value = serde_json::from_str(text).map_err(|e| PlanError::Json(e.to_string()))?;
     let top = as_obj(&root, "PLAN.json")?;
     let top = Obj {
         path: String::new(),
         ..top
     };
-    top.only(&["buff", "f", "legs", "cells", "obstacles", "vehicle"])?;
+    top.only(&[
+        "buff",
+        "f",
+        "legs",
+        "cells",
+        "obstacles",
+        "vehicle",
+        "reference",
+    ])?;
+    let frame = Frame::of(&top)?;
     let buff = top.opt_num("buff")?.unwrap_or(super::DEFAULT_BUFF);
     if buff <= 0.0 {
         return Err(field_err("buff", "must be > 0"));
@@ -340,7 +375,7 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
         .array("legs")?
         .iter()
         .enumerate()
-        .map(|(k, v)| parse_leg(v, k, base))
+        .map(|(k, v)| parse_leg(v, k, base, &frame))
         .collect::<Result<_, _>>()?;
     if legs.is_empty() {
         return Err(field_err("legs", "a mission needs at least one leg"));
@@ -363,7 +398,7 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
     }
     let now = window(&legs[0]).0;
     let cells = match top.opt("cells") {
-        Some(_) => parse_cells(&top, now)?,
+        Some(_) => parse_cells(&top, now, &frame)?,
         None => Vec::new(),
     };
     let mut obstacles = Vec::new();
@@ -385,9 +420,9 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
                 }
             };
             let vertices: Vec<Vect2> = match (o.opt("at"), o.opt("vertices")) {
-                (Some(a), None) => vec![Vect2::from(vect(a, &o.sub("at"))?)],
+                (Some(a), None) => vec![Vect2::from(frame.xy(a, &o.sub("at"))?)],
                 (None, Some(vs)) => {
-                    let vs = vects(vs, &o.sub("vertices"))?;
+                    let vs = frame.xys(vs, &o.sub("vertices"))?;
                     if vs.len() < 3 || vs.len() > 64 {
                         return Err(field_err(
                             &o.sub("vertices"),
@@ -430,6 +465,104 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
             (poly, below, above)
         }
     };
+    let mut mission = Mission {
+        buff,
+        f,
+        legs,
+        cells,
+        obstacles,
+        vehicle: (vehicle_poly, below, above),
+        geodetic: None,
+    };
+    if let Frame::Geodetic(enu) = frame {
+        let extent = mission.extent();
+        if extent > MAX_EXTENT {
+            return Err(field_err(
+                "reference",
+                format!(
+                    "the plan reaches {:.1} km from the reference; geodetic plans must stay within {} km",
+                    extent / 1000.0,
+                    MAX_EXTENT / 1000.0
+                ),
+            ));
+        }
+        mission.geodetic = Some(GeodeticNote {
+            reference: [enu.lat0, enu.lon0],
+            extent,
+            projection_error: projection_error(extent),
+        });
+    }
+    Ok(mission)
+}
+
+impl Mission {
+    /// The largest plane distance from the origin of the plan's points: the legs' ends, the
+    /// manoeuvres' placements and the bounded parts of their paths, the cells' vertices at the
+    /// first leg's start and the last leg's end (each vertex moves linearly, and the distance
+    /// is convex), the obstacles.
+    fn extent(&self) -> f64 {
+        let mut r = 0.0_f64;
+        let mut add = |x: f64, y: f64| r = r.max(x.hypot(y));
+        for leg in &self.legs {
+            match leg {
+                ParsedLeg::Straight(s) => {
+                    add(s.from.x, s.from.y);
+                    add(s.to.x, s.to.y);
+                }
+                ParsedLeg::Manoeuvre(m) => {
+                    let t = m.place.iso.translation.vector;
+                    let reach = path_reach(&m.spec);
+                    add(t.x.abs() + reach, t.y.abs() + reach);
+                }
+            }
+        }
+        let (t0, t1) = (self.start(), self.end());
+        for c in &self.cells {
+            for (p, v) in c.vertices.iter().zip(&c.velocities) {
+                for t in [t0, t1] {
+                    add(p[0] + (t - c.time) * v[0], p[1] + (t - c.time) * v[1]);
+                }
+            }
+        }
+        for o in &self.obstacles {
+            for v in &o.vertices {
+                add(v.x, v.y);
+            }
+        }
+        r
+    }
+
+    /// The first leg's start: the mission's clock starts there.
+    pub fn start(&self) -> f64 {
+        leg_window(&self.legs[0])[0]
+    }
+
+    /// The last leg's end.
+    pub fn end(&self) -> f64 {
+        leg_window(&self.legs[self.legs.len() - 1])[1]
+    }
+
+    /// Checks the mission with [`Checker`]: every conflict, by leg and cell or obstacle.
+    pub fn check(&self) -> Result<MissionReport, PlanError> {
+        check_mission(self)
+    }
+}
+
+fn check_mission(mission: &Mission) -> Result<MissionReport, PlanError> {
+    let Mission {
+        buff,
+        f,
+        legs,
+        cells,
+        obstacles,
+        vehicle: (vehicle_poly, below, above),
+        geodetic,
+    } = mission;
+    let (buff, f, below, above) = (*buff, *f, *below, *above);
+    // A geodetic plan's projection error, added to every margin (geodetic.rs).
+    let margin = geodetic.map_or(0.0, |g| g.projection_error);
+    let grown_vehicle = grow_vehicle(vehicle_poly, margin);
+    let vehicle_poly = grown_vehicle.as_ref().unwrap_or(vehicle_poly);
     let programs: Vec<Option<(_, _)>> = legs
         .iter()
         .enumerate()
@@ -446,34 +579,39 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
             ParsedLeg::Straight(_) => Ok(None),
         })
         .collect::<Result<_, PlanError>>()?;
-    // The point regions with the bound of their swept vehicle (the broad phase).
+    // The point regions with the bound of their swept vehicle (the broad phase), grown by
+    // the projection error like every other margin.
     let bounded: Vec<Option<Bounded<'_>>> = legs
         .iter()
         .zip(&programs)
         .map(|(l, p)| match (l, p) {
-            (ParsedLeg::Manoeuvre(m), Some((point, _))) => m.rect.map(|rect| Bounded {
+            (ParsedLeg::Manoeuvre(m), Some((point, _))) => unsafe_rect(&m.spec).map(|r| Bounded {
                 region: point as &dyn Region,
-                rect,
+                rect: grow_rect(r, margin),
             }),
             _ => None,
         })
         .collect();
+    let grown: Vec<Option<GrownArea<'_>>> = programs
+        .iter()
+        .map(|p| p.as_ref().map(|(_, area)| GrownArea { area, margin }))
+        .collect();
     let rt_legs: Vec<Leg<'_>> = legs
         .iter()
-        .zip(programs.iter().zip(&bounded))
-        .map(|(l, (p, b))| match (l, p) {
-            (ParsedLeg::Manoeuvre(m), Some((point, area))) => Leg::Manoeuvre(Manoeuvre {
+        .zip(programs.iter().zip(grown.iter().zip(&bounded)))
+        .map(|(l, (p, (g, b)))| match (l, p, g) {
+            (ParsedLeg::Manoeuvre(m), Some((point, _)), Some(area)) => Leg::Manoeuvre(Manoeuvre {
                 t0: m.t0,
                 t1: m.t1,
-                place: m.place,
+                place: grow_reach(m.place, margin),
                 region: b
                     .as_ref()
                     .map_or(point as &dyn Region, |b| b as &dyn Region),
                 params: &[],
                 area: Some(area as &dyn Region),
             }),
-            (ParsedLeg::Straight(s), _) => Leg::Straight(*s),
-            (ParsedLeg::Manoeuvre(_), None) => unreachable!("every manoeuvre has its programs"),
+            (ParsedLeg::Straight(s), _, _) => Leg::Straight(*s),
+            (ParsedLeg::Manoeuvre(_), _, _) => unreachable!("every manoeuvre has its programs"),
         })
         .collect();
     let cell_data: Vec<(Vec<Vect2>, Vec<Vect2>)> = cells
@@ -511,7 +649,7 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
         })
         .collect();
     let vehicle = Vehicle {
-        polygon: &vehicle_poly,
+        polygon: vehicle_poly,
         below,
         above,
     };
@@ -549,7 +687,140 @@ pub fn run_mission(text: &str, base: &Path) -> Result<MissionReport, PlanError> 
         cells: cells.len(),
         obstacles: obstacles.len(),
         conflicts,
+        geodetic: *geodetic,
     })
+}
+
+/// The largest distance from the frame's origin of the bounded pieces of a manoeuvre's path
+/// (sampled; an unbounded piece matters only near the plan's obstacles and cells, which
+/// count themselves), widened by 1 %.
+fn path_reach(spec: &crate::lang::Spec) -> f64 {
+    let value = |b: &Option<crate::lang::spec::Bound>| {
+        b.as_ref()
+            .and_then(|b| b.value.eval(&[]).ok())
+            .filter(|v| v.is_finite())
+    };
+    let mut r = 0.0_f64;
+    for piece in &spec.pieces {
+        if let (Some(lo), Some(hi)) = (value(&piece.lo), value(&piece.hi)) {
+            for k in 0..=256 {
+                let t = lo + (hi - lo) * k as f64 / 256.0;
+                if let Ok(v) = piece.f.eval(&[(piece.var.name(), t)]) {
+                    if v.is_finite() {
+                        r = r.max(t.hypot(v));
+                    }
+                }
+            }
+        }
+    }
+    1.01 * r
+}
+
+/// A manoeuvre's area region with `margin` added to the obstacle half-sizes (its last two
+/// parameters, rounded up): every obstacle and cell box it evaluates is grown by `margin`.
+struct GrownArea<'a> {
+    area: &'a crate::detect::program::Program<'a>,
+    margin: f64,
+}
+
+impl Region for GrownArea<'_> {
+    fn n_params(&self) -> usize {
+        self.area.n_params()
+    }
+
+    fn n_scratch(&self) -> ScratchLen {
+        Region::n_scratch(self.area)
+    }
+
+    fn is_unsafe(
+        &self,
+        params: &[f64],
+        xo: f64,
+        yo: f64,
+        scratch: &mut Scratch<'_>,
+    ) -> Result<bool, crate::detect::program::ProgramError> {
+        let n = params.len();
+        if self.margin == 0.0 {
+            return self.area.is_unsafe(params, xo, yo, scratch);
+        }
+        if !(2..=MAX_PARAMS).contains(&n) {
+            // Never from the checker (it passes the half-sizes, at most MAX_PARAMS values).
+            return Err(crate::detect::program::ProgramError::ParamCount {
+                expected: self.area.n_params(),
+                found: n,
+            });
+        }
+        let mut p = [0.0; MAX_PARAMS];
+        p[..n].copy_from_slice(params);
+        for h in &mut p[n - 2..n] {
+            let sum = *h + self.margin;
+            *h = sum + 2.0 * f64::EPSILON * sum.abs();
+        }
+        self.area.is_unsafe(&p[..n], xo, yo, scratch)
+    }
+}
+
+/// A rectangle grown by `margin` on every side (rounded up).
+fn grow_rect(r: Rect, margin: f64) -> Rect {
+    if margin == 0.0 {
+        return r;
+    }
+    let m =
+        margin + 4.0 * f64::EPSILON * (margin + r.lo.coords.abs().max() + r.hi.coords.abs().max());
+    Rect {
+        lo: Point2::new(r.lo.x - m, r.lo.y - m),
+        hi: Point2::new(r.hi.x + m, r.hi.y + m),
+    }
+}
+
+/// A side-view manoeuvre's lateral reach grown by `margin` (rounded up).
+fn grow_reach(place: Placement, margin: f64) -> Placement {
+    match place.plane {
+        Plane::Vertical { z0, half_width } if margin > 0.0 => {
+            let w = half_width + margin;
+            Placement {
+                plane: Plane::Vertical {
+                    z0,
+                    half_width: w + 2.0 * f64::EPSILON * w,
+                },
+                ..place
+            }
+        }
+        _ => place,
+    }
+}
+
+/// The vehicle polygon grown by `margin` (none when `margin` is 0): its bounding box (a point
+/// vehicle's is the point) widened by `margin`, rounded up, counterclockwise.
+fn grow_vehicle(poly: &[Vect2], margin: f64) -> Option<Vec<Vect2>> {
+    if margin <= 0.0 {
+        return None;
+    }
+    let (mut lo, mut hi) = (Vect2::new(0.0, 0.0), Vect2::new(0.0, 0.0));
+    if let Some(first) = poly.first() {
+        (lo, hi) = (*first, *first);
+    }
+    for p in poly {
+        lo = Vect2::new(lo.x.min(p.x), lo.y.min(p.y));
+        hi = Vect2::new(hi.x.max(p.x), hi.y.max(p.y));
+    }
+    let up = |v: f64| v + 2.0 * f64::EPSILON * v.abs();
+    let (x0, y0) = (-up(margin - lo.x), -up(margin - lo.y));
+    let (x1, y1) = (up(hi.x + margin), up(hi.y + margin));
+    Some(vec![
+        Vect2::new(x0, y0),
+        Vect2::new(x1, y0),
+        Vect2::new(x1, y1),
+        Vect2::new(x0, y1),
+    ])
+}
+
+/// A leg's time window `[t0, t1]`.
+pub(crate) fn leg_window(l: &ParsedLeg) -> [f64; 2] {
+    match l {
+        ParsedLeg::Straight(s) => [s.t0, s.t1],
+        ParsedLeg::Manoeuvre(m) => [m.t0, m.t1],
+    }
 }
 
 /// `corners plan`: a `"waypoints"` plan as [`super::run_plan`], a `"legs"` plan as a mission
@@ -564,4 +835,59 @@ pub fn run_plan_in(text: &str, base: &Path) -> Result<Report, PlanError> {
     } else {
         super::run_plan(text).map(Report::Plan)
     }
+}
+
+/// A plan as a mission with its conflicts, for `corners plot`: a `"legs"` plan is parsed and
+/// checked as [`run_mission`]; a `"waypoints"` plan as [`super::run_plan`], its segments
+/// becoming straight legs (segment `k` is leg `k`).
+pub fn mission_or_plan(
+    text: &str,
+    base: &Path,
+) -> Result<(Mission, Vec<MissionConflict>), PlanError> {
+    let is_mission = serde_json::from_str::<Value>(text)
+        .ok()
+        .and_then(|v| v.as_object().map(|m| m.contains_key("legs")))
+        .unwrap_or(false);
+    if is_mission {
+        let mission = parse_mission(text, base)?;
+        let report = mission.check()?;
+        return Ok((mission, report.conflicts));
+    }
+    let plan = super::parse_plan(text)?;
+    let report = super::check_plan(&plan)?;
+    let legs = plan
+        .waypoints
+        .windows(2)
+        .map(|w| {
+            ParsedLeg::Straight(StraightLeg {
+                t0: w[0].t,
+                t1: w[1].t,
+                from: Point3::new(w[0].x, w[0].y, w[0].z),
+                to: Point3::new(w[1].x, w[1].y, w[1].z),
+            })
+        })
+        .collect();
+    let conflicts = report
+        .conflicts
+        .into_iter()
+        .map(|c| MissionConflict {
+            leg: c.segment,
+            leg_kind: "straight",
+            target: "cell",
+            index: c.cell,
+            name: c.cell_name,
+            intervals: c.intervals,
+            coarsened: c.coarsened,
+        })
+        .collect();
+    let mission = Mission {
+        buff: plan.buff,
+        f: plan.f,
+        legs,
+        cells: plan.cells,
+        obstacles: Vec::new(),
+        vehicle: (Vec::new(), 0.0, 0.0),
+        geodetic: None,
+    };
+    Ok((mission, conflicts))
 }

@@ -77,10 +77,12 @@ pub fn unsafe_rect(spec: &Spec) -> Option<Rect> {
             let s0 = if k == 0 { a } else { at(k) };
             let s1 = if k + 1 == SLICES { b } else { at(k + 1) };
             let t = Interval::new(s0.min(s1), s0.max(s1))?;
-            let v =
-                piece
-                    .f
-                    .eval_interval_defined(&|s: &str| if s == var { Some(t) } else { None })?;
+            // Where the piece is undefined there is no trajectory: `left_out` is no concern.
+            let left_out = std::cell::Cell::new(false);
+            let v = piece.f.eval_interval_where_defined(
+                &|s: &str| if s == var { Some(t) } else { None },
+                &left_out,
+            )?;
             let (x, y) = match piece.var {
                 Axis::X => (t, v),
                 Axis::Y => (v, t),
