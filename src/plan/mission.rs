@@ -8,9 +8,10 @@ use super::{
 };
 use crate::compile::{compile, CompiledRegion};
 use crate::detect::checker::{
-    Cell as RtCell, Checker, Leg, Manoeuvre, Obstacle as RtObstacle, Placement, Plane, Region,
-    StraightLeg, Target, Vehicle, MAX_PARAMS,
+    Bounded, Cell as RtCell, Checker, Leg, Manoeuvre, Obstacle as RtObstacle, Placement, Plane,
+    Rect, Region, Scratch, ScratchLen, StraightLeg, Target, Vehicle, MAX_PARAMS,
 };
+use crate::detect::program::Enclosure;
 use crate::detect::Vect2;
 use nalgebra::{Point2, Point3};
 use serde::Serialize;
@@ -18,9 +19,7 @@ use serde_json::Value;
 use std::fmt;
 use std::path::Path;
 
-/// The names of the obstacle half-sizes added to a manoeuvre's spec for its area region.
-const WO: &str = "obstacle_hw";
-const HO: &str = "obstacle_hh";
+use super::regions::{area_spec, unsafe_rect, HO, WO};
 
 /// What `corners plan` reports: a waypoint plan (the original format) or a mission.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -256,23 +255,7 @@ fn manoeuvre_regions(
         compile(&r.formula, &r.params).map_err(|e| field_err(&o.sub("spec"), e.to_string()))
     };
     let point = gen(&spec)?;
-    let mut area = spec.clone();
-    for name in [WO, HO] {
-        area.params.push(crate::lang::spec::Param {
-            name: name.into(),
-            assumptions: vec![crate::lang::parse_formula(&format!("{name} > 0"))
-                .map_err(|e| field_err("spec", e.to_string()))?],
-            span: Default::default(),
-        });
-    }
-    let two = |n: &str| {
-        crate::lang::parse_expr(&format!("2*{n}")).map_err(|e| field_err("spec", e.to_string()))
-    };
-    area.obstacle = crate::lang::Shape::Rectangle {
-        w: two(WO)?,
-        h: two(HO)?,
-    };
-    let area = gen(&area)?;
+    let area = gen(&area_spec(&spec).map_err(|e| field_err("spec", e))?)?;
     if area.params != [WO, HO] {
         return Err(field_err(
             &o.sub("spec"),
@@ -596,26 +579,39 @@ fn check_mission(mission: &Mission) -> Result<MissionReport, PlanError> {
             ParsedLeg::Straight(_) => Ok(None),
         })
         .collect::<Result<_, PlanError>>()?;
+    // The point regions with the bound of their swept vehicle (the broad phase), grown by
+    // the projection error like every other margin.
+    let bounded: Vec<Option<Bounded<'_>>> = legs
+        .iter()
+        .zip(&programs)
+        .map(|(l, p)| match (l, p) {
+            (ParsedLeg::Manoeuvre(m), Some((point, _))) => unsafe_rect(&m.spec).map(|r| Bounded {
+                region: point as &dyn Region,
+                rect: grow_rect(r, margin),
+            }),
+            _ => None,
+        })
+        .collect();
     let grown: Vec<Option<GrownArea<'_>>> = programs
         .iter()
         .map(|p| p.as_ref().map(|(_, area)| GrownArea { area, margin }))
         .collect();
     let rt_legs: Vec<Leg<'_>> = legs
         .iter()
-        .zip(programs.iter().zip(&grown))
-        .map(|(l, p)| match (l, p) {
-            (ParsedLeg::Manoeuvre(m), (Some((point, _)), Some(area))) => {
-                Leg::Manoeuvre(Manoeuvre {
-                    t0: m.t0,
-                    t1: m.t1,
-                    place: grow_reach(m.place, margin),
-                    region: point as &dyn Region,
-                    params: &[],
-                    area: Some(area as &dyn Region),
-                })
-            }
-            (ParsedLeg::Straight(s), _) => Leg::Straight(*s),
-            (ParsedLeg::Manoeuvre(_), _) => unreachable!("every manoeuvre has its programs"),
+        .zip(programs.iter().zip(grown.iter().zip(&bounded)))
+        .map(|(l, (p, (g, b)))| match (l, p, g) {
+            (ParsedLeg::Manoeuvre(m), Some((point, _)), Some(area)) => Leg::Manoeuvre(Manoeuvre {
+                t0: m.t0,
+                t1: m.t1,
+                place: grow_reach(m.place, margin),
+                region: b
+                    .as_ref()
+                    .map_or(point as &dyn Region, |b| b as &dyn Region),
+                params: &[],
+                area: Some(area as &dyn Region),
+            }),
+            (ParsedLeg::Straight(s), _, _) => Leg::Straight(*s),
+            (ParsedLeg::Manoeuvre(_), _, _) => unreachable!("every manoeuvre has its programs"),
         })
         .collect();
     let cell_data: Vec<(Vec<Vect2>, Vec<Vect2>)> = cells
@@ -659,7 +655,12 @@ fn check_mission(mission: &Mission) -> Result<MissionReport, PlanError> {
     };
     let checker = Checker::new(&rt_legs, &rt_cells, &rt_obstacles, vehicle, buff, f)
         .map_err(|e| field_err("PLAN.json", e.to_string()))?;
-    let mut scratch = vec![0.0; checker.scratch_len()];
+    let len = checker.scratch_len();
+    let (mut regs, mut reach) = (vec![Enclosure::UNWRITTEN; len.regs], vec![false; len.reach]);
+    let mut scratch = Scratch {
+        regs: &mut regs,
+        reach: &mut reach,
+    };
     let mut conflicts = Vec::new();
     checker
         .check(&mut scratch, |c| {
@@ -727,8 +728,8 @@ impl Region for GrownArea<'_> {
         self.area.n_params()
     }
 
-    fn n_scratch(&self) -> usize {
-        self.area.n_regs()
+    fn n_scratch(&self) -> ScratchLen {
+        Region::n_scratch(self.area)
     }
 
     fn is_unsafe(
@@ -736,11 +737,11 @@ impl Region for GrownArea<'_> {
         params: &[f64],
         xo: f64,
         yo: f64,
-        scratch: &mut [f64],
+        scratch: &mut Scratch<'_>,
     ) -> Result<bool, crate::detect::program::ProgramError> {
         let n = params.len();
         if self.margin == 0.0 {
-            return self.area.eval(params, xo, yo, scratch);
+            return self.area.is_unsafe(params, xo, yo, scratch);
         }
         if !(2..=MAX_PARAMS).contains(&n) {
             // Never from the checker (it passes the half-sizes, at most MAX_PARAMS values).
@@ -755,7 +756,20 @@ impl Region for GrownArea<'_> {
             let sum = *h + self.margin;
             *h = sum + 2.0 * f64::EPSILON * sum.abs();
         }
-        self.area.eval(&p[..n], xo, yo, scratch)
+        self.area.is_unsafe(&p[..n], xo, yo, scratch)
+    }
+}
+
+/// A rectangle grown by `margin` on every side (rounded up).
+fn grow_rect(r: Rect, margin: f64) -> Rect {
+    if margin == 0.0 {
+        return r;
+    }
+    let m =
+        margin + 4.0 * f64::EPSILON * (margin + r.lo.coords.abs().max() + r.hi.coords.abs().max());
+    Rect {
+        lo: Point2::new(r.lo.x - m, r.lo.y - m),
+        hi: Point2::new(r.hi.x + m, r.hi.y + m),
     }
 }
 

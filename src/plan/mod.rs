@@ -99,6 +99,7 @@ use std::fmt;
 
 pub mod geodetic;
 pub mod mission;
+pub mod regions;
 pub use mission::{mission_or_plan, parse_mission, run_plan_in, Mission, MissionConflict, Report};
 
 /// The most conflict intervals reported per (segment, cell) pair (more are merged).

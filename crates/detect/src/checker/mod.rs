@@ -51,15 +51,35 @@
 //!   the bounding box; a polygon obstacle adds the corners of its box.
 //!
 //! A region undefined at an obstacle ([`ProgramError::NoBranch`]) counts as a conflict.
-//! Rounding inside the region's own evaluation is the region's business (the conservative
-//! evaluation of issue 11, where the [`Region`] provides it).
+//! Rounding inside the region's own evaluation is the region's business: a compiled
+//! [`Program`](crate::program::Program) is evaluated by
+//! [`Program::eval_conservative`](crate::program::Program::eval_conservative) (outward-rounded
+//! enclosures, issue 11), so its "safe" is a proof over the reals at the point or box it is
+//! given; with the area region that box covers the frame change's rounding (the ulps
+//! above), while a point region alone (no area region) is given the rounded frame point. What
+//! it adds to the
+//! exact region is a band of a few ulps of the coordinates around the region's boundary
+//! (where an atom is undecided), and the whole undecided part of a `root_k` transition.
+//! An [`FnRegion`] is as sound as its function.
+//!
+//! # Broad phase
+//! Before the narrow phase above, a pair is skipped when conservative world boxes say the
+//! two cannot meet during the leg's window ([`Checker::broad_phase`], on by default): a
+//! straight leg's segment grown by the vehicle and by the narrow phase's own
+//! over-approximation (`4·buff + warp_growth`, so that skipping changes almost no report),
+//! and each sub-window of it against a warping cell; a cell's vertices at both ends of the
+//! window (every position between is a convex combination of them); an obstacle's exact box;
+//! a manoeuvre's swept vehicle, when its region bounds it ([`Region::unsafe_box`], e.g. a
+//! [`Bounded`] region with the box computed at plan-load time), placed by the isometry. Each
+//! box is widened by the rounding of its own computation, so a skipped pair is apart over the
+//! reals.
 //!
 //! Nothing allocates: polygons are borrowed slices, the grown polygons live in fixed buffers
 //! (cells up to [`MAX_CELL_VERTICES`] vertices, vehicles up to [`MAX_VEHICLE_VERTICES`]), the
-//! registers in a caller-provided scratch slice, and conflicts go to a callback.
+//! registers in a caller-provided [`Scratch`], and conflicts go to a callback.
 //!
 //! ```
-//! use corners_detect::checker::{Checker, Target, FnRegion, Leg, Manoeuvre, Placement, Plane, StraightLeg, Cell, Vehicle};
+//! use corners_detect::checker::{Checker, Target, FnRegion, Leg, Manoeuvre, Placement, Plane, Scratch, StraightLeg, Cell, Vehicle};
 //! use corners_detect::Vect2;
 //! use nalgebra::{Point2, Point3};
 //! // A manoeuvre whose unsafe region is the disc of radius 50 around its start (a hover),
@@ -78,15 +98,15 @@
 //! let vels = [Vect2::new(-5.0, 0.0); 4];
 //! let cells = [Cell { vertices: &square, velocities: &vels, floor: 0.0, ceiling: 10000.0, vertical_speed: 0.0, time: 0.0 }];
 //! let checker = Checker::new(&legs, &cells, &[], Vehicle::POINT, 0.1, 1e-3).unwrap();
-//! let mut scratch = [0.0; 0];
 //! let mut found = Vec::new();
-//! checker.check(&mut scratch, |c| found.push((c.leg, c.target, c.intervals[0]))).unwrap();
+//! checker.check(&mut Scratch::none(), |c| found.push((c.leg, c.target, c.intervals[0]))).unwrap();
 //! // The leg enters the cell at t = 9000/105 (closing at 105 m/s); the hover is in its sweep.
 //! assert_eq!(found.len(), 2);
 //! assert!((found[0].2.lo - 9000.0 / 105.0).abs() < 1e-6 && found[0].2.hi == 100.0);
 //! assert_eq!((found[1].0, found[1].1, found[1].2.lo), (1, Target::Cell(0), 100.0));
 //! ```
 
+mod broad;
 mod frame;
 mod hull;
 mod manoeuvre;
@@ -94,7 +114,7 @@ mod region;
 mod straight;
 
 pub use frame::{Placement, Plane};
-pub use region::{FnRegion, Region};
+pub use region::{Bounded, FnRegion, Rect, Region, Scratch, ScratchLen};
 
 use crate::program::ProgramError;
 use crate::{DetectError, Interval, IntervalList, Polygon3d, Vect2};
@@ -356,6 +376,9 @@ pub struct Checker<'a> {
     f: f64,
     /// The most a warping cell's sub-window hull may add to the cell on a straight leg.
     pub warp_growth: f64,
+    /// Whether pairs whose world boxes are apart skip the narrow phase (default `true`;
+    /// `false` only to measure or test the broad phase).
+    pub broad_phase: bool,
 }
 
 impl<'a> Checker<'a> {
@@ -520,23 +543,23 @@ impl<'a> Checker<'a> {
             buff,
             f,
             warp_growth: 100.0 * buff,
+            broad_phase: true,
         })
     }
 
-    /// The scratch length [`Checker::check`] needs: the largest region's.
-    pub fn scratch_len(&self) -> usize {
+    /// The scratch [`Checker::check`] needs: the largest region's.
+    pub fn scratch_len(&self) -> ScratchLen {
         self.legs
             .iter()
             .filter_map(|l| match l {
                 Leg::Manoeuvre(m) => Some(
                     m.region
                         .n_scratch()
-                        .max(m.area.map_or(0, |a| a.n_scratch())),
+                        .max(m.area.map_or(ScratchLen::default(), |a| a.n_scratch())),
                 ),
                 Leg::Straight(_) => None,
             })
-            .max()
-            .unwrap_or(0)
+            .fold(ScratchLen::default(), ScratchLen::max)
     }
 
     /// Checks every leg against every cell and obstacle, in leg then cell then obstacle
@@ -544,7 +567,7 @@ impl<'a> Checker<'a> {
     /// [`Checker::scratch_len`] long. Allocation-free.
     pub fn check(
         &self,
-        scratch: &mut [f64],
+        scratch: &mut Scratch<'_>,
         mut sink: impl FnMut(Conflict<'_>),
     ) -> Result<(), CheckError> {
         for (k, leg) in self.legs.iter().enumerate() {
