@@ -69,9 +69,6 @@ impl Figure {
         lx: i32,
         ty: i32,
     ) -> Result<(), PlotError> {
-        let text = ("sans-serif", 19).into_font();
-        let row = 26;
-        let (sw, sh) = (26, 14);
         let entries = [
             "unsafe region",
             "safe region",
@@ -79,9 +76,9 @@ impl Figure {
             "transition point",
             "notch",
         ];
-        for (k, label) in entries.iter().enumerate() {
-            let y = ty + row * k as i32;
-            let (a, b) = ((lx, y), (lx + sw, y + sh));
+        legend_rows(root, (lx, ty), 19, &entries, |k, a, b| {
+            let (lx, y) = a;
+            let (sw, sh) = (b.0 - a.0, b.1 - a.1);
             match k {
                 0 | 1 => {
                     let c = if k == 0 { UNSAFE } else { SAFE };
@@ -130,20 +127,37 @@ impl Figure {
                     .map_err(draw_err)?;
                 }
             }
-            root.draw(&Text::new(
-                label.to_string(),
-                (lx + sw + 10, y + sh / 2),
-                text.clone()
-                    .into_text_style(root)
-                    .pos(plotters::style::text_anchor::Pos::new(
-                        plotters::style::text_anchor::HPos::Left,
-                        plotters::style::text_anchor::VPos::Center,
-                    )),
-            ))
-            .map_err(draw_err)?;
-        }
-        Ok(())
+            Ok(())
+        })
     }
+}
+
+/// The rows of a legend, top left corner at `(lx, ty)`: for each label, `swatch(k, a, b)`
+/// draws row `k`'s swatch in the box from `a` to `b` (pixels), and the label follows it.
+pub(super) fn legend_rows<DB: DrawingBackend, S: AsRef<str>>(
+    root: &DrawingArea<DB, Shift>,
+    (lx, ty): (i32, i32),
+    font_size: u32,
+    labels: &[S],
+    mut swatch: impl FnMut(usize, (i32, i32), (i32, i32)) -> Result<(), PlotError>,
+) -> Result<(), PlotError> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let text = ("sans-serif", font_size).into_font();
+    let row = 26;
+    let (sw, sh) = (26, 14);
+    for (k, label) in labels.iter().enumerate() {
+        let y = ty + row * k as i32;
+        swatch(k, (lx, y), (lx + sw, y + sh))?;
+        root.draw(&Text::new(
+            label.as_ref().to_string(),
+            (lx + sw + 10, y + sh / 2),
+            text.clone()
+                .into_text_style(root)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .map_err(draw_err)?;
+    }
+    Ok(())
 }
 
 /// The chart of `window` with its plot area exactly at `p` (`right` pixels left for the

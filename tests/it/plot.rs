@@ -5,67 +5,19 @@
 //! pixels checked the same way. Set `CORNERS_PLOT_OUT=DIR` to keep the pictures (SVG and PNG of
 //! every example) for a look.
 
-use corners::expr::Expr;
 use corners::lang::Spec;
 use corners::plot::{self, Figure, PlotError, SAFE, TRAJECTORY, TRANSITION, UNSAFE};
 use corners::region::Region;
 use plotters::style::RGBColor;
 use std::path::{Path, PathBuf};
 
-/// Values for the symbolic examples' parameters (the papers' instances where they give them;
-/// the same as tests/region_oracle.rs).
-fn param_value(file: &str, name: &str) -> Option<&'static str> {
-    match (file, name) {
-        ("acasx_symbolic.corners", "b") => Some("2"),
-        ("uav_symbolic.corners", "r") => Some("2"),
-        ("dubins_symbolic.corners", "w") => Some("1"),
-        ("dubins_symbolic.corners", "h") => Some("1/2"),
-        (_, "R") => Some("10"),
-        (_, "theta") => Some("pi/3"),
-        (_, "p") => Some("3"),
-        (_, "b") => Some("1"),
-        (_, "c") => Some("1/4"),
-        (_, "w") => Some("2"),
-        (_, "h") => Some("1"),
-        (_, "wo") => Some("1/2"),
-        (_, "ho") => Some("1/4"),
-        (_, "r") => Some("1/2"),
-        (_, "k") => Some("3/2"),
-        (_, "a") => Some("3/2"),
-        _ => None,
-    }
-}
+use super::region_oracle;
 
 /// Every `examples/*.corners`, instantiated, with its region: `(file name, spec, region)`.
 fn examples() -> Vec<(String, Spec, Region)> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .expect("examples/")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "corners"))
-        .collect();
-    files.sort();
-    files
+    region_oracle::examples()
         .into_iter()
-        .map(|path| {
-            let name = path.file_name().unwrap().to_string_lossy().into_owned();
-            let src = std::fs::read_to_string(&path).unwrap();
-            let spec = corners::lang::parse(&src, &name).unwrap_or_else(|e| panic!("{e}"));
-            let sets: Vec<(String, Expr)> = spec
-                .params
-                .iter()
-                .map(|p| {
-                    let v = param_value(&name, &p.name)
-                        .unwrap_or_else(|| panic!("{name}: no test value for `{}`", p.name));
-                    (p.name.clone(), corners::lang::parse_expr(v).unwrap())
-                })
-                .collect();
-            let spec = if sets.is_empty() {
-                spec
-            } else {
-                spec.instantiate(&sets)
-                    .unwrap_or_else(|e| panic!("{name}: {e}"))
-            };
+        .map(|(name, spec)| {
             let region = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
             (name, spec, region)
         })
@@ -719,28 +671,40 @@ mod mission {
             .expect("the binary runs")
     }
 
-    #[test]
-    fn the_cli_plots_a_plan_to_png_and_svg_and_names_the_bad_field() {
-        let dir = out_dir("mission-cli");
-        let png = dir.join("mission.png");
-        let out = corners(&[
-            "plot",
-            "examples/missions/mission.json",
-            "-o",
-            png.to_str().unwrap(),
-        ]);
+    /// Runs `corners args`, which must succeed (exit status 0).
+    fn corners_ok(args: &[&str]) {
+        let out = corners(args);
         assert_eq!(
             out.status.code(),
             Some(0),
             "{}",
             String::from_utf8_lossy(&out.stderr)
         );
+    }
+
+    /// Runs `corners args`, which must fail with exit status 1; returns its stderr.
+    fn corners_err(args: &[&str]) -> String {
+        let out = corners(args);
+        assert_eq!(out.status.code(), Some(1));
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    }
+
+    #[test]
+    fn the_cli_plots_a_plan_to_png_and_svg_and_names_the_bad_field() {
+        let dir = out_dir("mission-cli");
+        let png = dir.join("mission.png");
+        corners_ok(&[
+            "plot",
+            "examples/missions/mission.json",
+            "-o",
+            png.to_str().unwrap(),
+        ]);
         assert_eq!(
             std::fs::read(&png).unwrap(),
             figure(None, None).png().unwrap()
         );
         let svg = dir.join("mission.svg");
-        let out = corners(&[
+        corners_ok(&[
             "plot",
             "examples/missions/mission.json",
             "-o",
@@ -748,12 +712,6 @@ mod mission {
             "--at",
             "100",
         ]);
-        assert_eq!(
-            out.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
         let svg = std::fs::read_to_string(&svg).unwrap();
         // Deterministic, and the library's figure.
         assert_eq!(svg, figure(Some(100.0), None).svg().unwrap());
@@ -769,18 +727,16 @@ mod mission {
         let bad = text.replacen("\"t1\": 60,", "", 1);
         let bad_path = missions().join(format!("bad-{}.json", std::process::id()));
         std::fs::write(&bad_path, bad).unwrap();
-        let out = corners(&[
+        let err = corners_err(&[
             "plot",
             bad_path.to_str().unwrap(),
             "-o",
             png.to_str().unwrap(),
         ]);
         std::fs::remove_file(&bad_path).unwrap();
-        assert_eq!(out.status.code(), Some(1));
-        let err = String::from_utf8_lossy(&out.stderr);
         assert!(err.contains("legs[0].t1: missing"), "{err}");
         // `--at` is for plans, `--set` for specs.
-        let out = corners(&[
+        let err = corners_err(&[
             "plot",
             "examples/uav.corners",
             "-o",
@@ -788,9 +744,8 @@ mod mission {
             "--at",
             "3",
         ]);
-        assert_eq!(out.status.code(), Some(1));
-        assert!(String::from_utf8_lossy(&out.stderr).contains("--at is for plans"));
-        let out = corners(&[
+        assert!(err.contains("--at is for plans"));
+        let err = corners_err(&[
             "plot",
             "examples/missions/mission.json",
             "-o",
@@ -798,7 +753,6 @@ mod mission {
             "--set",
             "R=1",
         ]);
-        assert_eq!(out.status.code(), Some(1));
-        assert!(String::from_utf8_lossy(&out.stderr).contains("--set is for specs"));
+        assert!(err.contains("--set is for specs"));
     }
 }

@@ -735,8 +735,9 @@ fn param_value(file: &str, name: &str) -> Option<&'static str> {
     }
 }
 
-/// Every `examples/*.corners`, parsed, with parameters instantiated: `(file name, spec)`.
-fn examples() -> Vec<(String, Spec)> {
+/// Every `examples/*.corners`, parsed, with parameters instantiated: `(file name, spec)`
+/// (shared with the plot suite).
+pub(crate) fn examples() -> Vec<(String, Spec)> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
     let mut files: Vec<_> = std::fs::read_dir(&dir)
         .map(|rd| {

@@ -23,7 +23,6 @@ use crate::plan::mission::ParsedLeg;
 use crate::plan::Mission;
 use draw::px;
 use nalgebra::Point2;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 use window::{pad_window, BBox};
 
 mod picture;

@@ -125,9 +125,6 @@ impl MissionFigure {
         lx: i32,
         ty: i32,
     ) -> Result<(), PlotError> {
-        let text = ("sans-serif", 18).into_font();
-        let row = 26;
-        let (sw, sh) = (26, 14);
         let at = draw::tick_label(self.at);
         let entries = [
             "straight leg".to_string(),
@@ -139,9 +136,9 @@ impl MissionFigure {
             "conflict".to_string(),
             format!("vehicle at t = {at}"),
         ];
-        for (k, label) in entries.iter().enumerate() {
-            let y = ty + row * k as i32;
-            let (a, b) = ((lx, y), (lx + sw, y + sh));
+        draw::legend_rows(root, (lx, ty), 18, &entries, |k, a, b| {
+            let (lx, y) = a;
+            let (sw, sh) = (b.0 - a.0, b.1 - a.1);
             let mid = vec![(lx, y + sh / 2), (lx + sw, y + sh / 2)];
             match k {
                 0 => root.draw(&PathElement::new(mid, LEG.stroke_width(LEG_WIDTH))),
@@ -166,16 +163,8 @@ impl MissionFigure {
                 )),
             }
             .map_err(draw_err)?;
-            root.draw(&Text::new(
-                label.clone(),
-                (lx + sw + 10, y + sh / 2),
-                text.clone()
-                    .into_text_style(root)
-                    .pos(Pos::new(HPos::Left, VPos::Center)),
-            ))
-            .map_err(draw_err)?;
-        }
-        Ok(())
+            Ok(())
+        })
     }
 }
 
