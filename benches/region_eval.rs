@@ -15,6 +15,7 @@
 #![allow(missing_docs)]
 
 use corners::compile::compile;
+use corners::detect::program::Program;
 use corners::expr::Formula;
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 
@@ -55,6 +56,17 @@ fn points(f: &Formula) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// Plain evaluation of the register program at every point: how many are unsafe (an
+/// evaluation error counts as unsafe).
+fn plain_unsafe(program: &Program<'_>, pts: &[(f64, f64)], scratch: &mut [f64]) -> usize {
+    let mut n = 0usize;
+    for &(x, y) in pts {
+        let v = program.eval(&[], black_box(x), black_box(y), scratch);
+        n += v.unwrap_or(true) as usize;
+    }
+    n
+}
+
 fn region_eval(c: &mut Criterion) {
     let mut group = c.benchmark_group("region_eval");
     group.throughput(Throughput::Elements(POINTS as u64));
@@ -81,14 +93,7 @@ fn region_eval(c: &mut Criterion) {
             })
         });
         group.bench_function(BenchmarkId::new("program", name), |b| {
-            b.iter(|| {
-                let mut n = 0usize;
-                for &(x, y) in &pts {
-                    let v = program.eval(&[], black_box(x), black_box(y), &mut scratch);
-                    n += v.unwrap_or(true) as usize;
-                }
-                n
-            })
+            b.iter(|| plain_unsafe(&program, &pts, &mut scratch))
         });
     }
     group.finish();
@@ -111,14 +116,7 @@ fn region_modes(c: &mut Criterion) {
         let mut masks = vec![0u64; program.batch_reach_len()];
         let mut out = vec![false; POINTS];
         group.bench_function(BenchmarkId::new("program", name), |b| {
-            b.iter(|| {
-                let mut n = 0usize;
-                for &(x, y) in &pts {
-                    let v = program.eval(&[], black_box(x), black_box(y), &mut scratch);
-                    n += v.unwrap_or(true) as usize;
-                }
-                n
-            })
+            b.iter(|| plain_unsafe(&program, &pts, &mut scratch))
         });
         group.bench_function(BenchmarkId::new("conservative", name), |b| {
             b.iter(|| {
