@@ -663,55 +663,44 @@ mod mission {
         }
     }
 
-    fn corners(args: &[&str]) -> std::process::Output {
-        Command::new(env!("CARGO_BIN_EXE_corners"))
-            .args(args)
+    /// Runs `corners plot input -o out extra...`: its exit status and its stderr.
+    fn run_plot(input: &str, out: &Path, extra: &[&str]) -> (Option<i32>, String) {
+        let out = Command::new(env!("CARGO_BIN_EXE_corners"))
+            .args(["plot", input, "-o", out.to_str().unwrap()])
+            .args(extra)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             .output()
-            .expect("the binary runs")
-    }
-
-    /// Runs `corners args`, which must succeed (exit status 0).
-    fn corners_ok(args: &[&str]) {
-        let out = corners(args);
-        assert_eq!(
+            .expect("the binary runs");
+        (
             out.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
     }
 
-    /// Runs `corners args`, which must fail with exit status 1; returns its stderr.
-    fn corners_err(args: &[&str]) -> String {
-        let out = corners(args);
-        assert_eq!(out.status.code(), Some(1));
-        String::from_utf8_lossy(&out.stderr).into_owned()
+    /// [`run_plot`], which must succeed (exit status 0).
+    fn plot_ok(input: &str, out: &Path, extra: &[&str]) {
+        let (code, err) = run_plot(input, out, extra);
+        assert_eq!(code, Some(0), "{err}");
+    }
+
+    /// [`run_plot`], which must fail with exit status 1: its stderr.
+    fn plot_err(input: &str, out: &Path, extra: &[&str]) -> String {
+        let (code, err) = run_plot(input, out, extra);
+        assert_eq!(code, Some(1));
+        err
     }
 
     #[test]
     fn the_cli_plots_a_plan_to_png_and_svg_and_names_the_bad_field() {
         let dir = out_dir("mission-cli");
         let png = dir.join("mission.png");
-        corners_ok(&[
-            "plot",
-            "examples/missions/mission.json",
-            "-o",
-            png.to_str().unwrap(),
-        ]);
+        plot_ok("examples/missions/mission.json", &png, &[]);
         assert_eq!(
             std::fs::read(&png).unwrap(),
             figure(None, None).png().unwrap()
         );
         let svg = dir.join("mission.svg");
-        corners_ok(&[
-            "plot",
-            "examples/missions/mission.json",
-            "-o",
-            svg.to_str().unwrap(),
-            "--at",
-            "100",
-        ]);
+        plot_ok("examples/missions/mission.json", &svg, &["--at", "100"]);
         let svg = std::fs::read_to_string(&svg).unwrap();
         // Deterministic, and the library's figure.
         assert_eq!(svg, figure(Some(100.0), None).svg().unwrap());
@@ -727,32 +716,13 @@ mod mission {
         let bad = text.replacen("\"t1\": 60,", "", 1);
         let bad_path = missions().join(format!("bad-{}.json", std::process::id()));
         std::fs::write(&bad_path, bad).unwrap();
-        let err = corners_err(&[
-            "plot",
-            bad_path.to_str().unwrap(),
-            "-o",
-            png.to_str().unwrap(),
-        ]);
+        let err = plot_err(bad_path.to_str().unwrap(), &png, &[]);
         std::fs::remove_file(&bad_path).unwrap();
         assert!(err.contains("legs[0].t1: missing"), "{err}");
         // `--at` is for plans, `--set` for specs.
-        let err = corners_err(&[
-            "plot",
-            "examples/uav.corners",
-            "-o",
-            png.to_str().unwrap(),
-            "--at",
-            "3",
-        ]);
+        let err = plot_err("examples/uav.corners", &png, &["--at", "3"]);
         assert!(err.contains("--at is for plans"));
-        let err = corners_err(&[
-            "plot",
-            "examples/missions/mission.json",
-            "-o",
-            png.to_str().unwrap(),
-            "--set",
-            "R=1",
-        ]);
+        let err = plot_err("examples/missions/mission.json", &png, &["--set", "R=1"]);
         assert!(err.contains("--set is for specs"));
     }
 }
