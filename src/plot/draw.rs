@@ -7,10 +7,10 @@ impl Figure {
         &self,
         root: &DrawingArea<DB, Shift>,
     ) -> Result<(), PlotError> {
-        let p = self.plot;
+        let p = self.frame.plot;
         let (pl, pt) = (p.left as i32, p.top as i32);
         let (pr, pb) = (pl + p.width as i32, pt + p.height as i32);
-        let mut chart = raster_area(root, self.window, p, RIGHT, &self.raster)?;
+        let mut chart = raster_area(root, self.frame.window, p, RIGHT, &self.frame.raster)?;
 
         // Notches: hatch, then outline.
         for n in &self.notches {

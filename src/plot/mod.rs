@@ -31,8 +31,8 @@
 //! let region = corners::region::generate(&spec).unwrap();
 //! let fig = Figure::new(&spec, &region, None).unwrap();
 //! // The raster is the formula at the cell centres.
-//! let (x, y) = fig.cell_centre(fig.raster.width / 2, fig.raster.height / 2);
-//! assert_eq!(fig.raster.get(fig.raster.width / 2, fig.raster.height / 2),
+//! let (x, y) = fig.cell_centre(fig.frame.raster.width / 2, fig.frame.raster.height / 2);
+//! assert_eq!(fig.frame.raster.get(fig.frame.raster.width / 2, fig.frame.raster.height / 2),
 //!            region.formula.eval(&[("xo", x), ("yo", y)]).unwrap());
 //! assert!(fig.svg().unwrap().contains("<svg"));
 //! ```
@@ -192,7 +192,7 @@ pub(super) fn plot_rect(window: [f64; 4]) -> Result<PixelRect, PlotError> {
 
 impl Picture for Figure {
     fn size(&self) -> (u32, u32) {
-        self.size
+        self.frame.size
     }
     fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
         self.draw(root)
@@ -286,12 +286,11 @@ pub struct NotchShape {
     pub hatch: Vec<[(f64, f64); 2]>,
 }
 
-/// Everything a picture shows, computed once and rendered to SVG or PNG.
+/// What every picture is drawn on: the data window, the picture's size, the plot area within
+/// it and the raster of the plot area's cells.
 #[derive(Clone, Debug)]
-pub struct Figure {
-    /// The title (the spec's file name).
-    pub title: String,
-    /// `[xmin, xmax, ymin, ymax]`.
+pub struct Frame {
+    /// `[xmin, xmax, ymin, ymax]`, data coordinates.
     pub window: [f64; 4],
     /// Size of the whole picture, pixels.
     pub size: (u32, u32),
@@ -299,6 +298,54 @@ pub struct Figure {
     pub plot: PixelRect,
     /// The cells of the plot area.
     pub raster: Raster,
+}
+
+impl Frame {
+    /// The frame of `window` with `right` pixels right of the plot area (for the legend); the
+    /// raster has its size but no cells yet.
+    pub(super) fn new(window: [f64; 4], right: u32) -> Result<Frame, PlotError> {
+        let plot = plot_rect(window)?;
+        Ok(Frame {
+            window,
+            size: (LEFT + plot.width + right, TOP + plot.height + BOTTOM),
+            plot,
+            raster: Raster {
+                width: plot.width as usize,
+                height: plot.height as usize,
+                cells: Vec::new(),
+            },
+        })
+    }
+
+    /// The centre of the cell in column `col`, row `row`, in data coordinates.
+    pub fn cell_centre(&self, col: usize, row: usize) -> (f64, f64) {
+        cell_centre(self.window, &self.raster, col, row)
+    }
+
+    /// Data coordinates to picture pixels (not rounded).
+    pub fn to_pixel(&self, p: (f64, f64)) -> (f64, f64) {
+        to_pixel(self.window, self.plot, p)
+    }
+
+    /// The plot area's `[left, right, top, bottom]`, pixels.
+    pub(super) fn plot_bounds(&self) -> [f64; 4] {
+        let p = self.plot;
+        [
+            p.left as f64,
+            (p.left + p.width) as f64,
+            p.top as f64,
+            (p.top + p.height) as f64,
+        ]
+    }
+}
+
+/// Everything a picture shows, computed once and rendered to SVG or PNG.
+#[derive(Clone, Debug)]
+pub struct Figure {
+    /// The title (the spec's file name).
+    pub title: String,
+    /// The window, the picture's size, the plot area and its cells.
+    pub frame: Frame,
     /// The trajectory: polylines in pixels, clipped to the plot area.
     pub trajectory: Vec<Vec<(f64, f64)>>,
     /// The transition points within the window, in data coordinates.
@@ -318,8 +365,7 @@ impl Figure {
             return Err(PlotError::Unset(region.params.clone()));
         }
         let window = window.unwrap_or_else(|| default_window(spec, region));
-        let plot = plot_rect(window)?;
-        let (pw, ph) = (plot.width, plot.height);
+        let frame = Frame::new(window, RIGHT)?;
         let [x0, x1, y0, y1] = window;
         let title = Path::new(&spec.origin.file)
             .file_name()
@@ -328,19 +374,12 @@ impl Figure {
             .unwrap_or_else(|| "corners".to_string());
         let mut fig = Figure {
             title,
-            window,
-            size: (LEFT + pw + RIGHT, TOP + ph + BOTTOM),
-            plot,
-            raster: Raster {
-                width: pw as usize,
-                height: ph as usize,
-                cells: Vec::new(),
-            },
+            frame,
             trajectory: Vec::new(),
             transition_points: Vec::new(),
             notches: Vec::new(),
         };
-        fig.raster = fig.rasterize(region)?;
+        fig.frame.raster = fig.rasterize(region)?;
         fig.trajectory = spec
             .pieces
             .iter()
@@ -359,7 +398,7 @@ impl Figure {
                 .iter()
                 .map(|v| fig.to_pixel((at.0 + v.0, at.1 + v.1)))
                 .collect();
-            let outline = clip_polygon(&placed, fig.plot_bounds());
+            let outline = clip_polygon(&placed, fig.frame.plot_bounds());
             let hatch = hatch(&outline);
             fig.notches.push(NotchShape { at, outline, hatch });
         }
@@ -368,12 +407,12 @@ impl Figure {
 
     /// The centre of the cell in column `col`, row `row`, in data coordinates `(xo, yo)`.
     pub fn cell_centre(&self, col: usize, row: usize) -> (f64, f64) {
-        cell_centre(self.window, &self.raster, col, row)
+        self.frame.cell_centre(col, row)
     }
 
     /// Data coordinates to picture pixels (not rounded).
     pub fn to_pixel(&self, p: (f64, f64)) -> (f64, f64) {
-        to_pixel(self.window, self.plot, p)
+        self.frame.to_pixel(p)
     }
 
     /// The picture as an SVG document.
@@ -386,16 +425,6 @@ impl Figure {
         png_of(self)
     }
 
-    pub(super) fn plot_bounds(&self) -> [f64; 4] {
-        let p = self.plot;
-        [
-            p.left as f64,
-            (p.left + p.width) as f64,
-            p.top as f64,
-            (p.top + p.height) as f64,
-        ]
-    }
-
     /// `region.formula` at every cell centre (rows split over the available cores).
     pub(super) fn rasterize(&self, region: &Region) -> Result<Raster, PlotError> {
         // The compiled program gives `Formula::eval`'s verdicts (crate::compile), which are
@@ -406,8 +435,8 @@ impl Figure {
             .program()
             .map_err(|e| PlotError::Eval(e.to_string()))?;
         par_raster(
-            self.raster.width,
-            self.raster.height,
+            self.frame.raster.width,
+            self.frame.raster.height,
             || vec![0.0; program.n_regs()],
             |scratch, col, row| {
                 let (x, y) = self.cell_centre(col, row);
@@ -419,7 +448,7 @@ impl Figure {
     /// One piece as pixel polylines: sampled densely over its domain within the window,
     /// split where it is undefined, clipped to the plot area.
     pub(super) fn trace_piece(&self, piece: &Piece) -> Vec<Vec<(f64, f64)>> {
-        let [x0, x1, y0, y1] = self.window;
+        let [x0, x1, y0, y1] = self.frame.window;
         let (wlo, whi) = match piece.var {
             Axis::X => (x0, x1),
             Axis::Y => (y0, y1),
@@ -435,7 +464,7 @@ impl Figure {
                 piece_point(piece, t).map(|p| self.to_pixel(p))
             })
             .collect();
-        let lines = clip_polyline(&samples, self.plot_bounds());
+        let lines = clip_polyline(&samples, self.frame.plot_bounds());
         // Thin to about one point per 1.5 pixels (keeping each line's ends).
         lines
             .into_iter()

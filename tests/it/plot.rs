@@ -123,7 +123,7 @@ fn unsafe_at(region: &Region, (x, y): (f64, f64)) -> bool {
 
 /// Cells to compare with the formula: a lattice, and the cells where the raster changes.
 fn probe_cells(fig: &Figure) -> Vec<(usize, usize)> {
-    let r = &fig.raster;
+    let r = &fig.frame.raster;
     let mut cells: Vec<(usize, usize)> = (0..r.height)
         .step_by(11)
         .flat_map(|row| (0..r.width).step_by(11).map(move |col| (col, row)))
@@ -156,10 +156,10 @@ fn check_svg(name: &str, svg: &str, fig: &Figure, region: &Region) {
     assert_eq!(
         (left, top, w, h),
         (
-            fig.plot.left as i64,
-            fig.plot.top as i64,
-            fig.plot.width as i64,
-            fig.plot.height as i64
+            fig.frame.plot.left as i64,
+            fig.frame.plot.top as i64,
+            fig.frame.plot.width as i64,
+            fig.frame.plot.height as i64
         ),
         "{name}: plot area"
     );
@@ -242,10 +242,13 @@ fn check_svg(name: &str, svg: &str, fig: &Figure, region: &Region) {
             }
         }
     }
-    assert_eq!(mask, fig.raster.cells, "{name}: SVG rectangles vs raster");
+    assert_eq!(
+        mask, fig.frame.raster.cells,
+        "{name}: SVG rectangles vs raster"
+    );
     // ... and those are the formula's verdicts at the cell centres.
     for (col, row) in probe_cells(fig) {
-        let c = centre(fig.window, (w, h), col as i64, row as i64);
+        let c = centre(fig.frame.window, (w, h), col as i64, row as i64);
         assert_eq!(
             mask[row * w as usize + col],
             unsafe_at(region, c),
@@ -266,9 +269,9 @@ fn every_example_plots_to_svg_and_agrees_with_the_formula() {
         std::fs::write(dir.join(name.replace(".corners", ".svg")), &svg).unwrap();
         check_svg(name, &svg, &fig, region);
         // Equal scales on both axes.
-        let [x0, x1, y0, y1] = fig.window;
-        let sx = fig.plot.width as f64 / (x1 - x0);
-        let sy = fig.plot.height as f64 / (y1 - y0);
+        let [x0, x1, y0, y1] = fig.frame.window;
+        let sx = fig.frame.plot.width as f64 / (x1 - x0);
+        let sy = fig.frame.plot.height as f64 / (y1 - y0);
         assert!((sx / sy - 1.0).abs() < 0.01, "{name}: scales {sx} vs {sy}");
     }
 }
@@ -294,12 +297,12 @@ fn png_pixels_agree_with_the_formula_and_carry_text() {
         plot::plot(&spec, &region, &path, None).unwrap();
         let (w, h, px) = decode_png(&std::fs::read(&path).unwrap());
         let fig = Figure::new(&spec, &region, None).unwrap();
-        assert_eq!((w, h), fig.size, "{name}");
+        assert_eq!((w, h), fig.frame.size, "{name}");
         let at = |x: u32, y: u32| {
             let i = ((y * w + x) * 3) as usize;
             RGBColor(px[i], px[i + 1], px[i + 2])
         };
-        let p = fig.plot;
+        let p = fig.frame.plot;
         let (mut shaded, mut other) = (0, 0);
         for (col, row) in probe_cells(&fig) {
             let c = at(p.left + col as u32, p.top + row as u32);
@@ -379,7 +382,7 @@ fn explicit_window_and_errors() {
     let exs = examples();
     let (_, spec, region) = exs.iter().find(|(n, _, _)| n == "figure1.corners").unwrap();
     let fig = Figure::new(spec, region, Some([-4.0, 4.0, -6.0, 2.0])).unwrap();
-    assert_eq!((fig.plot.width, fig.plot.height), (600, 600));
+    assert_eq!((fig.frame.plot.width, fig.frame.plot.height), (600, 600));
     assert_eq!(
         fig.notches.iter().filter(|n| !n.outline.is_empty()).count(),
         1
@@ -455,12 +458,12 @@ fn figure1_svg_summary() {
     }
     let mut out = format!(
         "window: {:?}\nsize: {:?}\nplot area: {:?}\nsvg bytes: {}\nunsafe cells: {} of {}\n",
-        fig.window.map(|v| (v * 1e6).round() / 1e6),
-        fig.size,
-        fig.plot,
+        fig.frame.window.map(|v| (v * 1e6).round() / 1e6),
+        fig.frame.size,
+        fig.frame.plot,
         svg.len(),
-        fig.raster.cells.iter().filter(|&&u| u).count(),
-        fig.raster.cells.len(),
+        fig.frame.raster.cells.iter().filter(|&&u| u).count(),
+        fig.frame.raster.cells.len(),
     );
     out += "notches at:";
     for n in &fig.notches {
@@ -507,7 +510,7 @@ mod mission {
         let bytes = fig.png().unwrap();
         std::fs::write(out_dir("mission").join(name), &bytes).unwrap();
         let (w, h, px) = decode_png(&bytes);
-        assert_eq!((w, h), fig.size);
+        assert_eq!((w, h), fig.frame.size);
         // The colours within one pixel of a (pixel) position.
         move |(x, y): (f64, f64)| {
             let (x, y) = (x.round() as i64, y.round() as i64);
@@ -573,10 +576,10 @@ mod mission {
         // A conflict-free part of the plot is the safe colour.
         has((-6000.0, -2000.0), SAFE, "empty sky");
         // Equal scales.
-        let [x0, x1, y0, y1] = fig.window;
+        let [x0, x1, y0, y1] = fig.frame.window;
         let (sx, sy) = (
-            fig.plot.width as f64 / (x1 - x0),
-            fig.plot.height as f64 / (y1 - y0),
+            fig.frame.plot.width as f64 / (x1 - x0),
+            fig.frame.plot.height as f64 / (y1 - y0),
         );
         assert!((sx / sy - 1.0).abs() < 0.01, "scales {sx} vs {sy}");
     }
@@ -599,7 +602,7 @@ mod mission {
         let frame = |(x, y): (f64, f64)| (-(y - 600.0), x + 2000.0);
         let near = pixels(&fig, "uav_turn_zoom.png");
         let (mut unsafe_cells, mut checked) = (0, 0);
-        let r = &fig.raster;
+        let r = &fig.frame.raster;
         for row in (0..r.height).step_by(3) {
             for col in (0..r.width).step_by(3) {
                 let world = fig.cell_centre(col, row);
@@ -608,8 +611,8 @@ mod mission {
                 unsafe_cells += want as usize;
                 // The picture shows it, where nothing is drawn over the cell.
                 let (x, y) = (
-                    fig.plot.left as f64 + col as f64 + 0.5,
-                    fig.plot.top as f64 + row as f64 + 0.5,
+                    fig.frame.plot.left as f64 + col as f64 + 0.5,
+                    fig.frame.plot.top as f64 + row as f64 + 0.5,
                 );
                 let got = near((x - 0.5, y - 0.5));
                 if got.iter().all(|c| *c == got[0]) && (got[0] == UNSAFE || got[0] == SAFE) {
@@ -654,7 +657,7 @@ mod mission {
             // The middle of an edge of each cell at the figure's time, if in the window.
             let (a, b) = (c.vertices[0], c.vertices[1]);
             let m = fig.to_pixel(((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0));
-            let p = fig.plot;
+            let p = fig.frame.plot;
             if m.0 < p.left as f64 + 2.0 || m.0 > (p.left + p.width) as f64 - 2.0 {
                 continue;
             }

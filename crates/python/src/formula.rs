@@ -542,8 +542,8 @@ impl Formula {
         let fig = py
             .detach(|| corners::plot::Figure::new(spec, region, window))
             .map_err(|e| RegionError::new_err(format!("{}: {e}", self.state.name)))?;
-        let [x0, x1, y0, y1] = fig.window;
-        let p = fig.plot;
+        let [x0, x1, y0, y1] = fig.frame.window;
+        let p = fig.frame.plot;
         let data = |(px, py): (f64, f64)| {
             (
                 x0 + (px - p.left as f64) / p.width as f64 * (x1 - x0),
@@ -553,9 +553,10 @@ impl Formula {
         let d = PyDict::new(py);
         d.set_item("window", (x0, x1, y0, y1))?;
         let rows: Vec<Vec<bool>> = fig
+            .frame
             .raster
             .cells
-            .chunks(fig.raster.width.max(1))
+            .chunks(fig.frame.raster.width.max(1))
             .map(|r| r.to_vec())
             .collect();
         d.set_item("raster", rows)?;

@@ -98,14 +98,9 @@ pub struct MissionFigure {
     pub title: String,
     /// The time of the cells and the vehicle drawn.
     pub at: f64,
-    /// `[xmin, xmax, ymin, ymax]`, world coordinates.
-    pub window: [f64; 4],
-    /// Size of the whole picture, pixels.
-    pub size: (u32, u32),
-    /// Where the plot area is.
-    pub plot: PixelRect,
-    /// The union of the horizontal manoeuvres' regions, placed in the world.
-    pub raster: Raster,
+    /// The window (world coordinates), the picture's size, the plot area, and its raster: the
+    /// union of the horizontal manoeuvres' regions, placed in the world.
+    pub frame: Frame,
     /// Straight legs: pixel polylines (clipped).
     pub legs: Vec<Vec<(f64, f64)>>,
     /// The parts of straight legs flown during a conflict interval: pixel polylines.
@@ -371,24 +366,14 @@ impl MissionFigure {
             Some(w) => w,
             None => pad_window([bbox.x0, bbox.x1, bbox.y0, bbox.y1]),
         };
-        let plot = plot_rect(window)?;
+        let frame = Frame::new(window, MISSION_RIGHT)?;
         let name = Path::new(title)
             .file_name()
             .map_or_else(|| title.to_string(), |n| n.to_string_lossy().into_owned());
         let mut fig = MissionFigure {
             title: format!("{name} at t = {}", draw::tick_label(at)),
             at,
-            window,
-            size: (
-                LEFT + plot.width + MISSION_RIGHT,
-                TOP + plot.height + BOTTOM,
-            ),
-            plot,
-            raster: Raster {
-                width: plot.width as usize,
-                height: plot.height as usize,
-                cells: Vec::new(),
-            },
+            frame,
             legs: Vec::new(),
             conflict_parts: Vec::new(),
             paths: Vec::new(),
@@ -397,7 +382,7 @@ impl MissionFigure {
             obstacles,
             vehicle: None,
         };
-        let bounds = fig.plot_bounds();
+        let bounds = fig.frame.plot_bounds();
         let pixels = |pts: &[(f64, f64)]| -> Vec<Option<(f64, f64)>> {
             pts.iter().map(|&p| Some(fig.to_pixel(p))).collect()
         };
@@ -449,7 +434,7 @@ impl MissionFigure {
                 ..c
             })
             .collect();
-        let (win, rect) = (fig.window, fig.plot);
+        let (win, rect) = (fig.frame.window, fig.frame.plot);
         for c in &mut fig.cells {
             let mut ring: Vec<Option<(f64, f64)>> = c
                 .vertices
@@ -464,28 +449,18 @@ impl MissionFigure {
         fig.paths = paths;
         fig.corridors = corridors;
         fig.vehicle = vehicle;
-        fig.raster = fig.rasterize(mission)?;
+        fig.frame.raster = fig.rasterize(mission)?;
         Ok(fig)
     }
 
     /// World coordinates to picture pixels (not rounded).
     pub fn to_pixel(&self, p: (f64, f64)) -> (f64, f64) {
-        to_pixel(self.window, self.plot, p)
+        self.frame.to_pixel(p)
     }
 
     /// The centre of the cell in column `col`, row `row`, in world coordinates.
     pub fn cell_centre(&self, col: usize, row: usize) -> (f64, f64) {
-        cell_centre(self.window, &self.raster, col, row)
-    }
-
-    fn plot_bounds(&self) -> [f64; 4] {
-        let p = self.plot;
-        [
-            p.left as f64,
-            (p.left + p.width) as f64,
-            p.top as f64,
-            (p.top + p.height) as f64,
-        ]
+        self.frame.cell_centre(col, row)
     }
 
     /// The horizontal manoeuvres' regions at every cell centre, each centre moved into the
@@ -505,8 +480,8 @@ impl MissionFigure {
         }
         let n_regs = placed.iter().map(|p| p.1.n_regs()).max().unwrap_or(0);
         par_raster(
-            self.raster.width,
-            self.raster.height,
+            self.frame.raster.width,
+            self.frame.raster.height,
             || vec![0.0; n_regs],
             |scratch, col, row| {
                 let (x, y) = self.cell_centre(col, row);

@@ -4,10 +4,16 @@ use super::*;
 
 impl MissionFigure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
-        let p = self.plot;
+        let p = self.frame.plot;
         let (pl, pt) = (p.left as i32, p.top as i32);
         let (pr, pb) = (pl + p.width as i32, pt + p.height as i32);
-        let mut chart = draw::raster_area(root, self.window, p, MISSION_RIGHT, &self.raster)?;
+        let mut chart = draw::raster_area(
+            root,
+            self.frame.window,
+            p,
+            MISSION_RIGHT,
+            &self.frame.raster,
+        )?;
         let colour = |conflict: bool, normal: RGBColor| if conflict { CONFLICT } else { normal };
         let closed = |pts: &[(f64, f64)]| {
             let mut v: Vec<(i32, i32)> = pts.iter().map(|&q| px(q)).collect();
@@ -25,7 +31,7 @@ impl MissionFigure {
                 .map_err(draw_err)?;
             }
         }
-        let bounds = self.plot_bounds();
+        let bounds = self.frame.plot_bounds();
         for c in &self.cells {
             let col = colour(c.conflict, CELL);
             for line in &c.outline {
@@ -170,7 +176,7 @@ impl MissionFigure {
 
 impl Picture for MissionFigure {
     fn size(&self) -> (u32, u32) {
-        self.size
+        self.frame.size
     }
     fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
         self.draw(root)
