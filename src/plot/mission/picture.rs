@@ -4,10 +4,16 @@ use super::*;
 
 impl MissionFigure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
-        let p = self.plot;
+        let p = self.frame.plot;
         let (pl, pt) = (p.left as i32, p.top as i32);
         let (pr, pb) = (pl + p.width as i32, pt + p.height as i32);
-        let mut chart = draw::raster_area(root, self.window, p, MISSION_RIGHT, &self.raster)?;
+        let mut chart = draw::raster_area(
+            root,
+            self.frame.window,
+            p,
+            MISSION_RIGHT,
+            &self.frame.raster,
+        )?;
         let colour = |conflict: bool, normal: RGBColor| if conflict { CONFLICT } else { normal };
         let closed = |pts: &[(f64, f64)]| {
             let mut v: Vec<(i32, i32)> = pts.iter().map(|&q| px(q)).collect();
@@ -25,7 +31,7 @@ impl MissionFigure {
                 .map_err(draw_err)?;
             }
         }
-        let bounds = self.plot_bounds();
+        let bounds = self.frame.plot_bounds();
         for c in &self.cells {
             let col = colour(c.conflict, CELL);
             for line in &c.outline {
@@ -125,9 +131,6 @@ impl MissionFigure {
         lx: i32,
         ty: i32,
     ) -> Result<(), PlotError> {
-        let text = ("sans-serif", 18).into_font();
-        let row = 26;
-        let (sw, sh) = (26, 14);
         let at = draw::tick_label(self.at);
         let entries = [
             "straight leg".to_string(),
@@ -139,9 +142,9 @@ impl MissionFigure {
             "conflict".to_string(),
             format!("vehicle at t = {at}"),
         ];
-        for (k, label) in entries.iter().enumerate() {
-            let y = ty + row * k as i32;
-            let (a, b) = ((lx, y), (lx + sw, y + sh));
+        draw::legend_rows(root, (lx, ty), 18, &entries, |k, a, b| {
+            let (lx, y) = a;
+            let (sw, sh) = (b.0 - a.0, b.1 - a.1);
             let mid = vec![(lx, y + sh / 2), (lx + sw, y + sh / 2)];
             match k {
                 0 => root.draw(&PathElement::new(mid, LEG.stroke_width(LEG_WIDTH))),
@@ -166,22 +169,14 @@ impl MissionFigure {
                 )),
             }
             .map_err(draw_err)?;
-            root.draw(&Text::new(
-                label.clone(),
-                (lx + sw + 10, y + sh / 2),
-                text.clone()
-                    .into_text_style(root)
-                    .pos(Pos::new(HPos::Left, VPos::Center)),
-            ))
-            .map_err(draw_err)?;
-        }
-        Ok(())
+            Ok(())
+        })
     }
 }
 
 impl Picture for MissionFigure {
     fn size(&self) -> (u32, u32) {
-        self.size
+        self.frame.size
     }
     fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
         self.draw(root)
