@@ -538,12 +538,7 @@ impl<'a> Program<'a> {
         yo: f64,
         scratch: &mut [f64],
     ) -> Result<bool, ProgramError> {
-        if params.len() != self.n_params {
-            return Err(ProgramError::ParamCount {
-                expected: self.n_params,
-                found: params.len(),
-            });
-        }
+        check_param_count(self.n_params, params)?;
         let found = scratch.len();
         let r = scratch
             .get_mut(..self.n_regs)
@@ -677,6 +672,18 @@ fn run(code: &[Op], consts: &[f64], r: &mut [f64]) -> Result<bool, ProgramError>
 
 /// The elementary functions: std's with the `std` feature, `libm`'s without.
 mod math;
+
+/// [`ProgramError::ParamCount`] unless `params` holds the `expected` number of values.
+pub(crate) fn check_param_count(expected: usize, params: &[f64]) -> Result<(), ProgramError> {
+    if params.len() == expected {
+        Ok(())
+    } else {
+        Err(ProgramError::ParamCount {
+            expected,
+            found: params.len(),
+        })
+    }
+}
 
 #[cfg(test)]
 mod tests;

@@ -181,12 +181,7 @@ impl Region for FnRegion {
         yo: f64,
         _scratch: &mut Scratch<'_>,
     ) -> Result<bool, ProgramError> {
-        if params.len() != self.n_params {
-            return Err(ProgramError::ParamCount {
-                expected: self.n_params,
-                found: params.len(),
-            });
-        }
+        crate::program::check_param_count(self.n_params, params)?;
         Ok((self.f)(params, xo, yo))
     }
 }

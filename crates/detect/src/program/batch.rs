@@ -17,7 +17,7 @@
 //! that reach the writer. Constants in registers of their own are loaded once per call. Costly
 //! operations (roots, `sin`, `powf`, ...) run only for the lanes that reach them.
 
-use super::{math, Cmp, Op, Program, ProgramError};
+use super::{check_param_count, math, Cmp, Op, Program, ProgramError};
 use crate::roots::{sign_change_root, MAX_DEGREE};
 
 /// Obstacles per batch: one bit of a `u64` mask each.
@@ -75,12 +75,7 @@ impl Program<'_> {
         reach: &mut [u64],
     ) -> Result<(), BatchError> {
         let arg = |error| BatchError { index: 0, error };
-        if params.len() != self.n_params {
-            return Err(arg(ProgramError::ParamCount {
-                expected: self.n_params,
-                found: params.len(),
-            }));
-        }
+        check_param_count(self.n_params, params).map_err(arg)?;
         if xo.len() != out.len() || yo.len() != out.len() {
             return Err(arg(ProgramError::LengthMismatch {
                 xo: xo.len(),

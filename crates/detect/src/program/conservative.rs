@@ -38,7 +38,7 @@
 //! widening three); an undecided branch adds two passes over the code. See `BENCHMARKS.md`
 //! for the measured ratio.
 
-use super::{Cmp, Op, Program, ProgramError};
+use super::{check_param_count, Cmp, Op, Program, ProgramError};
 
 pub use corners_interval::Enclosure;
 use corners_interval::{self as iv, dn, up};
@@ -105,12 +105,7 @@ impl Program<'_> {
         regs: &mut [Enclosure],
         reach: &mut [bool],
     ) -> Result<bool, ProgramError> {
-        if params.len() != self.n_params {
-            return Err(ProgramError::ParamCount {
-                expected: self.n_params,
-                found: params.len(),
-            });
-        }
+        check_param_count(self.n_params, params)?;
         let too_small =
             |needed: usize, found: usize| ProgramError::ScratchTooSmall { needed, found };
         let (n_regs, n_code) = (self.n_regs, self.conservative_reach_len());
