@@ -45,29 +45,13 @@ fn reached_at(
 ) -> Option<(usize, bool)> {
     let mut undecided = false;
     for (k, piece) in spec.pieces.iter().enumerate() {
-        let f = piece.f.subs(piece.var.name(), t);
-        let (cx, cy) = match piece.var {
-            Axis::X => (t.clone(), f),
-            Axis::Y => (f, t.clone()),
-        };
-        let (dx, dy) = (xo.clone() - cx, yo.clone() - cy);
-        let mut conj = Vec::new();
-        if let Some(b) = &piece.lo {
-            conj.push(Formula::rel(b.value.clone(), Rel::Le, t.clone()));
-        }
-        if let Some(b) = &piece.hi {
-            conj.push(Formula::rel(t.clone(), Rel::Le, b.value.clone()));
-        }
-        let v = &region.polygon;
-        for i in 0..v.len() {
-            let (xi, yi) = &v[i];
-            let (xj, yj) = &v[(i + 1) % v.len()];
-            // cross(v_j - v_i, d - v_i) >= 0: on the inner side of the edge, or on it.
-            let cross = (xj.clone() - xi.clone()) * (dy.clone() - yi.clone())
-                - (yj.clone() - yi.clone()) * (dx.clone() - xi.clone());
-            conj.push(Formula::rel(cross, Rel::Ge, Expr::int(0)));
-        }
-        match decide(&Formula::and(conj)) {
+        let at = [
+            (piece.var.name().to_string(), t.clone()),
+            ("xo".to_string(), xo.clone()),
+            ("yo".to_string(), yo.clone()),
+        ];
+        let hit = super::smt::hit_formula(spec, region, k, &piece.f).subs_all(&at);
+        match decide(&hit) {
             Some(true) => return Some((k, true)),
             Some(false) => {}
             None => undecided = true,

@@ -66,6 +66,7 @@
 //! ```
 
 mod brute;
+mod cells;
 mod confirm;
 mod sexpr;
 mod smt;
@@ -139,6 +140,8 @@ impl QueryKind {
 pub struct SmtQuery {
     /// Which half it checks.
     pub kind: QueryKind,
+    /// The case it covers: `piece 1, 4 < xo < 6`, `clause 2, xo = 4`.
+    pub case: String,
     /// The SMT-LIB 2 text, ending with `(check-sat)` and `(get-value (xo yo))`.
     pub smt2: String,
 }
@@ -214,6 +217,8 @@ pub enum SolverAnswer {
 pub struct QueryOutcome {
     /// The query.
     pub kind: QueryKind,
+    /// The case it covers ([`SmtQuery::case`]).
+    pub case: String,
     /// The solver's answer.
     pub answer: SolverAnswer,
     /// For a model: the formula's value there in `f64` (`None` when it cannot be evaluated).
@@ -266,6 +271,19 @@ impl VerifyReport {
         self.verdict == Verdict::Verified
     }
 
+    /// Whether every query of direction `kind` ran and is proved (and there is one).
+    pub fn proved_in(&self, kind: QueryKind) -> bool {
+        let mut of = self.outcomes.iter().filter(|o| o.kind == kind).peekable();
+        of.peek().is_some() && of.all(QueryOutcome::proved) && self.ran_all(kind)
+    }
+
+    fn ran_all(&self, kind: QueryKind) -> bool {
+        self.outcomes
+            .iter()
+            .filter(|o| o.kind == kind)
+            .all(|o| !matches!(o.answer, SolverAnswer::Sat { .. }))
+    }
+
     /// One line per query not proved: `soundness (z3): unknown (timeout)`.
     pub fn failures(&self) -> Vec<String> {
         self.outcomes
@@ -273,9 +291,10 @@ impl VerifyReport {
             .filter(|o| !o.proved())
             .map(|o| {
                 format!(
-                    "{} ({}): {}",
+                    "{} ({}) [{}]: {}",
                     o.kind.name(),
                     self.solver.name(),
+                    o.case,
                     answer_text(o)
                 )
             })
@@ -313,9 +332,10 @@ impl fmt::Display for VerifyReport {
         for o in &self.outcomes {
             writeln!(
                 f,
-                "  {} ({}): {} [{:.2} s]",
+                "  {} ({}) [{}]: {} [{:.2} s]",
                 o.kind.name(),
                 self.solver.name(),
+                o.case,
                 answer_text(o),
                 o.seconds
             )?;
@@ -385,7 +405,12 @@ pub fn verify(
     let queries = smt_queries(spec, region)?;
     let mut outcomes = Vec::new();
     let mut verdict = Verdict::Verified;
+    let mut refuted = Vec::new();
     for q in &queries {
+        // One model per direction is enough: the rest of that direction is not run.
+        if refuted.contains(&q.kind) {
+            continue;
+        }
         let start = Instant::now();
         let answer = run_solver(q, solver, timeout)?;
         let seconds = start.elapsed().as_secs_f64();
@@ -396,18 +421,20 @@ pub fn verify(
                 formula = region.formula.eval(&[("xo", *xo), ("yo", *yo)]).ok();
                 brute = Some(brute_force(spec, region, *xo, *yo, 200_000));
                 exact = Some(confirm(spec, region, q.kind, model, solver, timeout));
+                refuted.push(q.kind);
                 if !matches!(verdict, Verdict::Counterexample { .. }) {
                     verdict = Verdict::Counterexample { xo: *xo, yo: *yo };
                 }
             }
             SolverAnswer::Unknown(r) => {
                 if verdict == Verdict::Verified {
-                    verdict = Verdict::Unknown(format!("{}: {r}", q.kind.name()));
+                    verdict = Verdict::Unknown(format!("{} [{}]: {r}", q.kind.name(), q.case));
                 }
             }
         }
         outcomes.push(QueryOutcome {
             kind: q.kind,
+            case: q.case.clone(),
             answer,
             formula,
             brute,
@@ -432,33 +459,58 @@ pub struct MultiReport {
 impl MultiReport {
     /// Every query proved by some solver and refuted by none.
     pub fn proved(&self) -> bool {
+        let all = self.reports.iter().flat_map(|r| &r.outcomes);
+        let mut cases: Vec<(QueryKind, &str)> = Vec::new();
+        for o in all.clone() {
+            if !cases.contains(&(o.kind, o.case.as_str())) {
+                cases.push((o.kind, o.case.as_str()));
+            }
+        }
+        let of = |k: QueryKind| cases.iter().filter(move |c| c.0 == k);
         !self.reports.is_empty()
             && [QueryKind::Soundness, QueryKind::Completeness]
                 .iter()
-                .all(|&k| {
-                    let of = |r: &VerifyReport| r.outcomes.iter().find(|o| o.kind == k).cloned();
-                    let all: Vec<QueryOutcome> = self.reports.iter().filter_map(of).collect();
-                    all.iter().any(QueryOutcome::proved)
-                        && !all
-                            .iter()
-                            .any(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
-                })
+                .all(|&k| of(k).count() > 0)
+            && cases.iter().all(|&(k, c)| {
+                let same = all.clone().filter(|o| o.kind == k && o.case == c);
+                same.clone().any(QueryOutcome::proved)
+                    && !same
+                        .clone()
+                        .any(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
+            })
     }
 
-    /// `soundness: proved by z3, yices; unknown with cvc5 (timeout)`, per query.
+    /// `soundness: proved by z3 (34 of 34); unknown with cvc5 (2 of 34: timeout)`, per direction.
     pub fn summary(&self) -> Vec<String> {
         [QueryKind::Soundness, QueryKind::Completeness]
             .iter()
             .map(|&k| {
                 let (mut proved, mut refuted, mut unknown) = (Vec::new(), Vec::new(), Vec::new());
                 for r in &self.reports {
-                    for o in r.outcomes.iter().filter(|o| o.kind == k) {
-                        let name = r.solver.name();
-                        match &o.answer {
-                            SolverAnswer::Unsat => proved.push(name.to_string()),
-                            SolverAnswer::Sat { .. } => refuted.push(name.to_string()),
-                            SolverAnswer::Unknown(why) => unknown.push(format!("{name} ({why})")),
-                        }
+                    let name = r.solver.name();
+                    let os: Vec<&QueryOutcome> =
+                        r.outcomes.iter().filter(|o| o.kind == k).collect();
+                    let n = os.len();
+                    let p = os.iter().filter(|o| o.proved()).count();
+                    if p > 0 {
+                        proved.push(format!("{name} ({p} of {n})"));
+                    }
+                    let s = os
+                        .iter()
+                        .filter(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
+                        .count();
+                    if s > 0 {
+                        refuted.push(format!("{name} ({s} of {n})"));
+                    }
+                    let why: Vec<String> = os
+                        .iter()
+                        .filter_map(|o| match &o.answer {
+                            SolverAnswer::Unknown(w) => Some(format!("{}: {w}", o.case)),
+                            _ => None,
+                        })
+                        .collect();
+                    if !why.is_empty() {
+                        unknown.push(format!("{name} ({} of {n}: {})", why.len(), why.join(", ")));
                     }
                 }
                 let mut parts = Vec::new();

@@ -1,5 +1,6 @@
 //! Encoding the soundness and completeness obligations of a region as SMT-LIB queries.
 
+use super::cells::{split_var, Cell, Split};
 use super::*;
 use num_traits::Zero;
 
@@ -13,8 +14,33 @@ pub(super) struct Enc<'a> {
     aux: Vec<String>,
     /// Their defining constraints.
     defs: Vec<String>,
-    /// The roots already named: `(base term, degree, name)`, so `sqrt(3)` gets one auxiliary.
+    /// The roots already named: `(base term, degree, name)`, so `sqrt(x)` gets one auxiliary.
     roots: Vec<(String, u32, String)>,
+    /// The constant radicals and algebraic roots, one auxiliary each for the whole query
+    /// (the polygon's `sqrt(3)` and a piece's `sqrt(3)` are one variable).
+    consts: Consts,
+}
+
+/// Auxiliaries for constants (`sqrt(3)`, `root_2(p)`), declared once at the top of a query.
+#[derive(Default)]
+pub(super) struct Consts {
+    aux: Vec<String>,
+    defs: Vec<String>,
+    roots: Vec<(String, u32, String)>,
+}
+
+impl<'a> Enc<'a> {
+    /// An encoder for the symbols `syms` whose auxiliaries are named `prefix...`.
+    pub(super) fn new(syms: &'a [(&'a str, &'a str)], prefix: &'a str) -> Enc<'a> {
+        Enc {
+            syms,
+            prefix,
+            aux: Vec::new(),
+            defs: Vec::new(),
+            roots: Vec::new(),
+            consts: Consts::default(),
+        }
+    }
 }
 
 /// An exact real literal: `3.0`, `(/ 1.0 4.0)`, `(- (/ 3.0 4.0))`.
@@ -89,8 +115,13 @@ impl Enc<'_> {
                     .filter(|p| p.abs() <= 64)
                     .ok_or_else(too_big)?;
                 let d = small(q.denom()).filter(|&d| d <= 64).ok_or_else(too_big)? as u32;
-                let known = self
-                    .roots
+                let constant = b.is_constant();
+                let table = if constant {
+                    &self.consts.roots
+                } else {
+                    &self.roots
+                };
+                let known = table
                     .iter()
                     .find(|(b, k, _)| *b == base && *k == d)
                     .map(|(_, _, n)| n.clone());
@@ -98,6 +129,8 @@ impl Enc<'_> {
                     base
                 } else if let Some(r) = known {
                     r
+                } else if constant {
+                    self.constant_root(b, &base, d)
                 } else {
                     let r = self.fresh(if d == 2 { "sqrt" } else { "root" });
                     let def = format!("(= {} {base})", power(&r, d));
@@ -141,12 +174,44 @@ impl Enc<'_> {
         })
     }
 
+    /// The auxiliary `r = base^(1/d)` of a constant `base` (shared by the whole query): for
+    /// even `d`, `r > 0` and `r^d = base` when `base > 0` is shown exactly, `r = 0` when
+    /// `base = 0`, nothing when `base < 0` (no real value), and the guarded definition when
+    /// the sign is not decided.
+    fn constant_root(&mut self, b: &Expr, base: &str, d: u32) -> String {
+        let r = format!(
+            "k_{}{}",
+            if d == 2 { "sqrt" } else { "root" },
+            self.consts.aux.len() + 1
+        );
+        self.consts.aux.push(r.clone());
+        let def = format!("(= {} {base})", power(&r, d));
+        let def = if d % 2 == 1 {
+            Some(def)
+        } else {
+            match crate::expr::compare::sign(b) {
+                Some(std::cmp::Ordering::Greater) => Some(format!("(and (> {r} 0.0) {def})")),
+                Some(std::cmp::Ordering::Equal) => Some(format!("(= {r} 0.0)")),
+                Some(std::cmp::Ordering::Less) => None,
+                None => Some(format!("(=> (>= {base} 0.0) (and (>= {r} 0.0) {def}))")),
+            }
+        };
+        self.consts.defs.extend(def);
+        self.consts.roots.push((base.to_string(), d, r.clone()));
+        r
+    }
+
     /// `root_k(p)` with rational coefficients: the rational itself, or an auxiliary `r` with
     /// `p(r) = 0` and `lo < r < hi`, an isolating interval of the `k`-th sign change of `p`
     /// (exact: `p` has no other root there, so `r` is determined).
     fn algebraic(&mut self, e: &Expr, coeffs: &[Expr], k: u32) -> Result<String, VerifyError> {
         let key = e.to_string();
-        if let Some((_, _, name)) = self.roots.iter().find(|(b, d, _)| *b == key && *d == 0) {
+        if let Some((_, _, name)) = self
+            .consts
+            .roots
+            .iter()
+            .find(|(b, d, _)| *b == key && *d == 0)
+        {
             return Ok(name.clone());
         }
         let unsupported = || {
@@ -167,7 +232,8 @@ impl Enc<'_> {
         if let Some(q) = &r.exact {
             return Ok(real(q));
         }
-        let name = self.fresh("alg");
+        let name = format!("k_alg{}", self.consts.aux.len() + 1);
+        self.consts.aux.push(name.clone());
         let q = crate::expr::isolate::primitive(&crate::expr::isolate::square_free(&p));
         let terms: Vec<String> = q
             .iter()
@@ -178,13 +244,13 @@ impl Enc<'_> {
                 _ => format!("(* {} {})", real(c), power(&name, i as u32)),
             })
             .collect();
-        self.defs.push(format!(
+        self.consts.defs.push(format!(
             "(and (= (+ {}) 0.0) (< {} {name}) (< {name} {}))",
             terms.join(" "),
             real(&r.lo),
             real(&r.hi)
         ));
-        self.roots.push((key, 0, name.clone()));
+        self.consts.roots.push((key, 0, name.clone()));
         Ok(name)
     }
 
@@ -232,76 +298,99 @@ pub(super) struct PieceHit {
     hit: String,
 }
 
-/// Every piece's [`PieceHit`]; the polygon's auxiliaries (constants) go to `top`.
+/// Piece `k`'s [`PieceHit`]; constants (the polygon's and the piece's `sqrt(3)`) go to
+/// `top`'s shared table.
 ///
-/// Domains are closed, as the generator's (an open end `x > 5` becomes `5 <= x`): the unsafe
-/// region is the closed set of DESIGN.md, the closure of the union over the open domain.
-pub(super) fn piece_hits(
+/// The edge conditions are built as expressions and simplified before they are encoded
+/// (`sqrt(3)*sqrt(3)` is 3, not a product of two auxiliaries). Domains are closed, as the
+/// generator's (an open end `x > 5` becomes `5 <= x`): the unsafe region is the closed set
+/// of DESIGN.md, the closure of the union over the open domain.
+pub(super) fn piece_hit(
     spec: &Spec,
     region: &Region,
+    k: usize,
     top: &mut Enc<'_>,
-) -> Result<Vec<PieceHit>, VerifyError> {
-    let verts = region
-        .polygon
-        .iter()
-        .map(|(x, y)| Ok((top.expr(x)?, top.expr(y)?)))
-        .collect::<Result<Vec<_>, VerifyError>>()?;
-    let mut out = Vec::new();
-    for (k, piece) in spec.pieces.iter().enumerate() {
-        let var = piece.var.name();
-        let syms = [(var, "t")];
-        let prefix = format!("{}p{}_", top.prefix, k + 1);
-        let mut local = Enc {
-            syms: &syms,
-            prefix: &prefix,
-            aux: Vec::new(),
-            defs: Vec::new(),
-            roots: Vec::new(),
-        };
-        let f = local.expr(&piece.f)?;
-        let mut conj = Vec::new();
-        if let Some(b) = &piece.lo {
-            conj.push(format!("(<= {} t)", local.expr(&b.value)?));
-        }
-        if let Some(b) = &piece.hi {
-            conj.push(format!("(<= t {})", local.expr(&b.value)?));
-        }
-        let (cx, cy) = match piece.var {
-            Axis::X => ("t".to_string(), f),
-            Axis::Y => (f, "t".to_string()),
-        };
-        // d = O - c; inside the closed CCW polygon: cross(v_j - v_i, d - v_i) >= 0 for every edge.
-        let (dx, dy) = (format!("(- xo {cx})"), format!("(- yo {cy})"));
-        let n = verts.len();
-        for i in 0..n {
-            let (xi, yi) = &verts[i];
-            let (xj, yj) = &verts[(i + 1) % n];
-            conj.push(format!(
-                "(>= (- (* (- {xj} {xi}) (- {dy} {yi})) (* (- {yj} {yi}) (- {dx} {xi}))) 0.0)"
-            ));
-        }
-        out.push(PieceHit {
-            aux: local.aux,
-            defs: local.defs,
-            hit: format!("(and {})", conj.join(" ")),
-        });
-    }
-    Ok(out)
+) -> Result<PieceHit, VerifyError> {
+    let piece = &spec.pieces[k];
+    let var = piece.var.name();
+    let mut syms: Vec<(&str, &str)> = top.syms.to_vec();
+    syms.push((var, "t"));
+    let prefix = format!("{}p{}_", top.prefix, k + 1);
+    let mut local = Enc::new(&syms, &prefix);
+    local.consts = std::mem::take(&mut top.consts);
+    let hit = local.formula(&hit_formula(spec, region, k, &piece.f));
+    top.consts = std::mem::take(&mut local.consts);
+    Ok(PieceHit {
+        aux: local.aux,
+        defs: local.defs,
+        hit: hit?,
+    })
 }
 
-pub(super) fn header(out: &mut String, kind: QueryKind, logic: &str) {
+/// `t in dom_k and O - c_k(t) in P` as a formula in the piece's variable, with `f` for the
+/// piece's function.
+pub(super) fn hit_formula(spec: &Spec, region: &Region, k: usize, f: &Expr) -> Formula {
+    let piece = &spec.pieces[k];
+    let var = piece.var.name();
+    let t = Expr::sym(var);
+    let f = f.clone();
+    let (cx, cy) = match piece.var {
+        Axis::X => (t.clone(), f),
+        Axis::Y => (f, t.clone()),
+    };
+    let (dx, dy) = (Expr::sym("xo") - cx, Expr::sym("yo") - cy);
+    let mut conj = Vec::new();
+    if let Some(b) = &piece.lo {
+        conj.push(Formula::rel(b.value.clone(), Rel::Le, t.clone()));
+    }
+    if let Some(b) = &piece.hi {
+        conj.push(Formula::rel(t.clone(), Rel::Le, b.value.clone()));
+    }
+    let v = &region.polygon;
+    for i in 0..v.len() {
+        let (xi, yi) = &v[i];
+        let (xj, yj) = &v[(i + 1) % v.len()];
+        // d = O - c inside the closed CCW polygon: cross(v_j - v_i, d - v_i) >= 0 per edge.
+        let cross = (xj.clone() - xi.clone()) * (dy.clone() - yi.clone())
+            - (yj.clone() - yi.clone()) * (dx.clone() - xi.clone());
+        conj.push(Formula::Rel(cross.simplify(), Rel::Ge, Expr::int(0)));
+    }
+    Formula::And(conj)
+}
+
+/// The obstacle coordinates and the parameters, as SMT symbols (`par_NAME` for a parameter).
+fn symbols(spec: &Spec) -> Vec<(String, String)> {
+    let mut out = vec![
+        ("xo".to_string(), "xo".to_string()),
+        ("yo".into(), "yo".into()),
+    ];
+    out.extend(
+        spec.params
+            .iter()
+            .map(|p| (p.name.clone(), format!("par_{}", p.name))),
+    );
+    out
+}
+
+pub(super) fn header(out: &mut String, kind: QueryKind, logic: &str, case: &str) {
     let _ = writeln!(
         out,
         "; corners verify: {} query. unsat means it holds; a model is a {}.",
         kind.name(),
         kind.meaning()
     );
-    if kind == QueryKind::Completeness {
-        let _ = writeln!(
-            out,
-            "; z3: corners runs it with (check-sat-using (then elim-term-ite nlqsat)) in place of (check-sat)."
-        );
+    if !case.is_empty() {
+        let _ = writeln!(out, "; case: {case}");
     }
+    let _ = writeln!(
+        out,
+        "; z3: corners runs it with (check-sat-using {}) in place of (check-sat).",
+        if kind == QueryKind::Completeness {
+            Z3_QUANTIFIED
+        } else {
+            Z3_EXISTENTIAL
+        }
+    );
     // Options before the logic: yices (and the standard) reject `set-option` after it.
     let _ = writeln!(out, "(set-option :produce-models true)");
     let _ = writeln!(out, "(set-logic {logic})");
@@ -309,16 +398,56 @@ pub(super) fn header(out: &mut String, kind: QueryKind, logic: &str) {
     let _ = writeln!(out, "(declare-const yo Real)");
 }
 
+/// z3's tactic for the existential queries: `ite` out, clauses, then nlsat.
+pub(super) const Z3_EXISTENTIAL: &str = "(then simplify elim-term-ite tseitin-cnf qfnra-nlsat)";
+/// z3's tactic for the quantified queries.
+pub(super) const Z3_QUANTIFIED: &str = "(then elim-term-ite nlqsat)";
+
 pub(super) fn declare(out: &mut String, enc: &Enc<'_>) {
-    for a in &enc.aux {
+    for a in enc.consts.aux.iter().chain(&enc.aux) {
         let _ = writeln!(out, "(declare-const {a} Real)");
     }
-    for d in &enc.defs {
+    for d in enc.consts.defs.iter().chain(&enc.defs) {
         let _ = writeln!(out, "(assert {d})");
     }
 }
 
-/// The two queries (soundness, completeness) whose `unsat` proves `formula <=> implicit`.
+/// The cell's constraint on its coordinate: `(< lo var)`, `(= var b)`, ...
+fn cell_constraint(enc: &mut Enc<'_>, cell: &Cell, var: &str) -> Result<Vec<String>, VerifyError> {
+    Ok(match cell {
+        Cell::Line => Vec::new(),
+        Cell::Open(lo, hi) => {
+            let mut out = Vec::new();
+            if let Some(lo) = lo {
+                out.push(format!("(< {} {var})", enc.expr(lo)?));
+            }
+            if let Some(hi) = hi {
+                out.push(format!("(< {var} {})", enc.expr(hi)?));
+            }
+            out
+        }
+        Cell::Point(b) => vec![format!("(= {var} {})", enc.expr(b)?)],
+    })
+}
+
+/// `piece 2, 4 < xo < 6`: the case a query covers.
+fn case(what: &str, cell: &Cell, var: &str) -> String {
+    match cell {
+        Cell::Line => what.to_string(),
+        _ => format!("{what}, {}", cell.describe(var)),
+    }
+}
+
+/// The queries whose `unsat` proves `formula <=> implicit`, each small:
+///
+/// - soundness per piece `k` and per cell of the formula's own breakpoints ([`Split`]):
+///   `cell(O) and not formula_cell(O) and t in dom_k and O - c_k(t) in P`;
+/// - completeness per clause `C_i` of the formula and per cell of that clause's breakpoints:
+///   `cell(O) and C_i,cell(O) and forall t: not hit_k(t)` for every piece `k`.
+///
+/// The cells of a split cover the line exactly and each piecewise is resolved exactly on its
+/// cell, so all the queries of one direction are `unsat` if and only if the one unsplit query
+/// is.
 ///
 /// Errors: [`VerifyError::Unsupported`] for `pi` or a transcendental function (in the formula,
 /// the polygon or a piece), [`VerifyError::Unset`] for a parameter without a value.
@@ -326,71 +455,92 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
     if let Some(p) = spec.params.first() {
         return Err(VerifyError::Unset(p.name.clone()));
     }
-    let o = [("xo", "xo"), ("yo", "yo")];
-    let new = |syms, prefix| Enc {
-        syms,
-        prefix,
-        aux: Vec::new(),
-        defs: Vec::new(),
-        roots: Vec::new(),
-    };
+    let owned = symbols(spec);
+    let syms: Vec<(&str, &str)> = owned
+        .iter()
+        .map(|(a, b)| (a.as_str(), b.as_str()))
+        .collect();
+    let var = split_var(&region.formula);
+    let mut queries = Vec::new();
 
     // Soundness: everything existential.
-    let mut enc = new(&o, "a_");
-    let formula = enc.formula(&region.formula)?;
-    let hits = piece_hits(spec, region, &mut enc)?;
-    for h in &hits {
-        enc.aux.extend(h.aux.iter().cloned());
-        enc.defs.extend(h.defs.iter().cloned());
+    let split = Split::of(&region.formula, var);
+    for (cell, at) in &split.cells {
+        let formula = split.resolve(&region.formula, at);
+        for k in 0..spec.pieces.len() {
+            let mut enc = Enc::new(&syms, "a_");
+            let bounds = cell_constraint(&mut enc, cell, var)?;
+            let formula = enc.formula(&formula)?;
+            let h = piece_hit(spec, region, k, &mut enc)?;
+            enc.aux.extend(h.aux);
+            enc.defs.extend(h.defs);
+            let case = case(&format!("piece {}", k + 1), cell, var);
+            let mut q = String::new();
+            header(&mut q, QueryKind::Soundness, "QF_NRA", &case);
+            let _ = writeln!(q, "(declare-const t Real)");
+            declare(&mut q, &enc);
+            for b in bounds {
+                let _ = writeln!(q, "(assert {b})");
+            }
+            let _ = writeln!(q, "(assert (not {formula}))");
+            let _ = writeln!(q, "(assert {})", h.hit);
+            let _ = writeln!(q, "(check-sat)\n(get-value (xo yo t))\n(exit)");
+            queries.push(SmtQuery {
+                kind: QueryKind::Soundness,
+                case,
+                smt2: q,
+            });
+        }
     }
-    let any_hit = match hits.len() {
-        1 => hits[0].hit.clone(),
-        _ => format!(
-            "(or {})",
-            hits.iter()
-                .map(|h| h.hit.as_str())
-                .collect::<Vec<_>>()
-                .join(" ")
-        ),
-    };
-    let mut sound = String::new();
-    header(&mut sound, QueryKind::Soundness, "QF_NRA");
-    let _ = writeln!(sound, "(declare-const t Real)");
-    declare(&mut sound, &enc);
-    let _ = writeln!(sound, "(assert (not {formula}))");
-    let _ = writeln!(sound, "(assert {any_hit})");
-    let _ = writeln!(sound, "(check-sat)\n(get-value (xo yo t))\n(exit)");
-    let mut queries = vec![SmtQuery {
-        kind: QueryKind::Soundness,
-        smt2: sound,
-    }];
 
     // Completeness: the formula's auxiliaries existential, each piece's bound with t under
-    // its own forall (not (or hits)) = (and (not hit_k)).
-    let mut enc = new(&o, "c_");
-    let formula = enc.formula(&region.formula)?;
-    let hits = piece_hits(spec, region, &mut enc)?;
-    let mut q = String::new();
-    header(&mut q, QueryKind::Completeness, "NRA");
-    declare(&mut q, &enc);
-    let _ = writeln!(q, "(assert {formula})");
-    for h in &hits {
-        let bound: String = std::iter::once("(t Real)".to_string())
-            .chain(h.aux.iter().map(|a| format!("({a} Real)")))
-            .collect::<Vec<_>>()
-            .join(" ");
-        let body = match h.defs.len() {
-            0 => format!("(not {})", h.hit),
-            1 => format!("(=> {} (not {}))", h.defs[0], h.hit),
-            _ => format!("(=> (and {}) (not {}))", h.defs.join(" "), h.hit),
-        };
-        let _ = writeln!(q, "(assert (forall ({bound}) {body}))");
+    // its own forall (not (or hits)) = (and (not hit_k)); one query per clause and cell.
+    let clauses = match &region.formula {
+        Formula::Or(cs) => cs.clone(),
+        f => vec![f.clone()],
+    };
+    for (i, clause) in clauses.iter().enumerate() {
+        let split = Split::of(clause, var);
+        for (cell, at) in &split.cells {
+            let resolved = split.resolve(clause, at);
+            let mut enc = Enc::new(&syms, "c_");
+            let bounds = cell_constraint(&mut enc, cell, var)?;
+            let formula = enc.formula(&resolved)?;
+            let hits = (0..spec.pieces.len())
+                .map(|k| piece_hit(spec, region, k, &mut enc))
+                .collect::<Result<Vec<_>, _>>()?;
+            let case = if clauses.len() == 1 {
+                case("the formula", cell, var)
+            } else {
+                case(&format!("clause {}", i + 1), cell, var)
+            };
+            let mut q = String::new();
+            header(&mut q, QueryKind::Completeness, "NRA", &case);
+            declare(&mut q, &enc);
+            for b in bounds {
+                let _ = writeln!(q, "(assert {b})");
+            }
+            let _ = writeln!(q, "(assert {formula})");
+            for h in &hits {
+                let bound: String = std::iter::once("(t Real)".to_string())
+                    .chain(h.aux.iter().map(|a| format!("({a} Real)")))
+                    .collect::<Vec<_>>()
+                    .join(" ");
+                let body = match h.defs.len() {
+                    0 => format!("(not {})", h.hit),
+                    1 => format!("(=> {} (not {}))", h.defs[0], h.hit),
+                    _ => format!("(=> (and {}) (not {}))", h.defs.join(" "), h.hit),
+                };
+                let _ = writeln!(q, "(assert (forall ({bound}) {body}))");
+            }
+            let _ = writeln!(q, "(check-sat)\n(get-value (xo yo))\n(exit)");
+            queries.push(SmtQuery {
+                kind: QueryKind::Completeness,
+                case,
+                smt2: q,
+            });
+        }
     }
-    let _ = writeln!(q, "(check-sat)\n(get-value (xo yo))\n(exit)");
-    queries.push(SmtQuery {
-        kind: QueryKind::Completeness,
-        smt2: q,
-    });
     Ok(queries)
 }
 
@@ -402,22 +552,18 @@ pub(super) fn point_query(
     xo: &Expr,
     yo: &Expr,
 ) -> Result<SmtQuery, VerifyError> {
-    let mut enc = Enc {
-        syms: &[],
-        prefix: "p_",
-        aux: Vec::new(),
-        defs: Vec::new(),
-        roots: Vec::new(),
-    };
+    let syms = [("xo", "xo"), ("yo", "yo")];
+    let mut enc = Enc::new(&syms, "p_");
     let (x, y) = (enc.expr(xo)?, enc.expr(yo)?);
-    let hits = piece_hits(spec, region, &mut enc)?;
-    for h in &hits {
-        enc.aux.extend(h.aux.iter().cloned());
-        enc.defs.extend(h.defs.iter().cloned());
+    let mut any = Vec::new();
+    for k in 0..spec.pieces.len() {
+        let h = piece_hit(spec, region, k, &mut enc)?;
+        enc.aux.extend(h.aux);
+        enc.defs.extend(h.defs);
+        any.push(h.hit);
     }
-    let any: Vec<&str> = hits.iter().map(|h| h.hit.as_str()).collect();
     let mut q = String::new();
-    header(&mut q, QueryKind::Soundness, "QF_NRA");
+    header(&mut q, QueryKind::Soundness, "QF_NRA", "the point");
     let _ = writeln!(q, "(declare-const t Real)");
     declare(&mut q, &enc);
     let _ = writeln!(q, "(assert (= xo {x}))\n(assert (= yo {y}))");
@@ -425,18 +571,29 @@ pub(super) fn point_query(
     let _ = writeln!(q, "(check-sat)\n(get-value (xo yo t))\n(exit)");
     Ok(SmtQuery {
         kind: QueryKind::Soundness,
+        case: "the point".into(),
         smt2: q,
     })
 }
 
-/// Writes each query to `DIR/<kind>.smt2` (creating `DIR`); returns the paths.
+/// Writes each query to `DIR/<kind>.smt2` (`DIR/<kind>-<n>.smt2` when a direction has several,
+/// numbered from 1 in order), creating `DIR`; returns the paths.
 pub fn emit(queries: &[SmtQuery], dir: &Path) -> Result<Vec<PathBuf>, VerifyError> {
     let io = |e: std::io::Error, p: &Path| VerifyError::Io(format!("{}: {e}", p.display()));
     std::fs::create_dir_all(dir).map_err(|e| io(e, dir))?;
+    let mut seen = std::collections::HashMap::new();
     queries
         .iter()
         .map(|q| {
-            let path = dir.join(format!("{}.smt2", q.kind.name()));
+            let of_kind = queries.iter().filter(|o| o.kind == q.kind).count();
+            let n = seen.entry(q.kind.name()).or_insert(0);
+            *n += 1;
+            let name = if of_kind == 1 {
+                format!("{}.smt2", q.kind.name())
+            } else {
+                format!("{}-{:02}.smt2", q.kind.name(), n)
+            };
+            let path = dir.join(name);
             std::fs::write(&path, &q.smt2).map_err(|e| io(e, &path))?;
             Ok(path)
         })

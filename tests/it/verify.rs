@@ -33,38 +33,57 @@ const TIMEOUT: Duration = Duration::from_secs(20);
 fn smt_of_figure1() {
     let (spec, region) = load("figure1");
     let q = smt_queries(&spec, &region).expect("encodes");
-    assert_eq!(q.len(), 2);
-    assert_eq!(
-        (q[0].kind, q[1].kind),
-        (QueryKind::Soundness, QueryKind::Completeness)
-    );
-    insta::assert_snapshot!("figure1_soundness", q[0].smt2);
-    insta::assert_snapshot!("figure1_completeness", q[1].smt2);
+    // Soundness per cell and piece, then completeness per clause and cell.
+    let first = q.iter().position(|q| q.kind == QueryKind::Completeness);
+    assert!(first.is_some_and(|i| i > 0), "both directions");
+    assert!(q[first.unwrap_or(0)..]
+        .iter()
+        .all(|q| q.kind == QueryKind::Completeness));
+    insta::assert_snapshot!("figure1_soundness", joined(&q, QueryKind::Soundness));
+    insta::assert_snapshot!("figure1_completeness", joined(&q, QueryKind::Completeness));
+}
+
+/// Every query of direction `kind`, one after the other.
+fn joined(q: &[corners::verify::SmtQuery], kind: QueryKind) -> String {
+    q.iter()
+        .filter(|q| q.kind == kind)
+        .map(|q| q.smt2.as_str())
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 #[test]
 fn smt_of_acasx() {
     let (spec, region) = load("acasx");
     let q = smt_queries(&spec, &region).expect("encodes");
-    insta::assert_snapshot!("acasx_soundness", q[0].smt2);
-    insta::assert_snapshot!("acasx_completeness", q[1].smt2);
+    insta::assert_snapshot!("acasx_soundness", joined(&q, QueryKind::Soundness));
+    insta::assert_snapshot!("acasx_completeness", joined(&q, QueryKind::Completeness));
 }
 
 #[test]
 fn radicals_get_auxiliaries() {
-    // A hexagon has sqrt(3) in its vertices: an auxiliary s >= 0 with s*s = 3.
+    // A hexagon has sqrt(3) in its vertices, the trajectory too: one auxiliary s > 0 with
+    // s*s = 3 for both (its sign shown exactly, so no guard).
     let spec = corners::lang::parse(
-        "vehicle regular(6, 1)\ntrajectory\n    y = x^2 for 0 <= x <= 1\n",
+        "vehicle regular(6, 1)\ntrajectory\n    y = sqrt(3)*x^2 for 0 <= x <= 1\n",
         "hex",
     )
     .expect("parses");
     let region = corners::region::generate(&spec).expect("generates");
     let q = smt_queries(&spec, &region).expect("encodes");
-    assert!(
-        q[0].smt2.contains("(= (* a_sqrt1 a_sqrt1) 3.0)"),
-        "{}",
-        q[0].smt2
-    );
+    for q in &q {
+        assert!(
+            q.smt2
+                .contains("(assert (and (> k_sqrt1 0.0) (= (* k_sqrt1 k_sqrt1) 3.0)))"),
+            "{}",
+            q.smt2
+        );
+        assert!(
+            !q.smt2.contains("k_sqrt2") && !q.smt2.contains("(ite "),
+            "{}",
+            q.smt2
+        );
+    }
     // z3 5.4 does not settle this one within seconds (the algebraic constant doubles the
     // degrees nlsat works with); whatever it answers, it must not be a counterexample.
     if z3() {
@@ -105,7 +124,10 @@ fn figure1_and_acasx_are_verified() {
         let r = verify(&spec, &region, Solver::Z3, TIMEOUT).expect("runs");
         assert_eq!(r.verdict, Verdict::Verified, "{name}: {r}");
         assert!(r.to_string().starts_with("verified\n"));
-        assert_eq!(r.outcomes.len(), 2);
+        assert_eq!(
+            r.outcomes.len(),
+            smt_queries(&spec, &region).expect("encodes").len()
+        );
     }
 }
 
@@ -138,9 +160,12 @@ fn a_dropped_clause_is_a_real_missed_point() {
             panic!("{name}: no counterexample: {r}")
         };
         assert!(r.to_string().starts_with("counterexample: xo="), "{r}");
-        let o = &r.outcomes[0];
+        let o = r
+            .outcomes
+            .iter()
+            .find(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
+            .expect("a model");
         assert_eq!(o.kind, QueryKind::Soundness);
-        assert!(matches!(o.answer, SolverAnswer::Sat { .. }));
         // It really is missed: the broken formula says safe, the implicit formulation unsafe
         // (the model may lie on the boundary of P: closed, so depth 0 counts), and the
         // complete formula says unsafe.
@@ -279,7 +304,7 @@ fn every_installed_solver_runs() {
             continue;
         }
         let r = verify(&spec, &region, solver, TIMEOUT).expect("runs");
-        assert!(r.outcomes[0].proved(), "{}: {r}", solver.name());
+        assert!(r.proved_in(QueryKind::Soundness), "{}: {r}", solver.name());
         if solver == Solver::Yices {
             // No quantifiers: the completeness query is not run, so it is not proved.
             assert!(!r.proved(), "{r}");
@@ -320,7 +345,7 @@ fn quartic_transition_points_are_exact() {
         return;
     }
     let r = verify(&spec, &region, Solver::Z3, TIMEOUT).expect("runs");
-    assert!(r.outcomes[0].proved(), "soundness: {r}");
+    assert!(r.proved_in(QueryKind::Soundness), "soundness: {r}");
     assert!(
         !matches!(r.verdict, Verdict::Counterexample { .. }),
         "no counterexample: {r}"
