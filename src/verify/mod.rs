@@ -10,28 +10,44 @@
 //! closed: `O - c in P` is "on the inner side of every edge, or on it".
 //!
 //! The equivalence `formula XOR implicit` must be unsatisfiable. The inner existential sits
-//! under the XOR, so [`smt_queries`] splits it in two queries, each of which must be `unsat`:
+//! under the XOR, so [`smt_queries`] splits it in two directions, each a list of small
+//! queries that must all be `unsat`:
 //!
 //! - **soundness** (no missed detection): `not formula(xo, yo)` and, for one real `t`,
-//!   `OR_k (t in dom_k and O - c_k(t) in P)`. Purely existential: `QF_NRA` when the pieces are
-//!   algebraic. A model is an unsafe point the formula calls safe.
+//!   `t in dom_k and O - c_k(t) in P`, one query per piece `k` and per *cell*. Purely
+//!   existential: `QF_NRA` when the pieces are algebraic. A model is an unsafe point the
+//!   formula calls safe.
 //! - **completeness** (no false alarm): `formula(xo, yo)` and
 //!   `forall t. not (t in dom_k and O - c_k(t) in P)` for every piece `k` (one universal
-//!   quantifier over the reals per piece, `NRA`); z3 decides it for polynomial pieces with its
-//!   `nlqsat` tactic (`corners` runs z3 with `(check-sat-using (then elim-term-ite nlqsat))`). A model is a point the formula calls
-//!   unsafe that no trajectory point reaches.
+//!   quantifier over the reals per piece, `NRA`), one query per cell, with the same per clause
+//!   as its [`SmtQuery::parts`] (run when the whole cell gets no answer). A model is a point
+//!   the formula calls unsafe that no trajectory point reaches.
+//!
+//! The cells are the formula's own breakpoints: the constants its `piecewise` guards compare
+//! `xo` (or `yo`) with, ordered exactly, cut the line into open intervals and points, on each
+//! of which every `piecewise` is one branch (`cells.rs`); the queries have no `ite`, and the
+//! cells together cover the line, so all of them `unsat` is the one unsplit query `unsat`.
+//! z3 runs the existential queries with `(then simplify elim-term-ite tseitin-cnf
+//! qfnra-nlsat)` and the quantified ones with `(then elim-term-ite nlqsat)`.
+//!
+//! Parameters are real constants constrained by their assumptions (`param c > 0`), existential
+//! at the top of every query: `unsat` proves the direction for every admissible value (the
+//! symbolic ACAS X spec verifies without `--set`). A model of a symbolic query is not checked
+//! in exact arithmetic (its parameter values are not read).
 //!
 //! # Encoding
 //!
 //! Numbers are exact (`(/ 1.0 4.0)`); `x^n` is a product (`n <= 8`) or `(^ x n)`, `x^-n` is
 //! `(/ 1.0 x^n)`; `sqrt(e)` and every rational power `e^(p/q)` get an auxiliary real `r` with
-//! `r^q = e` (and `r >= 0`, guarded by `e >= 0`, for even `q`), then `r^p`; `abs` and
+//! `r^q = e` (and `r >= 0`, guarded by `e >= 0`, for even `q`), then `r^p`; a constant `e`
+//! (`sqrt(3)`) gets one auxiliary for the whole query, shared by the formula, the polygon and
+//! the pieces, with its sign decided exactly (`k > 0 and k*k = 3`, no guard); `abs` and
 //! `piecewise` are `ite` chains (a piecewise with no `true` branch gets a fresh unconstrained
 //! value where no branch applies). Auxiliaries of the formula are existential (top level);
 //! those of the trajectory are bound with `t` under the `forall`, as a premise. `pi` and the
 //! transcendental functions (`sin cos tan asin acos atan exp log`) are not expressible in
 //! nonlinear real arithmetic: [`smt_queries`] refuses them with
-//! [`VerifyError::Unsupported`] (`unsupported for SMT: sin`). Every parameter must be set.
+//! [`VerifyError::Unsupported`] (`unsupported for SMT: sin`).
 //!
 //! The files are plain SMT-LIB 2 (`set-logic`, `declare-const`, `assert`, `check-sat`,
 //! `get-value (xo yo)`), readable by z3, cvc5 and yices (yices has no quantifiers).
@@ -41,9 +57,10 @@
 //! [`run_solver`] runs `z3`, `cvc5` or `yices-smt2` from `PATH` on one query with a time limit
 //! (z3 and cvc5 without an executable: their Python modules, PyPI `z3-solver` and `cvc5`,
 //! driven through `python3`; yices never on the quantified query: it has no quantifiers).
-//! [`verify`] runs both queries and gives a [`VerifyReport`] with one line per query:
+//! [`verify`] runs the queries and gives a [`VerifyReport`] with one line per query (its
+//! direction, case, answer and seconds), stopping at the first model:
 //!
-//! - `verified`: both queries are `unsat` (the only outcome `corners verify` exits 0 for);
+//! - `verified`: every query is `unsat` (the only outcome `corners verify` exits 0 for);
 //! - `counterexample: xo=.. yo=..`: a model, read exactly (rationals and real algebraic
 //!   numbers), then confirmed or refuted in exact arithmetic ([`confirm`]) before it is
 //!   reported; the formula's `f64` value and a brute-force sampling are shown beside it, for
@@ -62,7 +79,9 @@
 //! let region = corners::region::generate(&spec).unwrap();
 //! let q = smt_queries(&spec, &region).unwrap();
 //! assert_eq!(q[0].kind, QueryKind::Soundness);
-//! assert!(q[0].smt2.contains("(check-sat)") && q[1].smt2.contains("(forall ((t Real)"));
+//! let last = q.last().unwrap();
+//! assert_eq!(last.kind, QueryKind::Completeness);
+//! assert!(q[0].smt2.contains("(check-sat)") && last.smt2.contains("(forall ((t Real)"));
 //! ```
 
 mod brute;
@@ -142,6 +161,9 @@ pub struct SmtQuery {
     pub kind: QueryKind,
     /// The case it covers: `piece 1, 4 < xo < 6`, `clause 2, xo = 4`.
     pub case: String,
+    /// The same obligation split per clause: all `unsat` proves it where this query has no
+    /// answer (empty for most queries).
+    pub parts: Vec<SmtQuery>,
     /// The SMT-LIB 2 text, ending with `(check-sat)` and `(get-value (xo yo))`.
     pub smt2: String,
 }
@@ -394,7 +416,7 @@ impl fmt::Display for VerifyReport {
     }
 }
 
-/// `corners verify`: builds both queries, runs `solver` on each, and checks a model in exact
+/// `corners verify`: builds the queries ([`smt_queries`]), runs `solver` on each, and checks a model in exact
 /// arithmetic ([`confirm`]), by evaluating the formula in `f64` and by brute force.
 pub fn verify(
     spec: &Spec,
@@ -407,19 +429,22 @@ pub fn verify(
     let mut verdict = Verdict::Verified;
     let mut refuted = Vec::new();
     for q in &queries {
-        // One model per direction is enough: the rest of that direction is not run.
-        if refuted.contains(&q.kind) {
-            continue;
+        // One model is enough: running stops at the first.
+        if !refuted.is_empty() {
+            break;
         }
         let start = Instant::now();
-        let answer = run_solver(q, solver, timeout)?;
+        let (answer, case) = run_with_parts(q, solver, timeout)?;
         let seconds = start.elapsed().as_secs_f64();
         let (mut formula, mut brute, mut exact) = (None, None, None);
         match &answer {
             SolverAnswer::Unsat => {}
             SolverAnswer::Sat { xo, yo, model } => {
-                formula = region.formula.eval(&[("xo", *xo), ("yo", *yo)]).ok();
-                brute = Some(brute_force(spec, region, *xo, *yo, 200_000));
+                // A symbolic spec's model has parameter values the checks do not see.
+                if spec.params.is_empty() {
+                    formula = region.formula.eval(&[("xo", *xo), ("yo", *yo)]).ok();
+                    brute = Some(brute_force(spec, region, *xo, *yo, 200_000));
+                }
                 exact = Some(confirm(spec, region, q.kind, model, solver, timeout));
                 refuted.push(q.kind);
                 if !matches!(verdict, Verdict::Counterexample { .. }) {
@@ -428,13 +453,13 @@ pub fn verify(
             }
             SolverAnswer::Unknown(r) => {
                 if verdict == Verdict::Verified {
-                    verdict = Verdict::Unknown(format!("{} [{}]: {r}", q.kind.name(), q.case));
+                    verdict = Verdict::Unknown(format!("{} [{case}]: {r}", q.kind.name()));
                 }
             }
         }
         outcomes.push(QueryOutcome {
             kind: q.kind,
-            case: q.case.clone(),
+            case,
             answer,
             formula,
             brute,
@@ -446,6 +471,41 @@ pub fn verify(
         solver,
         outcomes,
         verdict,
+    })
+}
+
+/// Runs `q`; when it has no answer, its [`SmtQuery::parts`] one by one: proved when every
+/// part is, refuted by a part's model. Returns the answer and the case it is about.
+fn run_with_parts(
+    q: &SmtQuery,
+    solver: Solver,
+    timeout: Duration,
+) -> Result<(SolverAnswer, String), VerifyError> {
+    let answer = run_solver(q, solver, timeout)?;
+    let SolverAnswer::Unknown(why) = &answer else {
+        return Ok((answer, q.case.clone()));
+    };
+    if q.parts.is_empty() {
+        return Ok((answer, q.case.clone()));
+    }
+    let mut open = Vec::new();
+    for p in &q.parts {
+        match run_solver(p, solver, timeout)? {
+            SolverAnswer::Unsat => {}
+            SolverAnswer::Unknown(r) => open.push(format!("{}: {r}", p.case)),
+            sat => return Ok((sat, p.case.clone())),
+        }
+    }
+    Ok(if open.is_empty() {
+        (
+            SolverAnswer::Unsat,
+            format!("{} (clause by clause, {} queries)", q.case, q.parts.len()),
+        )
+    } else {
+        (
+            SolverAnswer::Unknown(format!("{why}; clause by clause: {}", open.join(", "))),
+            q.case.clone(),
+        )
     })
 }
 

@@ -372,7 +372,7 @@ fn symbols(spec: &Spec) -> Vec<(String, String)> {
     out
 }
 
-pub(super) fn header(out: &mut String, kind: QueryKind, logic: &str, case: &str) {
+pub(super) fn header(out: &mut String, kind: QueryKind, logic: &str, case: &str, params: &[&str]) {
     let _ = writeln!(
         out,
         "; corners verify: {} query. unsat means it holds; a model is a {}.",
@@ -396,12 +396,27 @@ pub(super) fn header(out: &mut String, kind: QueryKind, logic: &str, case: &str)
     let _ = writeln!(out, "(set-logic {logic})");
     let _ = writeln!(out, "(declare-const xo Real)");
     let _ = writeln!(out, "(declare-const yo Real)");
+    for p in params {
+        let _ = writeln!(out, "(declare-const par_{p} Real)");
+    }
 }
 
 /// z3's tactic for the existential queries: `ite` out, clauses, then nlsat.
 pub(super) const Z3_EXISTENTIAL: &str = "(then simplify elim-term-ite tseitin-cnf qfnra-nlsat)";
 /// z3's tactic for the quantified queries.
 pub(super) const Z3_QUANTIFIED: &str = "(then elim-term-ite nlqsat)";
+
+/// The parameters' assumptions (each parameter is a real constant `par_NAME`, declared in
+/// the header, existential at the top, so `unsat` holds for every admissible value).
+fn parameters(out: &mut String, spec: &Spec, enc: &mut Enc<'_>) -> Result<(), VerifyError> {
+    for p in &spec.params {
+        for a in &p.assumptions {
+            let a = enc.formula(a)?;
+            let _ = writeln!(out, "(assert {a})");
+        }
+    }
+    Ok(())
+}
 
 pub(super) fn declare(out: &mut String, enc: &Enc<'_>) {
     for a in enc.consts.aux.iter().chain(&enc.aux) {
@@ -442,8 +457,8 @@ fn case(what: &str, cell: &Cell, var: &str) -> String {
 ///
 /// - soundness per piece `k` and per cell of the formula's own breakpoints ([`Split`]):
 ///   `cell(O) and not formula_cell(O) and t in dom_k and O - c_k(t) in P`;
-/// - completeness per clause `C_i` of the formula and per cell of that clause's breakpoints:
-///   `cell(O) and C_i,cell(O) and forall t: not hit_k(t)` for every piece `k`.
+/// - completeness per cell: `cell(O) and formula_cell(O) and forall t: not hit_k(t)` for
+///   every piece `k`, with the same per clause `C_i` as its [`SmtQuery::parts`].
 ///
 /// The cells of a split cover the line exactly and each piecewise is resolved exactly on its
 /// cell, so all the queries of one direction are `unsat` if and only if the one unsplit query
@@ -452,10 +467,8 @@ fn case(what: &str, cell: &Cell, var: &str) -> String {
 /// Errors: [`VerifyError::Unsupported`] for `pi` or a transcendental function (in the formula,
 /// the polygon or a piece), [`VerifyError::Unset`] for a parameter without a value.
 pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, VerifyError> {
-    if let Some(p) = spec.params.first() {
-        return Err(VerifyError::Unset(p.name.clone()));
-    }
     let owned = symbols(spec);
+    let names: Vec<&str> = spec.params.iter().map(|p| p.name.as_str()).collect();
     let syms: Vec<(&str, &str)> = owned
         .iter()
         .map(|(a, b)| (a.as_str(), b.as_str()))
@@ -476,9 +489,12 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
             enc.defs.extend(h.defs);
             let case = case(&format!("piece {}", k + 1), cell, var);
             let mut q = String::new();
-            header(&mut q, QueryKind::Soundness, "QF_NRA", &case);
+            header(&mut q, QueryKind::Soundness, "QF_NRA", &case, &names);
             let _ = writeln!(q, "(declare-const t Real)");
+            let mut assumed = String::new();
+            parameters(&mut assumed, spec, &mut enc)?;
             declare(&mut q, &enc);
+            q.push_str(&assumed);
             for b in bounds {
                 let _ = writeln!(q, "(assert {b})");
             }
@@ -489,57 +505,62 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
                 kind: QueryKind::Soundness,
                 case,
                 smt2: q,
+                parts: Vec::new(),
             });
         }
     }
 
     // Completeness: the formula's auxiliaries existential, each piece's bound with t under
-    // its own forall (not (or hits)) = (and (not hit_k)); one query per clause and cell.
-    let clauses = match &region.formula {
-        Formula::Or(cs) => cs.clone(),
-        f => vec![f.clone()],
-    };
-    for (i, clause) in clauses.iter().enumerate() {
-        let split = Split::of(clause, var);
-        for (cell, at) in &split.cells {
-            let resolved = split.resolve(clause, at);
-            let mut enc = Enc::new(&syms, "c_");
-            let bounds = cell_constraint(&mut enc, cell, var)?;
-            let formula = enc.formula(&resolved)?;
-            let hits = (0..spec.pieces.len())
-                .map(|k| piece_hit(spec, region, k, &mut enc))
-                .collect::<Result<Vec<_>, _>>()?;
-            let case = if clauses.len() == 1 {
-                case("the formula", cell, var)
-            } else {
-                case(&format!("clause {}", i + 1), cell, var)
-            };
-            let mut q = String::new();
-            header(&mut q, QueryKind::Completeness, "NRA", &case);
-            declare(&mut q, &enc);
-            for b in bounds {
-                let _ = writeln!(q, "(assert {b})");
-            }
-            let _ = writeln!(q, "(assert {formula})");
-            for h in &hits {
-                let bound: String = std::iter::once("(t Real)".to_string())
-                    .chain(h.aux.iter().map(|a| format!("({a} Real)")))
-                    .collect::<Vec<_>>()
-                    .join(" ");
-                let body = match h.defs.len() {
-                    0 => format!("(not {})", h.hit),
-                    1 => format!("(=> {} (not {}))", h.defs[0], h.hit),
-                    _ => format!("(=> (and {}) (not {}))", h.defs.join(" "), h.hit),
-                };
-                let _ = writeln!(q, "(assert (forall ({bound}) {body}))");
-            }
-            let _ = writeln!(q, "(check-sat)\n(get-value (xo yo))\n(exit)");
-            queries.push(SmtQuery {
-                kind: QueryKind::Completeness,
-                case,
-                smt2: q,
-            });
+    // its own forall (not (or hits)) = (and (not hit_k)); one query per cell, and the same
+    // per clause as its parts (nlqsat decides the whole cell faster in some cases, the
+    // clauses one by one in others).
+    let completeness = |formula: &Formula, cell: &Cell, case: String| {
+        let mut enc = Enc::new(&syms, "c_");
+        let bounds = cell_constraint(&mut enc, cell, var)?;
+        let formula = enc.formula(formula)?;
+        let hits = (0..spec.pieces.len())
+            .map(|k| piece_hit(spec, region, k, &mut enc))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut q = String::new();
+        header(&mut q, QueryKind::Completeness, "NRA", &case, &names);
+        let mut assumed = String::new();
+        parameters(&mut assumed, spec, &mut enc)?;
+        declare(&mut q, &enc);
+        q.push_str(&assumed);
+        for b in bounds {
+            let _ = writeln!(q, "(assert {b})");
         }
+        let _ = writeln!(q, "(assert {formula})");
+        for h in &hits {
+            let bound: String = std::iter::once("(t Real)".to_string())
+                .chain(h.aux.iter().map(|a| format!("({a} Real)")))
+                .collect::<Vec<_>>()
+                .join(" ");
+            let body = match h.defs.len() {
+                0 => format!("(not {})", h.hit),
+                1 => format!("(=> {} (not {}))", h.defs[0], h.hit),
+                _ => format!("(=> (and {}) (not {}))", h.defs.join(" "), h.hit),
+            };
+            let _ = writeln!(q, "(assert (forall ({bound}) {body}))");
+        }
+        let _ = writeln!(q, "(check-sat)\n(get-value (xo yo))\n(exit)");
+        Ok::<_, VerifyError>(SmtQuery {
+            kind: QueryKind::Completeness,
+            case,
+            smt2: q,
+            parts: Vec::new(),
+        })
+    };
+    for (cell, at) in &split.cells {
+        let resolved = split.resolve(&region.formula, at);
+        let mut q = completeness(&resolved, cell, case("the formula", cell, var))?;
+        if let Formula::Or(cs) = &resolved {
+            for (i, c) in cs.iter().enumerate() {
+                let what = format!("clause {} of {}", i + 1, cs.len());
+                q.parts.push(completeness(c, cell, case(&what, cell, var))?);
+            }
+        }
+        queries.push(q);
     }
     Ok(queries)
 }
@@ -563,7 +584,7 @@ pub(super) fn point_query(
         any.push(h.hit);
     }
     let mut q = String::new();
-    header(&mut q, QueryKind::Soundness, "QF_NRA", "the point");
+    header(&mut q, QueryKind::Soundness, "QF_NRA", "the point", &[]);
     let _ = writeln!(q, "(declare-const t Real)");
     declare(&mut q, &enc);
     let _ = writeln!(q, "(assert (= xo {x}))\n(assert (= yo {y}))");
@@ -573,6 +594,7 @@ pub(super) fn point_query(
         kind: QueryKind::Soundness,
         case: "the point".into(),
         smt2: q,
+        parts: Vec::new(),
     })
 }
 

@@ -513,3 +513,86 @@ fn mutants_are_refuted_with_confirmed_counterexamples() {
         refuted.len()
     );
 }
+
+/// Every polynomial example, and the symbolic ACAS X for every admissible c, b, w, h > 0:
+/// both directions proved, every query `unsat`.
+#[test]
+fn every_polynomial_example_verifies() {
+    if !z3() {
+        return;
+    }
+    for name in ["figure1", "acasx", "asymmetric", "xofy", "acasx_symbolic"] {
+        let (spec, region) = load(name);
+        let r = verify(&spec, &region, Solver::Z3, Duration::from_secs(60)).expect("runs");
+        for kind in [QueryKind::Soundness, QueryKind::Completeness] {
+            assert!(r.proved_in(kind), "{name} {}: {r}", kind.name());
+        }
+        assert!(r.proved() && r.to_string().starts_with("verified\n"), "{r}");
+    }
+}
+
+/// The UAV turn and the Dubins path (circle arcs, sqrt(3) in the hexagon): soundness proved
+/// cell by cell, every query `unsat`. (Their completeness is not in CI: a few cells stay
+/// unknown to z3's nlqsat within a minute; BENCHMARKS.md.)
+#[test]
+fn curved_examples_are_sound() {
+    if !z3() {
+        return;
+    }
+    for name in ["uav", "dubins"] {
+        let (spec, region) = load(name);
+        let q = smt_queries(&spec, &region).expect("encodes");
+        let sound: Vec<_> = q
+            .iter()
+            .filter(|q| q.kind == QueryKind::Soundness)
+            .collect();
+        assert!(sound.len() > 10, "{name}: split in cells");
+        for q in sound {
+            let a =
+                corners::verify::run_solver(q, Solver::Z3, Duration::from_secs(60)).expect("runs");
+            assert_eq!(a, SolverAnswer::Unsat, "{name} [{}]", q.case);
+        }
+    }
+}
+
+/// Wrong formulas for the curved examples, through `--formula`: each refuted with a
+/// counterexample that exact arithmetic confirms.
+#[test]
+fn curved_mutants_are_refuted() {
+    if !z3() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("corners-curved-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    for (name, ms) in [
+        (
+            "uav",
+            [Mutation::Drop(0), Mutation::Drop(1), Mutation::Shift(0)],
+        ),
+        (
+            "dubins",
+            [Mutation::Drop(0), Mutation::Drop(2), Mutation::Shift(1)],
+        ),
+    ] {
+        let (_, region) = load(name);
+        for m in ms {
+            let f = mutant(&region, m).expect("a mutant");
+            let file = corners::load::FormulaFile {
+                params: Vec::new(),
+                formula: f,
+            };
+            let path = dir.join(format!("{name}-{m:?}.json"));
+            std::fs::write(&path, serde_json::to_string(&file).expect("json")).expect("writes");
+            let spec = format!("examples/{name}.corners");
+            let json = path.display().to_string();
+            let (code, out, err) = cli(&[&spec, "--formula", &json, "--timeout", "20"]);
+            assert_eq!(code, 1, "{name} {m:?}: {out}{err}");
+            assert!(
+                out.starts_with("counterexample: ")
+                    && out.contains("(confirmed in exact arithmetic)"),
+                "{name} {m:?}: exit {code}\n{out}{err}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
