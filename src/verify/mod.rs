@@ -485,7 +485,8 @@ fn run_with_parts(
     let SolverAnswer::Unknown(why) = &answer else {
         return Ok((answer, q.case.clone()));
     };
-    if q.parts.is_empty() {
+    // A query the solver cannot take (yices: quantifiers) is not split either.
+    if q.parts.is_empty() || why.starts_with("not run") {
         return Ok((answer, q.case.clone()));
     }
     let mut open = Vec::new();
