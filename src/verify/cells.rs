@@ -123,7 +123,7 @@ fn value(e: &Expr) -> Option<f64> {
 }
 
 /// A rational strictly between `lo` and `hi` (either may be infinite), shown exactly.
-fn between(lo: Option<&Expr>, hi: Option<&Expr>) -> Option<Expr> {
+pub(super) fn between(lo: Option<&Expr>, hi: Option<&Expr>) -> Option<Expr> {
     let m = match (lo.map(value), hi.map(value)) {
         (Some(Some(a)), Some(Some(b))) => a + (b - a) / 2.0,
         (Some(Some(a)), None) => a.abs().max(1.0).mul_add(1.0, a),

@@ -164,6 +164,8 @@ pub struct SmtQuery {
     /// The same obligation split per clause: all `unsat` proves it where this query has no
     /// answer (empty for most queries).
     pub parts: Vec<SmtQuery>,
+    /// A completeness query's cell and resolved formula (to split an unknown cell further).
+    pub(crate) cell: Option<Box<smt::Refinable>>,
     /// The SMT-LIB 2 text, ending with `(check-sat)` and `(get-value (xo yo))`.
     pub smt2: String,
 }
@@ -434,7 +436,7 @@ pub fn verify(
             break;
         }
         let start = Instant::now();
-        let (answer, case) = run_with_parts(q, solver, timeout)?;
+        let (answer, case) = run_with_parts(spec, region, q, solver, timeout, 0)?;
         let seconds = start.elapsed().as_secs_f64();
         let (mut formula, mut brute, mut exact) = (None, None, None);
         match &answer {
@@ -474,19 +476,26 @@ pub fn verify(
     })
 }
 
-/// Runs `q`; when it has no answer, its [`SmtQuery::parts`] one by one: proved when every
-/// part is, refuted by a part's model. Returns the answer and the case it is about.
+/// How many times an unknown cell is split in three ([`run_with_parts`]).
+const MAX_BISECT: u32 = 2;
+
+/// Runs `q`; when it has no answer, its [`SmtQuery::parts`] one by one (proved when every
+/// part is), then, still open, its cell split in three ([`smt::bisect`], proved when every
+/// third is); refuted by any model. Returns the answer and the case it is about.
 fn run_with_parts(
+    spec: &Spec,
+    region: &Region,
     q: &SmtQuery,
     solver: Solver,
     timeout: Duration,
+    depth: u32,
 ) -> Result<(SolverAnswer, String), VerifyError> {
     let answer = run_solver(q, solver, timeout)?;
     let SolverAnswer::Unknown(why) = &answer else {
         return Ok((answer, q.case.clone()));
     };
     // A query the solver cannot take (yices: quantifiers) is not split either.
-    if q.parts.is_empty() || why.starts_with("not run") {
+    if why.starts_with("not run") {
         return Ok((answer, q.case.clone()));
     }
     let mut open = Vec::new();
@@ -497,17 +506,42 @@ fn run_with_parts(
             sat => return Ok((sat, p.case.clone())),
         }
     }
-    Ok(if open.is_empty() {
-        (
+    if open.is_empty() && !q.parts.is_empty() {
+        return Ok((
             SolverAnswer::Unsat,
             format!("{} (clause by clause, {} queries)", q.case, q.parts.len()),
-        )
-    } else {
-        (
-            SolverAnswer::Unknown(format!("{why}; clause by clause: {}", open.join(", "))),
-            q.case.clone(),
-        )
-    })
+        ));
+    }
+    // Still open: a bounded cell split in three, each part whole (MAX_BISECT times at most).
+    let mut split = None;
+    if let Some(sub) = (depth < MAX_BISECT)
+        .then(|| smt::bisect(spec, region, q))
+        .flatten()
+    {
+        let mut still = Vec::new();
+        for p in &sub {
+            match run_with_parts(spec, region, p, solver, timeout, depth + 1)? {
+                (SolverAnswer::Unsat, _) => {}
+                (SolverAnswer::Unknown(r), case) => still.push(format!("{case}: {r}")),
+                sat => return Ok(sat),
+            }
+        }
+        if still.is_empty() {
+            return Ok((
+                SolverAnswer::Unsat,
+                format!("{} (split in {} cells)", q.case, sub.len()),
+            ));
+        }
+        split = Some(still.join(", "));
+    }
+    let mut reason = why.clone();
+    if !open.is_empty() {
+        reason.push_str(&format!("; clause by clause: {}", open.join(", ")));
+    }
+    if let Some(s) = split {
+        reason.push_str(&format!("; split: {s}"));
+    }
+    Ok((SolverAnswer::Unknown(reason), q.case.clone()))
 }
 
 /// [`verify`] with every installed solver ([`Solver::available`]), one report each.

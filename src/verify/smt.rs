@@ -506,6 +506,7 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
                 case,
                 smt2: q,
                 parts: Vec::new(),
+                cell: None,
             });
         }
     }
@@ -515,41 +516,7 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
     // per clause as its parts (nlqsat decides the whole cell faster in some cases, the
     // clauses one by one in others).
     let completeness = |formula: &Formula, cell: &Cell, case: String| {
-        let mut enc = Enc::new(&syms, "c_");
-        let bounds = cell_constraint(&mut enc, cell, var)?;
-        let formula = enc.formula(formula)?;
-        let hits = (0..spec.pieces.len())
-            .map(|k| piece_hit(spec, region, k, &mut enc))
-            .collect::<Result<Vec<_>, _>>()?;
-        let mut q = String::new();
-        header(&mut q, QueryKind::Completeness, "NRA", &case, &names);
-        let mut assumed = String::new();
-        parameters(&mut assumed, spec, &mut enc)?;
-        declare(&mut q, &enc);
-        q.push_str(&assumed);
-        for b in bounds {
-            let _ = writeln!(q, "(assert {b})");
-        }
-        let _ = writeln!(q, "(assert {formula})");
-        for h in &hits {
-            let bound: String = std::iter::once("(t Real)".to_string())
-                .chain(h.aux.iter().map(|a| format!("({a} Real)")))
-                .collect::<Vec<_>>()
-                .join(" ");
-            let body = match h.defs.len() {
-                0 => format!("(not {})", h.hit),
-                1 => format!("(=> {} (not {}))", h.defs[0], h.hit),
-                _ => format!("(=> (and {}) (not {}))", h.defs.join(" "), h.hit),
-            };
-            let _ = writeln!(q, "(assert (forall ({bound}) {body}))");
-        }
-        let _ = writeln!(q, "(check-sat)\n(get-value (xo yo))\n(exit)");
-        Ok::<_, VerifyError>(SmtQuery {
-            kind: QueryKind::Completeness,
-            case,
-            smt2: q,
-            parts: Vec::new(),
-        })
+        completeness_query(spec, region, formula, var, cell, case)
     };
     for (cell, at) in &split.cells {
         let resolved = split.resolve(&region.formula, at);
@@ -563,6 +530,96 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
         queries.push(q);
     }
     Ok(queries)
+}
+
+/// The completeness query over `cell` (of the coordinate `var`) with `formula` resolved on it.
+pub(super) fn completeness_query(
+    spec: &Spec,
+    region: &Region,
+    formula: &Formula,
+    var: &str,
+    cell: &Cell,
+    case: String,
+) -> Result<SmtQuery, VerifyError> {
+    let owned = symbols(spec);
+    let syms: Vec<(&str, &str)> = owned
+        .iter()
+        .map(|(a, b)| (a.as_str(), b.as_str()))
+        .collect();
+    let names: Vec<&str> = spec.params.iter().map(|p| p.name.as_str()).collect();
+    let mut enc = Enc::new(&syms, "c_");
+    let bounds = cell_constraint(&mut enc, cell, var)?;
+    let encoded = enc.formula(formula)?;
+    let hits = (0..spec.pieces.len())
+        .map(|k| piece_hit(spec, region, k, &mut enc))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut q = String::new();
+    header(&mut q, QueryKind::Completeness, "NRA", &case, &names);
+    let mut assumed = String::new();
+    parameters(&mut assumed, spec, &mut enc)?;
+    declare(&mut q, &enc);
+    q.push_str(&assumed);
+    for b in bounds {
+        let _ = writeln!(q, "(assert {b})");
+    }
+    let _ = writeln!(q, "(assert {encoded})");
+    for h in &hits {
+        let bound: String = std::iter::once("(t Real)".to_string())
+            .chain(h.aux.iter().map(|a| format!("({a} Real)")))
+            .collect::<Vec<_>>()
+            .join(" ");
+        let body = match h.defs.len() {
+            0 => format!("(not {})", h.hit),
+            1 => format!("(=> {} (not {}))", h.defs[0], h.hit),
+            _ => format!("(=> (and {}) (not {}))", h.defs.join(" "), h.hit),
+        };
+        let _ = writeln!(q, "(assert (forall ({bound}) {body}))");
+    }
+    let _ = writeln!(q, "(check-sat)\n(get-value (xo yo))\n(exit)");
+    Ok(SmtQuery {
+        kind: QueryKind::Completeness,
+        case,
+        smt2: q,
+        parts: Vec::new(),
+        cell: Some(Box::new(Refinable {
+            cell: cell.clone(),
+            formula: formula.clone(),
+            var: var.to_string(),
+        })),
+    })
+}
+
+/// What a completeness query is about, kept to split its cell further.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Refinable {
+    cell: Cell,
+    formula: Formula,
+    var: String,
+}
+
+/// An unknown completeness query over a bounded open cell `lo < var < hi`, split at a
+/// rational `m` inside: `lo < var < m`, `var = m`, `m < var < hi` (the formula resolved on the
+/// cell is the same on each part); `None` for any other query.
+pub(super) fn bisect(spec: &Spec, region: &Region, q: &SmtQuery) -> Option<Vec<SmtQuery>> {
+    let r = q.cell.as_ref()?;
+    let Cell::Open(Some(lo), Some(hi)) = &r.cell else {
+        return None;
+    };
+    let m = super::cells::between(Some(lo), Some(hi))?;
+    let what = q
+        .case
+        .split(',')
+        .next()
+        .unwrap_or("the formula")
+        .to_string();
+    [
+        Cell::Open(Some(lo.clone()), Some(m.clone())),
+        Cell::Point(m.clone()),
+        Cell::Open(Some(m), Some(hi.clone())),
+    ]
+    .iter()
+    .map(|c| completeness_query(spec, region, &r.formula, &r.var, c, case(&what, c, &r.var)).ok())
+    .collect()
 }
 
 /// `exists t: O - c(t) in P` with the obstacle fixed at the constant point `(xo, yo)`: `unsat`
@@ -595,6 +652,7 @@ pub(super) fn point_query(
         case: "the point".into(),
         smt2: q,
         parts: Vec::new(),
+        cell: None,
     })
 }
 
