@@ -10,28 +10,44 @@
 //! closed: `O - c in P` is "on the inner side of every edge, or on it".
 //!
 //! The equivalence `formula XOR implicit` must be unsatisfiable. The inner existential sits
-//! under the XOR, so [`smt_queries`] splits it in two queries, each of which must be `unsat`:
+//! under the XOR, so [`smt_queries`] splits it in two directions, each a list of small
+//! queries that must all be `unsat`:
 //!
 //! - **soundness** (no missed detection): `not formula(xo, yo)` and, for one real `t`,
-//!   `OR_k (t in dom_k and O - c_k(t) in P)`. Purely existential: `QF_NRA` when the pieces are
-//!   algebraic. A model is an unsafe point the formula calls safe.
+//!   `t in dom_k and O - c_k(t) in P`, one query per piece `k` and per *cell*. Purely
+//!   existential: `QF_NRA` when the pieces are algebraic. A model is an unsafe point the
+//!   formula calls safe.
 //! - **completeness** (no false alarm): `formula(xo, yo)` and
 //!   `forall t. not (t in dom_k and O - c_k(t) in P)` for every piece `k` (one universal
-//!   quantifier over the reals per piece, `NRA`); z3 decides it for polynomial pieces with its
-//!   `nlqsat` tactic (`corners` runs z3 with `(check-sat-using (then elim-term-ite nlqsat))`). A model is a point the formula calls
-//!   unsafe that no trajectory point reaches.
+//!   quantifier over the reals per piece, `NRA`), one query per cell, with the same per clause
+//!   as its [`SmtQuery::parts`] (run when the whole cell gets no answer). A model is a point
+//!   the formula calls unsafe that no trajectory point reaches.
+//!
+//! The cells are the formula's own breakpoints: the constants its `piecewise` guards compare
+//! `xo` (or `yo`) with, ordered exactly, cut the line into open intervals and points, on each
+//! of which every `piecewise` is one branch (`cells.rs`); the queries have no `ite`, and the
+//! cells together cover the line, so all of them `unsat` is the one unsplit query `unsat`.
+//! z3 runs the existential queries with `(then simplify elim-term-ite tseitin-cnf
+//! qfnra-nlsat)` and the quantified ones with `(then elim-term-ite nlqsat)`.
+//!
+//! Parameters are real constants constrained by their assumptions (`param c > 0`), existential
+//! at the top of every query: `unsat` proves the direction for every admissible value (the
+//! symbolic ACAS X spec verifies without `--set`). A model of a symbolic query is not checked
+//! in exact arithmetic (its parameter values are not read).
 //!
 //! # Encoding
 //!
 //! Numbers are exact (`(/ 1.0 4.0)`); `x^n` is a product (`n <= 8`) or `(^ x n)`, `x^-n` is
 //! `(/ 1.0 x^n)`; `sqrt(e)` and every rational power `e^(p/q)` get an auxiliary real `r` with
-//! `r^q = e` (and `r >= 0`, guarded by `e >= 0`, for even `q`), then `r^p`; `abs` and
+//! `r^q = e` (and `r >= 0`, guarded by `e >= 0`, for even `q`), then `r^p`; a constant `e`
+//! (`sqrt(3)`) gets one auxiliary for the whole query, shared by the formula, the polygon and
+//! the pieces, with its sign decided exactly (`k > 0 and k*k = 3`, no guard); `abs` and
 //! `piecewise` are `ite` chains (a piecewise with no `true` branch gets a fresh unconstrained
 //! value where no branch applies). Auxiliaries of the formula are existential (top level);
 //! those of the trajectory are bound with `t` under the `forall`, as a premise. `pi` and the
 //! transcendental functions (`sin cos tan asin acos atan exp log`) are not expressible in
 //! nonlinear real arithmetic: [`smt_queries`] refuses them with
-//! [`VerifyError::Unsupported`] (`unsupported for SMT: sin`). Every parameter must be set.
+//! [`VerifyError::Unsupported`] (`unsupported for SMT: sin`).
 //!
 //! The files are plain SMT-LIB 2 (`set-logic`, `declare-const`, `assert`, `check-sat`,
 //! `get-value (xo yo)`), readable by z3, cvc5 and yices (yices has no quantifiers).
@@ -41,9 +57,10 @@
 //! [`run_solver`] runs `z3`, `cvc5` or `yices-smt2` from `PATH` on one query with a time limit
 //! (z3 and cvc5 without an executable: their Python modules, PyPI `z3-solver` and `cvc5`,
 //! driven through `python3`; yices never on the quantified query: it has no quantifiers).
-//! [`verify`] runs both queries and gives a [`VerifyReport`] with one line per query:
+//! [`verify`] runs the queries and gives a [`VerifyReport`] with one line per query (its
+//! direction, case, answer and seconds), stopping at the first model:
 //!
-//! - `verified`: both queries are `unsat` (the only outcome `corners verify` exits 0 for);
+//! - `verified`: every query is `unsat` (the only outcome `corners verify` exits 0 for);
 //! - `counterexample: xo=.. yo=..`: a model, read exactly (rationals and real algebraic
 //!   numbers), then confirmed or refuted in exact arithmetic ([`confirm`]) before it is
 //!   reported; the formula's `f64` value and a brute-force sampling are shown beside it, for
@@ -62,10 +79,13 @@
 //! let region = corners::region::generate(&spec).unwrap();
 //! let q = smt_queries(&spec, &region).unwrap();
 //! assert_eq!(q[0].kind, QueryKind::Soundness);
-//! assert!(q[0].smt2.contains("(check-sat)") && q[1].smt2.contains("(forall ((t Real)"));
+//! let last = q.last().unwrap();
+//! assert_eq!(last.kind, QueryKind::Completeness);
+//! assert!(q[0].smt2.contains("(check-sat)") && last.smt2.contains("(forall ((t Real)"));
 //! ```
 
 mod brute;
+mod cells;
 mod certificate;
 mod confirm;
 mod sexpr;
@@ -144,6 +164,13 @@ impl QueryKind {
 pub struct SmtQuery {
     /// Which half it checks.
     pub kind: QueryKind,
+    /// The case it covers: `piece 1, 4 < xo < 6`, `clause 2, xo = 4`.
+    pub case: String,
+    /// The same obligation split per clause: all `unsat` proves it where this query has no
+    /// answer (empty for most queries).
+    pub parts: Vec<SmtQuery>,
+    /// A completeness query's cell and resolved formula (to split an unknown cell further).
+    pub(crate) cell: Option<Box<smt::Refinable>>,
     /// The SMT-LIB 2 text, ending with `(check-sat)` and `(get-value (xo yo))`.
     pub smt2: String,
 }
@@ -219,6 +246,8 @@ pub enum SolverAnswer {
 pub struct QueryOutcome {
     /// The query.
     pub kind: QueryKind,
+    /// The case it covers ([`SmtQuery::case`]).
+    pub case: String,
     /// The solver's answer.
     pub answer: SolverAnswer,
     /// For a model: the formula's value there in `f64` (`None` when it cannot be evaluated).
@@ -271,6 +300,19 @@ impl VerifyReport {
         self.verdict == Verdict::Verified
     }
 
+    /// Whether every query of direction `kind` ran and is proved (and there is one).
+    pub fn proved_in(&self, kind: QueryKind) -> bool {
+        let mut of = self.outcomes.iter().filter(|o| o.kind == kind).peekable();
+        of.peek().is_some() && of.all(QueryOutcome::proved) && self.ran_all(kind)
+    }
+
+    fn ran_all(&self, kind: QueryKind) -> bool {
+        self.outcomes
+            .iter()
+            .filter(|o| o.kind == kind)
+            .all(|o| !matches!(o.answer, SolverAnswer::Sat { .. }))
+    }
+
     /// One line per query not proved: `soundness (z3): unknown (timeout)`.
     pub fn failures(&self) -> Vec<String> {
         self.outcomes
@@ -278,9 +320,10 @@ impl VerifyReport {
             .filter(|o| !o.proved())
             .map(|o| {
                 format!(
-                    "{} ({}): {}",
+                    "{} ({}) [{}]: {}",
                     o.kind.name(),
                     self.solver.name(),
+                    o.case,
                     answer_text(o)
                 )
             })
@@ -318,9 +361,10 @@ impl fmt::Display for VerifyReport {
         for o in &self.outcomes {
             writeln!(
                 f,
-                "  {} ({}): {} [{:.2} s]",
+                "  {} ({}) [{}]: {} [{:.2} s]",
                 o.kind.name(),
                 self.solver.name(),
+                o.case,
                 answer_text(o),
                 o.seconds
             )?;
@@ -379,7 +423,7 @@ impl fmt::Display for VerifyReport {
     }
 }
 
-/// `corners verify`: builds both queries, runs `solver` on each, and checks a model in exact
+/// `corners verify`: builds the queries ([`smt_queries`]), runs `solver` on each, and checks a model in exact
 /// arithmetic ([`confirm`]), by evaluating the formula in `f64` and by brute force.
 pub fn verify(
     spec: &Spec,
@@ -390,29 +434,39 @@ pub fn verify(
     let queries = smt_queries(spec, region)?;
     let mut outcomes = Vec::new();
     let mut verdict = Verdict::Verified;
+    let mut refuted = Vec::new();
     for q in &queries {
+        // One model is enough: running stops at the first.
+        if !refuted.is_empty() {
+            break;
+        }
         let start = Instant::now();
-        let answer = run_solver(q, solver, timeout)?;
+        let (answer, case) = run_with_parts(spec, region, q, solver, timeout, 0)?;
         let seconds = start.elapsed().as_secs_f64();
         let (mut formula, mut brute, mut exact) = (None, None, None);
         match &answer {
             SolverAnswer::Unsat => {}
             SolverAnswer::Sat { xo, yo, model } => {
-                formula = region.formula.eval(&[("xo", *xo), ("yo", *yo)]).ok();
-                brute = Some(brute_force(spec, region, *xo, *yo, 200_000));
+                // A symbolic spec's model has parameter values the checks do not see.
+                if spec.params.is_empty() {
+                    formula = region.formula.eval(&[("xo", *xo), ("yo", *yo)]).ok();
+                    brute = Some(brute_force(spec, region, *xo, *yo, 200_000));
+                }
                 exact = Some(confirm(spec, region, q.kind, model, solver, timeout));
+                refuted.push(q.kind);
                 if !matches!(verdict, Verdict::Counterexample { .. }) {
                     verdict = Verdict::Counterexample { xo: *xo, yo: *yo };
                 }
             }
             SolverAnswer::Unknown(r) => {
                 if verdict == Verdict::Verified {
-                    verdict = Verdict::Unknown(format!("{}: {r}", q.kind.name()));
+                    verdict = Verdict::Unknown(format!("{} [{case}]: {r}", q.kind.name()));
                 }
             }
         }
         outcomes.push(QueryOutcome {
             kind: q.kind,
+            case,
             answer,
             formula,
             brute,
@@ -427,6 +481,74 @@ pub fn verify(
     })
 }
 
+/// How many times an unknown cell is split in three ([`run_with_parts`]).
+const MAX_BISECT: u32 = 2;
+
+/// Runs `q`; when it has no answer, its [`SmtQuery::parts`] one by one (proved when every
+/// part is), then, still open, its cell split in three ([`smt::bisect`], proved when every
+/// third is); refuted by any model. Returns the answer and the case it is about.
+fn run_with_parts(
+    spec: &Spec,
+    region: &Region,
+    q: &SmtQuery,
+    solver: Solver,
+    timeout: Duration,
+    depth: u32,
+) -> Result<(SolverAnswer, String), VerifyError> {
+    let answer = run_solver(q, solver, timeout)?;
+    let SolverAnswer::Unknown(why) = &answer else {
+        return Ok((answer, q.case.clone()));
+    };
+    // A query the solver cannot take (yices: quantifiers) is not split either.
+    if why.starts_with("not run") {
+        return Ok((answer, q.case.clone()));
+    }
+    let mut open = Vec::new();
+    for p in &q.parts {
+        match run_solver(p, solver, timeout)? {
+            SolverAnswer::Unsat => {}
+            SolverAnswer::Unknown(r) => open.push(format!("{}: {r}", p.case)),
+            sat => return Ok((sat, p.case.clone())),
+        }
+    }
+    if open.is_empty() && !q.parts.is_empty() {
+        return Ok((
+            SolverAnswer::Unsat,
+            format!("{} (clause by clause, {} queries)", q.case, q.parts.len()),
+        ));
+    }
+    // Still open: a bounded cell split in three, each part whole (MAX_BISECT times at most).
+    let mut split = None;
+    if let Some(sub) = (depth < MAX_BISECT)
+        .then(|| smt::bisect(spec, region, q))
+        .flatten()
+    {
+        let mut still = Vec::new();
+        for p in &sub {
+            match run_with_parts(spec, region, p, solver, timeout, depth + 1)? {
+                (SolverAnswer::Unsat, _) => {}
+                (SolverAnswer::Unknown(r), case) => still.push(format!("{case}: {r}")),
+                sat => return Ok(sat),
+            }
+        }
+        if still.is_empty() {
+            return Ok((
+                SolverAnswer::Unsat,
+                format!("{} (split in {} cells)", q.case, sub.len()),
+            ));
+        }
+        split = Some(still.join(", "));
+    }
+    let mut reason = why.clone();
+    if !open.is_empty() {
+        reason.push_str(&format!("; clause by clause: {}", open.join(", ")));
+    }
+    if let Some(s) = split {
+        reason.push_str(&format!("; split: {s}"));
+    }
+    Ok((SolverAnswer::Unknown(reason), q.case.clone()))
+}
+
 /// [`verify`] with every installed solver ([`Solver::available`]), one report each.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MultiReport {
@@ -437,33 +559,58 @@ pub struct MultiReport {
 impl MultiReport {
     /// Every query proved by some solver and refuted by none.
     pub fn proved(&self) -> bool {
+        let all = self.reports.iter().flat_map(|r| &r.outcomes);
+        let mut cases: Vec<(QueryKind, &str)> = Vec::new();
+        for o in all.clone() {
+            if !cases.contains(&(o.kind, o.case.as_str())) {
+                cases.push((o.kind, o.case.as_str()));
+            }
+        }
+        let of = |k: QueryKind| cases.iter().filter(move |c| c.0 == k);
         !self.reports.is_empty()
             && [QueryKind::Soundness, QueryKind::Completeness]
                 .iter()
-                .all(|&k| {
-                    let of = |r: &VerifyReport| r.outcomes.iter().find(|o| o.kind == k).cloned();
-                    let all: Vec<QueryOutcome> = self.reports.iter().filter_map(of).collect();
-                    all.iter().any(QueryOutcome::proved)
-                        && !all
-                            .iter()
-                            .any(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
-                })
+                .all(|&k| of(k).count() > 0)
+            && cases.iter().all(|&(k, c)| {
+                let same = all.clone().filter(|o| o.kind == k && o.case == c);
+                same.clone().any(QueryOutcome::proved)
+                    && !same
+                        .clone()
+                        .any(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
+            })
     }
 
-    /// `soundness: proved by z3, yices; unknown with cvc5 (timeout)`, per query.
+    /// `soundness: proved by z3 (34 of 34); unknown with cvc5 (2 of 34: timeout)`, per direction.
     pub fn summary(&self) -> Vec<String> {
         [QueryKind::Soundness, QueryKind::Completeness]
             .iter()
             .map(|&k| {
                 let (mut proved, mut refuted, mut unknown) = (Vec::new(), Vec::new(), Vec::new());
                 for r in &self.reports {
-                    for o in r.outcomes.iter().filter(|o| o.kind == k) {
-                        let name = r.solver.name();
-                        match &o.answer {
-                            SolverAnswer::Unsat => proved.push(name.to_string()),
-                            SolverAnswer::Sat { .. } => refuted.push(name.to_string()),
-                            SolverAnswer::Unknown(why) => unknown.push(format!("{name} ({why})")),
-                        }
+                    let name = r.solver.name();
+                    let os: Vec<&QueryOutcome> =
+                        r.outcomes.iter().filter(|o| o.kind == k).collect();
+                    let n = os.len();
+                    let p = os.iter().filter(|o| o.proved()).count();
+                    if p > 0 {
+                        proved.push(format!("{name} ({p} of {n})"));
+                    }
+                    let s = os
+                        .iter()
+                        .filter(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
+                        .count();
+                    if s > 0 {
+                        refuted.push(format!("{name} ({s} of {n})"));
+                    }
+                    let why: Vec<String> = os
+                        .iter()
+                        .filter_map(|o| match &o.answer {
+                            SolverAnswer::Unknown(w) => Some(format!("{}: {w}", o.case)),
+                            _ => None,
+                        })
+                        .collect();
+                    if !why.is_empty() {
+                        unknown.push(format!("{name} ({} of {n}: {})", why.len(), why.join(", ")));
                     }
                 }
                 let mut parts = Vec::new();
