@@ -198,40 +198,13 @@ impl Split {
 
 /// Whether the guard `g` holds on the cell of `at` (`None`: not decided on the whole cell).
 fn truth(g: &Formula, var: &str, known: &[Expr], at: &Expr) -> Option<bool> {
-    match g {
-        Formula::True => Some(true),
-        Formula::False => Some(false),
-        Formula::Rel(a, r, b) => {
-            let c = breakpoint(a, b, var)?;
-            if !known.contains(c) || at.contains_symbol(var) {
-                return None;
-            }
-            decide(&Formula::Rel(a.subs(var, at), *r, b.subs(var, at)))
+    g.decide_with(&mut |a, r, b| {
+        let c = breakpoint(a, b, var)?;
+        if !known.contains(c) || at.contains_symbol(var) {
+            return None;
         }
-        Formula::And(ps) => {
-            let mut all = Some(true);
-            for p in ps {
-                match truth(p, var, known, at) {
-                    Some(false) => return Some(false),
-                    Some(true) => {}
-                    None => all = None,
-                }
-            }
-            all
-        }
-        Formula::Or(ps) => {
-            let mut any = Some(false);
-            for p in ps {
-                match truth(p, var, known, at) {
-                    Some(true) => return Some(true),
-                    Some(false) => {}
-                    None => any = None,
-                }
-            }
-            any
-        }
-        Formula::Not(p) => truth(p, var, known, at).map(|v| !v),
-    }
+        decide(&Formula::Rel(a.subs(var, at), r, b.subs(var, at)))
+    })
 }
 
 fn resolve_f(f: &Formula, var: &str, known: &[Expr], at: &Expr) -> Formula {

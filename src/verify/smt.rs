@@ -83,6 +83,15 @@ impl Enc<'_> {
         name
     }
 
+    /// `(OP a b ..)` of the encoded operands.
+    fn nary(&mut self, op: &str, operands: &[Expr]) -> Result<String, VerifyError> {
+        let parts = operands
+            .iter()
+            .map(|t| self.expr(t))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(format!("({op} {})", parts.join(" ")))
+    }
+
     fn expr(&mut self, e: &Expr) -> Result<String, VerifyError> {
         Ok(match e {
             Expr::Num(q) => real(q),
@@ -91,20 +100,8 @@ impl Enc<'_> {
                 Some((_, smt)) => (*smt).to_string(),
                 None => return Err(VerifyError::Unset(s.clone())),
             },
-            Expr::Add(ts) => {
-                let parts = ts
-                    .iter()
-                    .map(|t| self.expr(t))
-                    .collect::<Result<Vec<_>, _>>()?;
-                format!("(+ {})", parts.join(" "))
-            }
-            Expr::Mul(fs) => {
-                let parts = fs
-                    .iter()
-                    .map(|t| self.expr(t))
-                    .collect::<Result<Vec<_>, _>>()?;
-                format!("(* {})", parts.join(" "))
-            }
+            Expr::Add(ts) => self.nary("+", ts)?,
+            Expr::Mul(fs) => self.nary("*", fs)?,
             Expr::Pow(b, x) => {
                 let q = x
                     .as_rational()
@@ -453,6 +450,29 @@ fn case(what: &str, cell: &Cell, var: &str) -> String {
     }
 }
 
+/// The start of a query: its header (`head`: kind, logic, case, parameter names), `decls`,
+/// the declarations of what `enc` holds once the parameters' assumptions are encoded, those
+/// assumptions, and the cell's `bounds`.
+fn open_query(
+    head: (QueryKind, &str, &str, &[&str]),
+    decls: &str,
+    spec: &Spec,
+    enc: &mut Enc<'_>,
+    bounds: &[String],
+) -> Result<String, VerifyError> {
+    let mut q = String::new();
+    header(&mut q, head.0, head.1, head.2, head.3);
+    q.push_str(decls);
+    let mut assumed = String::new();
+    parameters(&mut assumed, spec, enc)?;
+    declare(&mut q, enc);
+    q.push_str(&assumed);
+    for b in bounds {
+        let _ = writeln!(q, "(assert {b})");
+    }
+    Ok(q)
+}
+
 /// The queries whose `unsat` proves `formula <=> implicit`, each small:
 ///
 /// - soundness per piece `k` and per cell of the formula's own breakpoints ([`Split`]):
@@ -488,16 +508,13 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
             enc.aux.extend(h.aux);
             enc.defs.extend(h.defs);
             let case = case(&format!("piece {}", k + 1), cell, var);
-            let mut q = String::new();
-            header(&mut q, QueryKind::Soundness, "QF_NRA", &case, &names);
-            let _ = writeln!(q, "(declare-const t Real)");
-            let mut assumed = String::new();
-            parameters(&mut assumed, spec, &mut enc)?;
-            declare(&mut q, &enc);
-            q.push_str(&assumed);
-            for b in bounds {
-                let _ = writeln!(q, "(assert {b})");
-            }
+            let head = (
+                QueryKind::Soundness,
+                "QF_NRA",
+                case.as_str(),
+                names.as_slice(),
+            );
+            let mut q = open_query(head, "(declare-const t Real)\n", spec, &mut enc, &bounds)?;
             let _ = writeln!(q, "(assert (not {formula}))");
             let _ = writeln!(q, "(assert {})", h.hit);
             let _ = writeln!(q, "(check-sat)\n(get-value (xo yo t))\n(exit)");
@@ -553,15 +570,13 @@ pub(super) fn completeness_query(
     let hits = (0..spec.pieces.len())
         .map(|k| piece_hit(spec, region, k, &mut enc))
         .collect::<Result<Vec<_>, _>>()?;
-    let mut q = String::new();
-    header(&mut q, QueryKind::Completeness, "NRA", &case, &names);
-    let mut assumed = String::new();
-    parameters(&mut assumed, spec, &mut enc)?;
-    declare(&mut q, &enc);
-    q.push_str(&assumed);
-    for b in bounds {
-        let _ = writeln!(q, "(assert {b})");
-    }
+    let head = (
+        QueryKind::Completeness,
+        "NRA",
+        case.as_str(),
+        names.as_slice(),
+    );
+    let mut q = open_query(head, "", spec, &mut enc, &bounds)?;
     let _ = writeln!(q, "(assert {encoded})");
     for h in &hits {
         let bound: String = std::iter::once("(t Real)".to_string())

@@ -3,7 +3,7 @@
 //! refutes their mutants with counterexamples that the brute-force oracle confirms, and a
 //! mutant it lets pass disagrees with the oracle only within delta of the boundary.
 
-use crate::verify::{cli, mutant, Mutation};
+use crate::verify::{cli, mutant, mutant_tally, verify_formula, Mutation};
 use corners::expr::{Expr, Formula};
 use corners::lang::Spec;
 use corners::region::Region;
@@ -125,15 +125,12 @@ fn mutants_are_refuted_or_wrong_only_near_the_boundary() {
             passed.push(format!("{name} {m:?}"));
         }
     }
-    crate::tools::notice(&format!(
-        "certificate mutants: {} refuted, {} passed (wrong within delta at most): {passed:?}",
-        refuted.len(),
-        passed.len()
-    ));
-    assert!(
-        refuted.len() >= 10,
-        "only {} refuted: {refuted:?}",
-        refuted.len()
+    mutant_tally(
+        "certificate mutants",
+        &refuted,
+        "passed (wrong within delta at most)",
+        &passed,
+        10,
     );
 }
 
@@ -147,21 +144,10 @@ fn the_cli_certifies_transcendental_specs_and_exits_1_on_a_wrong_formula() {
     // The generated formula without its first clause, through --formula.
     let (_, region) = load("transcendental", &[("a", 1, 1)]);
     let f = mutant(&region, Mutation::Drop(0)).expect("a clause to drop");
-    let file = corners::load::FormulaFile {
-        params: Vec::new(),
-        formula: f,
-    };
-    let path = std::env::temp_dir().join(format!("corners-cert-{}.json", std::process::id()));
-    std::fs::write(&path, serde_json::to_string(&file).expect("json")).expect("writes");
-    let json = path.display().to_string();
-    let (code, out, err) = cli(&[
-        "examples/transcendental.corners",
-        "--set",
-        "a=1",
-        "--formula",
-        &json,
-    ]);
-    let _ = std::fs::remove_file(&path);
+    let dir = std::env::temp_dir().join(format!("corners-cert-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let (code, out, err) = verify_formula(&dir, "transcendental", "drop0", f, &["--set", "a=1"]);
+    let _ = std::fs::remove_dir_all(&dir);
     assert_eq!(code, 1, "{out}{err}");
     assert!(out.starts_with("counterexample: "), "{out}");
     assert!(err.contains("not verified"), "{err}");

@@ -236,6 +236,28 @@ fn a_spurious_clause_is_a_real_false_alarm() {
     );
 }
 
+/// `corners verify examples/NAME.corners --formula F.json --timeout 20 EXTRA..`, the formula
+/// `f` written to `DIR/NAME-TAG.json`: exit code, standard output, standard error.
+pub(crate) fn verify_formula(
+    dir: &std::path::Path,
+    name: &str,
+    tag: &str,
+    f: Formula,
+    extra: &[&str],
+) -> (i32, String, String) {
+    let file = corners::load::FormulaFile {
+        params: Vec::new(),
+        formula: f,
+    };
+    let path = dir.join(format!("{name}-{tag}.json"));
+    std::fs::write(&path, serde_json::to_string(&file).expect("json")).expect("writes");
+    let spec = format!("examples/{name}.corners");
+    let json = path.display().to_string();
+    let mut args = vec![spec.as_str(), "--formula", &json, "--timeout", "20"];
+    args.extend_from_slice(extra);
+    cli(&args)
+}
+
 /// `corners verify ARGS`: exit code, standard output, standard error.
 pub(crate) fn cli(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_corners"))
@@ -478,15 +500,7 @@ fn mutants_are_refuted_with_confirmed_counterexamples() {
             let Some(f) = mutant(&region, m) else {
                 continue;
             };
-            let file = corners::load::FormulaFile {
-                params: Vec::new(),
-                formula: f,
-            };
-            let path = dir.join(format!("{name}-{m:?}.json"));
-            std::fs::write(&path, serde_json::to_string(&file).expect("json")).expect("writes");
-            let spec = format!("examples/{name}.corners");
-            let json = path.display().to_string();
-            let (code, out, err) = cli(&[&spec, "--formula", &json, "--timeout", "20"]);
+            let (code, out, err) = verify_formula(&dir, name, &format!("{m:?}"), f, &[]);
             if code == 0 {
                 assert!(out.starts_with("verified\n"), "{name} {m:?}: {out}");
                 equivalent.push(format!("{name} {m:?}"));
@@ -502,13 +516,31 @@ fn mutants_are_refuted_with_confirmed_counterexamples() {
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
+    mutant_tally(
+        "mutants",
+        &refuted,
+        "equivalent (verified)",
+        &equivalent,
+        20,
+    );
+}
+
+/// Prints how many mutants were refuted and how many were not (`others`, what they were),
+/// and asserts at least `at_least` were refuted.
+pub(crate) fn mutant_tally(
+    what: &str,
+    refuted: &[String],
+    others_are: &str,
+    others: &[String],
+    at_least: usize,
+) {
     crate::tools::notice(&format!(
-        "mutants: {} refuted, {} equivalent (verified): {equivalent:?}",
+        "{what}: {} refuted, {} {others_are}: {others:?}",
         refuted.len(),
-        equivalent.len()
+        others.len()
     ));
     assert!(
-        refuted.len() >= 20,
+        refuted.len() >= at_least,
         "only {} refuted: {refuted:?}",
         refuted.len()
     );
@@ -577,15 +609,7 @@ fn curved_mutants_are_refuted() {
         let (_, region) = load(name);
         for m in ms {
             let f = mutant(&region, m).expect("a mutant");
-            let file = corners::load::FormulaFile {
-                params: Vec::new(),
-                formula: f,
-            };
-            let path = dir.join(format!("{name}-{m:?}.json"));
-            std::fs::write(&path, serde_json::to_string(&file).expect("json")).expect("writes");
-            let spec = format!("examples/{name}.corners");
-            let json = path.display().to_string();
-            let (code, out, err) = cli(&[&spec, "--formula", &json, "--timeout", "20"]);
+            let (code, out, err) = verify_formula(&dir, name, &format!("{m:?}"), f, &[]);
             assert_eq!(code, 1, "{name} {m:?}: {out}{err}");
             assert!(
                 out.starts_with("counterexample: ")

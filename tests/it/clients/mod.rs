@@ -606,13 +606,15 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
             .map(|(_, v)| format!("f64::from_bits({})", v.to_bits()))
             .collect();
         let sep = if args.is_empty() { "" } else { ", " };
+        // The plain verdict and the conservative one (never safe where the plain one is
+        // unsafe: its safe is a proof over the reals).
         main.push_str(&format!(
-            "            {k} => f{}::is_unsafe({}{sep}x, y),\n",
-            module_of[k],
-            args.join(", ")
+            "            {k} => (f{m}::is_unsafe({a}{sep}x, y), f{m}::is_unsafe_conservative({a}{sep}x, y)),\n",
+            m = module_of[k],
+            a = args.join(", ")
         ));
     }
-    main.push_str("            _ => unreachable!(),\n        };\n        writeln!(out, \"{}\", u8::from(v)).unwrap();\n    }\n}\n");
+    main.push_str("            _ => unreachable!(),\n        };\n        writeln!(out, \"{}\", u8::from(v.0) + 2 * u8::from(v.1)).unwrap();\n    }\n}\n");
     std::fs::write(dir.join("main.rs"), &main).expect("write main.rs");
     let bin = dir.join("verdicts");
     let status = Command::new("rustc")
@@ -676,11 +678,22 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
     let out = pipe(&bin.to_string_lossy(), &[], &input);
     let got: Vec<&str> = out.lines().collect();
     assert_eq!(got.len(), expected.len());
+    // Each line is `plain + 2 * conservative`: the plain verdict must be eval's, and the
+    // conservative one unsafe wherever the plain one is.
     let bad: Vec<String> = expected
         .iter()
         .zip(&got)
-        .filter(|((_, _, _, v), g)| **g != if *v { "1" } else { "0" })
-        .map(|((k, x, y, v), _)| format!("{} at ({x:e}, {y:e}): eval {v}", cases[*k].name))
+        .filter(|((_, _, _, v), g)| match **g {
+            "0" | "2" => *v,
+            "3" => !*v,
+            _ => true,
+        })
+        .map(|((k, x, y, v), g)| {
+            format!(
+                "{} at ({x:e}, {y:e}): eval {v}, export (plain + 2 conservative) {g}",
+                cases[*k].name
+            )
+        })
         .collect();
     assert!(
         bad.is_empty(),
