@@ -122,7 +122,7 @@ const SHAPES: &[(&str, &str, Speed)] = &[
 fn load(source: Source, sets: &[(&str, &str)]) -> Spec {
     let (path, src) = match source {
         Source::File(file) => {
-            let path = format!("{}/examples/{file}.corners", env!("CARGO_MANIFEST_DIR"));
+            let path = format!("{}/../examples/{file}.corners", env!("CARGO_MANIFEST_DIR"));
             let src = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
             (path, src)
         }
