@@ -508,12 +508,7 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
             enc.aux.extend(h.aux);
             enc.defs.extend(h.defs);
             let case = case(&format!("piece {}", k + 1), cell, var);
-            let head = (
-                QueryKind::Soundness,
-                "QF_NRA",
-                case.as_str(),
-                names.as_slice(),
-            );
+            let head = (QueryKind::Soundness, "QF_NRA", &*case, &names[..]);
             let mut q = open_query(head, "(declare-const t Real)\n", spec, &mut enc, &bounds)?;
             let _ = writeln!(q, "(assert (not {formula}))");
             let _ = writeln!(q, "(assert {})", h.hit);
@@ -570,12 +565,7 @@ pub(super) fn completeness_query(
     let hits = (0..spec.pieces.len())
         .map(|k| piece_hit(spec, region, k, &mut enc))
         .collect::<Result<Vec<_>, _>>()?;
-    let head = (
-        QueryKind::Completeness,
-        "NRA",
-        case.as_str(),
-        names.as_slice(),
-    );
+    let head = (QueryKind::Completeness, "NRA", &*case, &names[..]);
     let mut q = open_query(head, "", spec, &mut enc, &bounds)?;
     let _ = writeln!(q, "(assert {encoded})");
     for h in &hits {
