@@ -206,6 +206,13 @@ fn probe_in_child(index: usize, limit: Duration) -> Option<Duration> {
                 std::io::Read::read_to_string(&mut o, &mut out).ok();
             }
             eprint!("{out}");
+            // A generation error exits 2 and the row is skipped; a panic is the benchmark's
+            // own bug (a missing example file, say) and fails the run.
+            assert_ne!(
+                status.code(),
+                Some(101),
+                "the probe of {group}/{name} panicked (see above)"
+            );
             return status.success().then(|| start.elapsed());
         }
         if start.elapsed() > limit {
