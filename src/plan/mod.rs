@@ -97,6 +97,7 @@ use serde::Serialize;
 use serde_json::{Map, Value};
 use std::fmt;
 
+pub mod exact;
 pub mod geodetic;
 pub mod mission;
 pub mod regions;

@@ -27,19 +27,19 @@ use crate::rng::Rng;
 static ALLOCATOR: Counting = Counting;
 
 /// The vehicle: a rectangle 40 wide, 20 high (half-sizes 20, 10), reaching 5 below and above.
-const HW: f64 = 20.0;
-const HH: f64 = 10.0;
+pub(crate) const HW: f64 = 20.0;
+pub(crate) const HH: f64 = 10.0;
 const VZ: f64 = 5.0;
 
 /// The manoeuvres' trajectories `y = f(x)` for `0 <= x <= X_END`, from the origin heading +x.
-struct Turn {
-    spec: &'static str,
-    f: fn(f64) -> f64,
+pub(crate) struct Turn {
+    pub(crate) spec: &'static str,
+    pub(crate) f: fn(f64) -> f64,
 }
 
-const X_END: f64 = 800.0;
+pub(crate) const X_END: f64 = 800.0;
 
-const TURNS: [Turn; 2] = [
+pub(crate) const TURNS: [Turn; 2] = [
     Turn {
         spec: "y = x^2/2000 for 0 <= x <= 800",
         f: |x| x * x / 2000.0,
@@ -50,7 +50,7 @@ const TURNS: [Turn; 2] = [
     },
 ];
 
-fn spec_of(trajectory: &str, area: bool) -> corners::lang::Spec {
+pub(crate) fn spec_of(trajectory: &str, area: bool) -> corners::lang::Spec {
     let src = format!(
         "{}vehicle rectangle(40, 20)\n{}trajectory\n    {trajectory}\n",
         if area { "param wo > 0, ho > 0\n" } else { "" },
@@ -63,7 +63,7 @@ fn spec_of(trajectory: &str, area: bool) -> corners::lang::Spec {
     corners::lang::parse(&src, "test.corners").expect("spec parses")
 }
 
-fn region(trajectory: &str, area: bool) -> CompiledRegion {
+pub(crate) fn region(trajectory: &str, area: bool) -> CompiledRegion {
     let spec = spec_of(trajectory, area);
     let r = corners::region::generate(&spec).expect("region generates");
     compile(&r.formula, &r.params).expect("region compiles")
@@ -97,7 +97,7 @@ fn random_cell(rng: &mut Rng, centre: [f64; 2]) -> (Vec<Vect2>, Vec<Vect2>, bool
 /// A point of a polygon edge list: whether two closed simple polygons intersect (an edge
 /// pair crosses or touches, or a vertex of one is inside the other), with a margin: only
 /// intersections deeper than `margin` count (robust against rounding in this brute force).
-fn polygons_meet(a: &[[f64; 2]], b: &[[f64; 2]], margin: f64) -> bool {
+pub(crate) fn polygons_meet(a: &[[f64; 2]], b: &[[f64; 2]], margin: f64) -> bool {
     let inside = |p: [f64; 2], poly: &[[f64; 2]]| -> bool {
         // Winding by crossings, then the point must be at least `margin` from every edge.
         let n = poly.len();
@@ -174,7 +174,7 @@ fn convex_hull(p: &[[f64; 2]]) -> Vec<[f64; 2]> {
 
 /// The distance between two convex polygons (0 when they meet): the least vertex-to-edge
 /// distance either way.
-fn convex_distance(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+pub(crate) fn convex_distance(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
     if polygons_meet(a, b, 0.0) {
         return 0.0;
     }
@@ -186,7 +186,7 @@ fn convex_distance(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
     one_way(a, b).min(one_way(b, a))
 }
 
-fn rect_at(c: [f64; 2]) -> [[f64; 2]; 4] {
+pub(crate) fn rect_at(c: [f64; 2]) -> [[f64; 2]; 4] {
     [
         [c[0] - HW, c[1] - HH],
         [c[0] + HW, c[1] - HH],
@@ -195,7 +195,7 @@ fn rect_at(c: [f64; 2]) -> [[f64; 2]; 4] {
     ]
 }
 
-fn bbox(p: &[[f64; 2]]) -> [f64; 4] {
+pub(crate) fn bbox(p: &[[f64; 2]]) -> [f64; 4] {
     p.iter().fold(
         [
             f64::INFINITY,

@@ -7,6 +7,7 @@ mod certificate;
 mod checker;
 mod cli;
 mod clients;
+mod exact_obstacles;
 mod geodetic;
 mod plan;
 mod plot;

@@ -22,9 +22,11 @@ use std::path::Path;
 use super::regions::{area_spec, unsafe_rect, HO, WO};
 
 mod margin;
+mod refine;
 mod report;
 
 use margin::*;
+use refine::refine;
 pub use report::{MissionConflict, MissionReport, Report};
 
 /// A manoeuvre leg as read: its spec (instantiated), its regions compiled, and where it is.
@@ -586,9 +588,12 @@ fn check_mission(mission: &Mission) -> Result<MissionReport, PlanError> {
                 name,
                 intervals: c.intervals.iter().map(|i| [i.lo, i.hi]).collect(),
                 coarsened: c.coarsened,
+                refinement: None,
+                refinement_error: None,
             })
         })
         .map_err(|e| field_err("PLAN.json", e.to_string()))?;
+    let conflicts = refine(conflicts, legs, obstacles, margin);
     Ok(MissionReport {
         legs: legs.len(),
         cells: cells.len(),
@@ -661,6 +666,8 @@ pub fn mission_or_plan(
             name: c.cell_name,
             intervals: c.intervals,
             coarsened: c.coarsened,
+            refinement: None,
+            refinement_error: None,
         })
         .collect();
     let mission = Mission {

@@ -49,6 +49,14 @@ pub struct MissionConflict {
     pub intervals: Vec<[f64; 2]>,
     /// Whether intervals were merged past the capacity.
     pub coarsened: bool,
+    /// A building against a horizontal manoeuvre (reported by the box test): `"exact"` when
+    /// the region generated with its own shape confirms it, `"box"` when that region could
+    /// not be made (the box verdict stands, see `refinement_error`). Absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub refinement: Option<&'static str>,
+    /// Why the exact region could not be made.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub refinement_error: Option<String>,
 }
 
 /// The result of a mission check.
@@ -91,6 +99,11 @@ impl fmt::Display for MissionReport {
                 )?;
                 if c.coarsened {
                     write!(f, " (later intervals merged)")?;
+                }
+                match (c.refinement, &c.refinement_error) {
+                    (Some("exact"), _) => write!(f, " (exact obstacle shape)")?,
+                    (Some(_), Some(e)) => write!(f, " (obstacle box; exact shape failed: {e})")?,
+                    _ => {}
                 }
                 writeln!(f)?;
             } else {
