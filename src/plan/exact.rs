@@ -124,7 +124,9 @@ pub fn frame_obstacle(
     if hull.len() < 3 {
         return Err("the obstacle's vertices are all on one line".into());
     }
-    let q = place.iso.inverse_transform_point(&Point2::new(first.x, first.y));
+    let q = place
+        .iso
+        .inverse_transform_point(&Point2::new(first.x, first.y));
     let (qx, qy) = (rat(q.x)?, rat(q.y)?);
     Ok(FrameObstacle {
         at: q,
@@ -161,12 +163,18 @@ pub fn exact_verdict(
             o.offsets.len()
         ));
     }
-    let r = crate::region::generate(&exact_spec(spec, &o)).map_err(|e| format!("generation: {e}"))?;
+    let r =
+        crate::region::generate(&exact_spec(spec, &o)).map_err(|e| format!("generation: {e}"))?;
     if !r.params.is_empty() {
-        return Err(format!("generation: the parameters {:?} are left", r.params));
+        return Err(format!(
+            "generation: the parameters {:?} are left",
+            r.params
+        ));
     }
     let compiled = compile(&r.formula, &r.params).map_err(|e| format!("compilation: {e}"))?;
-    let program = compiled.program().map_err(|e| format!("compilation: {e}"))?;
+    let program = compiled
+        .program()
+        .map_err(|e| format!("compilation: {e}"))?;
     let len = Region::n_scratch(&program);
     let (mut regs, mut reach) = (vec![Enclosure::UNWRITTEN; len.regs], vec![false; len.reach]);
     let mut scratch = Scratch {
@@ -187,40 +195,60 @@ mod tests {
 
     #[test]
     fn the_frame_polygon_is_the_rotated_building_exactly() {
-        // A quarter turn about (10, 0): world (10 + u·c − v·s, u·s + v·c) is frame (u, v).
-        let place = Placement::new(
-            Point2::new(10.0, 0.0),
-            std::f64::consts::FRAC_PI_2,
-            Plane::Horizontal { z: [0.0, 1.0] },
-        );
-        let square = [[10.0, 1.0], [9.0, 1.0], [9.0, 2.0], [10.0, 2.0]].map(Vect2::from);
-        let o = frame_obstacle(&place, &square, 0.0).unwrap();
-        assert_eq!(o.offsets.len(), 4);
-        // Each offset plus the reference point is Rᵀ(p − t) computed exactly.
-        let (c, s) = (rat(place.iso.rotation.re).unwrap(), rat(place.iso.rotation.im).unwrap());
-        for v in &square {
-            let (dx, dy) = (rat(v.x - 10.0).unwrap(), rat(v.y).unwrap());
-            let want = (&c * &dx + &s * &dy, &c * &dy - &s * &dx);
-            let got = o.offsets.iter().map(|(x, y)| {
-                (x + rat(o.at.x).unwrap(), y + rat(o.at.y).unwrap())
-            });
-            assert!(got.clone().any(|g| g == want), "{want:?} not in the polygon");
-        }
-        // Counterclockwise.
-        let n = o.offsets.len();
-        for i in 0..n {
-            let turn = cross(&o.offsets[i], &o.offsets[(i + 1) % n], &o.offsets[(i + 2) % n]);
-            assert!(turn > Rational::zero());
+        // At scales from millimetres to 10,000 km, and headings whose cos/sin round.
+        for (scale, heading) in [
+            (1e-3, 0.7),
+            (10.0, std::f64::consts::FRAC_PI_2),
+            (1e7, -2.3),
+        ] {
+            let t = [3.1 * scale, -1.7 * scale];
+            let place = Placement::new(
+                Point2::from(t),
+                heading,
+                Plane::Horizontal { z: [0.0, 1.0] },
+            );
+            let square = [[1.0, 1.0], [0.9, 1.0], [0.9, 1.1], [1.0, 1.1]]
+                .map(|[x, y]| Vect2::new(t[0] + x * scale, t[1] + y * scale));
+            let o = frame_obstacle(&place, &square, 0.0).unwrap();
+            assert_eq!(o.offsets.len(), 4);
+            // Each offset plus the reference point is Rᵀ(p − t), computed here from the inputs.
+            let q = |x: f64| rat(x).unwrap();
+            let (c, s) = (q(place.iso.rotation.re), q(place.iso.rotation.im));
+            let got: Vec<_> = o
+                .offsets
+                .iter()
+                .map(|(x, y)| (x + q(o.at.x), y + q(o.at.y)))
+                .collect();
+            for v in &square {
+                let (dx, dy) = (q(v.x) - q(t[0]), q(v.y) - q(t[1]));
+                let want = (&c * &dx + &s * &dy, &c * &dy - &s * &dx);
+                assert!(got.contains(&want), "{want:?} not in the polygon ({scale})");
+            }
+            // Counterclockwise, strictly convex.
+            let n = o.offsets.len();
+            for i in 0..n {
+                let (a, b, c) = (
+                    &o.offsets[i],
+                    &o.offsets[(i + 1) % n],
+                    &o.offsets[(i + 2) % n],
+                );
+                assert!(cross(a, b, c) > Rational::zero());
+            }
         }
     }
 
     #[test]
     fn the_margin_grows_and_collinear_vertices_go() {
-        let place = Placement::new(Point2::new(0.0, 0.0), 0.0, Plane::Horizontal { z: [0.0, 1.0] });
-        // A triangle with a vertex in the middle of an edge, grown by 0.5: a hexagon.
+        let place = Placement::new(
+            Point2::new(0.0, 0.0),
+            0.0,
+            Plane::Horizontal { z: [0.0, 1.0] },
+        );
+        // A triangle with a vertex in the middle of an edge; grown by 0.5, a pentagon: one
+        // square corner at the right angle, two at each end of the hypotenuse.
         let tri = [[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [0.0, 2.0]].map(Vect2::from);
         assert_eq!(frame_obstacle(&place, &tri, 0.0).unwrap().offsets.len(), 3);
-        assert_eq!(frame_obstacle(&place, &tri, 0.5).unwrap().offsets.len(), 6);
+        assert_eq!(frame_obstacle(&place, &tri, 0.5).unwrap().offsets.len(), 5);
         let line = [[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]].map(Vect2::from);
         assert!(frame_obstacle(&place, &line, 0.0).is_err());
         assert!(frame_obstacle(&place, &[Vect2::new(f64::NAN, 0.0); 3], 0.0).is_err());

@@ -63,8 +63,12 @@ fn q2(p: [f64; 2]) -> Q2 {
 /// Whether two closed convex counterclockwise polygons meet, exactly: no edge of either has
 /// the other strictly on its outer side (separating axes of convex polygons).
 fn convex_meet_exact(a: &[[f64; 2]], b: &[[f64; 2]]) -> bool {
-    let (a, b): (Vec<Q2>, Vec<Q2>) = (a.iter().map(|&p| q2(p)).collect(), b.iter().map(|&p| q2(p)).collect());
-    let cross = |o: &Q2, p: &Q2, q: &Q2| (&p.0 - &o.0) * (&q.1 - &o.1) - (&p.1 - &o.1) * (&q.0 - &o.0);
+    let (a, b): (Vec<Q2>, Vec<Q2>) = (
+        a.iter().map(|&p| q2(p)).collect(),
+        b.iter().map(|&p| q2(p)).collect(),
+    );
+    let cross =
+        |o: &Q2, p: &Q2, q: &Q2| (&p.0 - &o.0) * (&q.1 - &o.1) - (&p.1 - &o.1) * (&q.0 - &o.0);
     let separates = |p: &[Q2], q: &[Q2]| {
         (0..p.len()).any(|i| {
             let (u, v) = (&p[i], &p[(i + 1) % p.len()]);
@@ -138,7 +142,11 @@ fn random_buildings_around_placed_manoeuvres_brute_force() {
         } else {
             rng.uniform(-3.2, 3.2)
         };
-        let place = Placement::new(Point2::from(at), heading, Plane::Horizontal { z: [40.0, 60.0] });
+        let place = Placement::new(
+            Point2::from(at),
+            heading,
+            Plane::Horizontal { z: [40.0, 60.0] },
+        );
         // A centre near the path, in the frame, then in the world.
         let u = rng.uniform(-100.0, X_END + 100.0);
         let v = (TURNS[turn].f)(u.clamp(0.0, X_END)) + rng.uniform(-160.0, 160.0);
@@ -155,7 +163,10 @@ fn random_buildings_around_placed_manoeuvres_brute_force() {
         let clearance = stepped_clearance(turn, at, heading, &poly);
         if clearance == 0.0 {
             met += 1;
-            assert!(verdict, "case {case}: the vehicle meets {poly:?}, not reported");
+            assert!(
+                verdict,
+                "case {case}: the vehicle meets {poly:?}, not reported"
+            );
         }
         if verdict {
             exact += 1;
@@ -209,14 +220,20 @@ fn a_building_whose_box_meets_the_region_but_not_its_shape_is_cleared() {
     let spec_text = std::fs::read_to_string(dir.join("uav_turn.corners")).unwrap();
     let spec = corners::lang::parse(&spec_text, "uav_turn.corners").unwrap();
     let regions = corners::plan::regions::ManoeuvreRegions::new(&spec).unwrap();
-    let (point, area) = (regions.point.program().unwrap(), regions.area.program().unwrap());
+    let (point, area) = (
+        regions.point.program().unwrap(),
+        regions.area.program().unwrap(),
+    );
     let place = Placement::new(
         Point2::from(at),
         heading.to_radians(),
         Plane::Horizontal { z: [90.0, 110.0] },
     );
     let verts = |p: &[[f64; 2]]| p.iter().map(|&q| Vect2::from(q)).collect::<Vec<_>>();
-    assert!(box_verdict(&point, &area, place, &verts(&clear)), "the box test reports the clear slab");
+    assert!(
+        box_verdict(&point, &area, place, &verts(&clear)),
+        "the box test reports the clear slab"
+    );
     assert!(box_verdict(&point, &area, place, &verts(&meets)));
     let plan = serde_json_plan(at, heading, &[("clear", &clear), ("meets", &meets)]);
     let report = corners::plan::run_plan_in(&plan, &dir).unwrap();
