@@ -6,6 +6,9 @@
 //!
 //! `check/broad_phase` is the checker as shipped; `check/narrow_only` the same mission with the
 //! broad phase off (every pair through the detectors or the region), the baseline.
+//! `load/exact_*` is the plan-load cost of refining one (manoeuvre, building) pair that the box
+//! test reports (`corners::plan::exact::exact_verdict`: generate, compile and evaluate the
+//! region with the building's own shape), once per such pair, outside the checking loop.
 //!
 //!     cargo bench -p corners-benches --bench checker
 
@@ -14,10 +17,11 @@
 
 use corners::detect::checker::{
     Bounded, Cell, Checker, Leg, Manoeuvre, Obstacle, Placement, Plane, Region, Scratch,
-    StraightLeg, Vehicle,
+    StraightLeg, Target, Vehicle,
 };
 use corners::detect::program::Enclosure;
 use corners::detect::Vect2;
+use corners::plan::exact::exact_verdict;
 use corners::plan::regions::ManoeuvreRegions;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use nalgebra::{Point2, Point3};
@@ -36,8 +40,8 @@ impl Rng {
     }
 }
 
-/// A manoeuvre spec of `examples/missions/`, with its `--set` values, compiled.
-fn regions(file: &str, sets: &[&str]) -> ManoeuvreRegions {
+/// A manoeuvre spec of `examples/missions/`, with its `--set` values, and its regions compiled.
+fn regions(file: &str, sets: &[&str]) -> (corners::lang::Spec, ManoeuvreRegions) {
     let path = std::path::PathBuf::from(format!(
         "{}/../examples/missions/{file}",
         env!("CARGO_MANIFEST_DIR")
@@ -45,7 +49,8 @@ fn regions(file: &str, sets: &[&str]) -> ManoeuvreRegions {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
     let sets = corners::load::parse_sets(&sets).unwrap();
     let spec = corners::load::read_spec(&path, &sets).unwrap();
-    ManoeuvreRegions::new(&spec).unwrap()
+    let r = ManoeuvreRegions::new(&spec).unwrap();
+    (spec, r)
 }
 
 const ALT: f64 = 1500.0;
@@ -59,12 +64,12 @@ fn bench_checker(c: &mut Criterion) {
     ];
     let programs: Vec<_> = compiled
         .iter()
-        .map(|r| (r.point.program().unwrap(), r.area.program().unwrap()))
+        .map(|(_, r)| (r.point.program().unwrap(), r.area.program().unwrap()))
         .collect();
     let bounded: Vec<Bounded> = compiled
         .iter()
         .zip(&programs)
-        .map(|(r, (p, _))| Bounded {
+        .map(|((_, r), (p, _))| Bounded {
             region: p as &dyn Region,
             rect: r.rect.expect("bounded manoeuvres"),
         })
@@ -224,6 +229,15 @@ fn bench_checker(c: &mut Criterion) {
         ch.check(scratch, |_| n += 1).unwrap();
         n
     };
+    // The pairs `corners plan` would refine at load: a building against a horizontal manoeuvre.
+    let mut refined = 0usize;
+    checker
+        .check(&mut scratch, |c| {
+            let horizontal = matches!(&legs[c.leg], Leg::Manoeuvre(m) if matches!(m.place.plane, Plane::Horizontal { .. }));
+            refined += usize::from(horizontal && matches!(c.target, Target::Obstacle(i) if i % 20 == 0));
+        })
+        .unwrap();
+    eprintln!("{refined} (horizontal manoeuvre, building) conflicts to refine at load");
     eprintln!(
         "mission: {} legs, {} cells, {} obstacles; {} conflicts (broad phase), {} (narrow only)",
         legs.len(),
@@ -240,6 +254,34 @@ fn bench_checker(c: &mut Criterion) {
     group.bench_function("narrow_only", |b| {
         b.iter(|| count(black_box(&narrow), &mut scratch))
     });
+    group.finish();
+
+    // One building (a 40 m square turned by 30 degrees, 630 m from the frame's origin, by the
+    // UAV turn's arc) against a placed UAV turn and a placed Dubins path: the cost per refined
+    // pair at plan load.
+    let place = Placement::new(
+        Point2::new(1000.0, -300.0),
+        0.2,
+        Plane::Horizontal { z: [0.0, 20.0] },
+    );
+    let building: Vec<Vect2> = (0..4)
+        .map(|k| {
+            let a = PI / 6.0 + PI / 2.0 * k as f64;
+            let (u, v) = (600.0 + 28.3 * a.cos(), 200.0 + 28.3 * a.sin());
+            let w = place.iso.transform_point(&Point2::new(u, v));
+            Vect2::new(w.x, w.y)
+        })
+        .collect();
+    let mut group = c.benchmark_group("load");
+    group.sample_size(10);
+    for (name, (spec, _)) in [
+        ("exact_uav_turn", &compiled[0]),
+        ("exact_dubins", &compiled[1]),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| exact_verdict(black_box(spec), &place, &building, 0.0).unwrap())
+        });
+    }
     group.finish();
 }
 

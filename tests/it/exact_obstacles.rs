@@ -235,20 +235,51 @@ fn a_building_whose_box_meets_the_region_but_not_its_shape_is_cleared() {
         "the box test reports the clear slab"
     );
     assert!(box_verdict(&point, &area, place, &verts(&meets)));
-    let plan = serde_json_plan(at, heading, &[("clear", &clear), ("meets", &meets)]);
+    // A 32-gon on the arc: more hull vertices than are generated, so the box verdict stands.
+    let round: Vec<[f64; 2]> = (0..32)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 32.0;
+            world(
+                at,
+                heading,
+                600.0 * 0.8 + 30.0 * a.cos(),
+                360.0 + 30.0 * a.sin(),
+            )
+        })
+        .collect();
+    let plan = serde_json_plan(
+        at,
+        heading,
+        &[("clear", &clear), ("meets", &meets), ("round", &round)],
+    );
     let report = corners::plan::run_plan_in(&plan, &dir).unwrap();
     let out = report.to_string();
     assert_eq!(
         out.lines().collect::<Vec<_>>(),
-        ["leg 1 (manoeuvre), obstacle 2 \"meets\": in the unsafe region, during [0.000, 30.000] (exact obstacle shape)"],
+        [
+            "leg 1 (manoeuvre), obstacle 2 \"meets\": in the unsafe region, during [0.000, 30.000] (exact obstacle shape)",
+            "leg 1 (manoeuvre), obstacle 3 \"round\": in the unsafe region, during [0.000, 30.000] (obstacle box; exact shape failed: the obstacle has 32 hull vertices (at most 24 are generated))",
+        ],
         "{out}"
     );
     let json: serde_json::Value = serde_json::from_str(&report.to_json()).unwrap();
     assert_eq!(json["conflicts"][0]["refinement"], "exact", "{json}");
     assert!(json["conflicts"][0].get("refinement_error").is_none());
-    // `corners plot` checks the plan the same way: only the slab that meets is in conflict.
+    assert_eq!(json["conflicts"][1]["refinement"], "box", "{json}");
+    assert!(json["conflicts"][1]["refinement_error"]
+        .as_str()
+        .is_some_and(|e| e.contains("32 hull vertices")));
+    // `corners plot` checks the plan the same way: the slab that meets and the 32-gon.
     let (_, conflicts) = corners::plan::mission_or_plan(&plan, &dir).unwrap();
-    assert_eq!(conflicts.iter().map(|c| c.index).collect::<Vec<_>>(), [2]);
+    assert_eq!(
+        conflicts.iter().map(|c| c.index).collect::<Vec<_>>(),
+        [2, 3]
+    );
+    // A geodetic plan's margin grows the building: a slab 5 m clear of the vehicle meets it
+    // grown by a square of half-side 6 (which holds the disc of radius 6), not ungrown.
+    let near = verts(&slab(at, heading, 620.0));
+    assert!(!exact_verdict(&spec, &place, &near, 0.0).unwrap());
+    assert!(exact_verdict(&spec, &place, &near, 6.0).unwrap());
 }
 
 /// A mission of one UAV turn among `buildings` (name, world vertices).

@@ -48,7 +48,10 @@
 //!   cell's floor-to-ceiling range over the window against the vehicle's band.
 //!   **Over-approximation**: the rectangle adds the cell's sweep over the whole window (the
 //!   vehicle is taken to be anywhere on the manoeuvre at any time of it) and the corners of
-//!   the bounding box; a polygon obstacle adds the corners of its box.
+//!   the bounding box; a polygon obstacle adds the corners of its box. The checker stays with
+//!   the box (nothing is generated at run time); `corners plan` refines, at plan load, each
+//!   (horizontal manoeuvre, polygon obstacle) pair this test reports by the region generated
+//!   with the obstacle's own shape (`corners::plan::exact` in the root package).
 //!
 //! A region undefined at an obstacle ([`ProgramError::NoBranch`]) counts as a conflict.
 //! Rounding inside the region's own evaluation is the region's business: a compiled
