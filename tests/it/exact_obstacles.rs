@@ -2,7 +2,8 @@
 //! building's own shape (Appendix B, `corners::plan::exact`): a building whose bounding box
 //! meets the manoeuvre's region but whose polygon does not is no longer reported; and random
 //! convex buildings around random placed manoeuvres against brute force (the vehicle rectangle
-//! stepped along the trajectory, polygon intersection decided in exact rational arithmetic):
+//! stepped along the trajectory, polygon intersection decided in exact rational arithmetic;
+//! placements up to 5,000 km out):
 //! no missed conflict, and no reported one where the stepped clearance exceeds [`STEP_BOUND`].
 
 use corners::detect::checker::{
@@ -136,7 +137,9 @@ fn random_buildings_around_placed_manoeuvres_brute_force() {
     let mut worst = f64::NEG_INFINITY;
     for case in 0..240 {
         let turn = rng.below(2) as usize;
-        let at = [rng.uniform(-5000.0, 5000.0), rng.uniform(-5000.0, 5000.0)];
+        // One placement in four 5,000 km out (the frame change's products are then large).
+        let far = if rng.below(4) == 0 { 5e6 } else { 5e3 };
+        let at = [rng.uniform(-far, far), rng.uniform(-far, far)];
         let heading = if rng.below(4) == 0 {
             std::f64::consts::FRAC_PI_2 * rng.below(4) as f64
         } else {
