@@ -12,13 +12,14 @@
 //! for the few pairs near a manoeuvre, and never in the checking loop.
 //!
 //! # Soundness of the frame change
-//! The manoeuvre's frame is the placement's isometry as stored: world `p` is at
-//! `R(c, s)ᵀ (p − t)` in the frame, with the stored `f64` values `c`, `s` of the rotation and
-//! `t` of the translation (the same map the checker applies to masts and boxes). The rotated
-//! vertices are not rounded: [`frame_obstacle`] computes them in exact rational arithmetic
-//! from those `f64` inputs (every `f64` is a dyadic rational, and so is every sum and
-//! product), so the polygon given to the generator **is** the building in the frame, not an
-//! approximation. Its reference point `q` is any `f64` point (the first vertex's rounded
+//! The manoeuvre is placed by the stored isometry: frame point `f` is at world `t + R f`, with
+//! `R = [[c, −s], [s, c]]` and the stored `f64` values `c`, `s` of the rotation and `t` of the
+//! translation. World `p` is then at `R⁻¹ (p − t) = Rᵀ (p − t) / (c² + s²)` in the frame (the
+//! stored `(c, s)` is a unit vector only to an ulp or so; the division makes the inverse exact
+//! anyway). The rotated vertices are not rounded: [`frame_obstacle`] computes them in exact
+//! rational arithmetic from those `f64` inputs (every `f64` is a dyadic rational, and sums,
+//! products and quotients of rationals are rationals), so the polygon given to the generator
+//! **is** the building in the frame, not an approximation. Its reference point `q` is any `f64` point (the first vertex's rounded
 //! frame position) and the offsets `vertex − q` are exact too. The building is replaced by the
 //! convex hull of its vertices (exact, also in rationals; equal to it when it is convex, the
 //! documented enlargement otherwise: the generator takes convex obstacles), grown by a square of
@@ -104,6 +105,7 @@ pub fn frame_obstacle(
     let (c, s) = (rat(rot.re)?, rat(rot.im)?);
     let tv = place.iso.translation.vector;
     let (tx, ty) = (rat(tv.x)?, rat(tv.y)?);
+    let n2 = &c * &c + &s * &s;
     let m = rat(margin)?;
     let corners: &[(i32, i32)] = if m.is_zero() {
         &[(0, 0)]
@@ -116,8 +118,8 @@ pub fn frame_obstacle(
         for &(a, b) in corners {
             let dx = &x + &m * Rational::from_integer(a.into()) - &tx;
             let dy = &y + &m * Rational::from_integer(b.into()) - &ty;
-            // Rᵀ (p − t) with R = [[c, −s], [s, c]].
-            pts.push((&c * &dx + &s * &dy, &c * &dy - &s * &dx));
+            // R⁻¹ (p − t) with R = [[c, −s], [s, c]].
+            pts.push(((&c * &dx + &s * &dy) / &n2, (&c * &dy - &s * &dx) / &n2));
         }
     }
     let hull = exact_hull(pts);
@@ -211,7 +213,7 @@ mod tests {
                 .map(|[x, y]| Vect2::new(t[0] + x * scale, t[1] + y * scale));
             let o = frame_obstacle(&place, &square, 0.0).unwrap();
             assert_eq!(o.offsets.len(), 4);
-            // Each offset plus the reference point is Rᵀ(p − t), computed here from the inputs.
+            // Each offset plus the reference point is R⁻¹(p − t), computed here from the inputs.
             let q = |x: f64| rat(x).unwrap();
             let (c, s) = (q(place.iso.rotation.re), q(place.iso.rotation.im));
             let got: Vec<_> = o
@@ -221,7 +223,8 @@ mod tests {
                 .collect();
             for v in &square {
                 let (dx, dy) = (q(v.x) - q(t[0]), q(v.y) - q(t[1]));
-                let want = (&c * &dx + &s * &dy, &c * &dy - &s * &dx);
+                let n2 = &c * &c + &s * &s;
+                let want = ((&c * &dx + &s * &dy) / &n2, (&c * &dy - &s * &dx) / &n2);
                 assert!(got.contains(&want), "{want:?} not in the polygon ({scale})");
             }
             // Counterclockwise, strictly convex.
