@@ -19,8 +19,9 @@
 //! anyway). The rotated vertices are not rounded: [`frame_obstacle`] computes them in exact
 //! rational arithmetic from those `f64` inputs (every `f64` is a dyadic rational, and sums,
 //! products and quotients of rationals are rationals), so the polygon given to the generator
-//! **is** the building in the frame, not an approximation. Its reference point `q` is any `f64` point (the first vertex's rounded
-//! frame position) and the offsets `vertex − q` are exact too. The building is replaced by the
+//! **is** the building in the frame, not an approximation. Its reference point `q` is any
+//! `f64` point (the first vertex's rounded frame position) and the offsets `vertex − q` are
+//! exact too. The building is replaced by the
 //! convex hull of its vertices (exact, also in rationals; equal to it when it is convex, the
 //! documented enlargement otherwise: the generator takes convex obstacles), grown by a square of
 //! half-side `margin` in the world's axes when the plan has a projection error (every point

@@ -3,9 +3,9 @@
 use super::*;
 use crate::plan::exact::exact_verdict;
 
-/// Appendix B at load ([`crate::plan::exact`]): a building the box test reports against a horizontal
-/// manoeuvre is kept only if the region generated with its own shape (grown by the projection
-/// error `margin`) says unsafe; when that region cannot be made, the box verdict stands and the
+/// Appendix B at load ([`crate::plan::exact`]): a building the box test reports against a
+/// horizontal manoeuvre is kept only if the region generated with its own shape (grown by the
+/// projection error `margin`) says unsafe; when that region cannot be made, the box verdict stands and the
 /// conflict says why.
 pub(super) fn refine(
     conflicts: Vec<MissionConflict>,
