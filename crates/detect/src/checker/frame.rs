@@ -65,8 +65,12 @@ impl Placement {
     /// The bounding box in the frame, and the range across the plane, of the prism
     /// `{(p, z) : p in hull(pts), z in [z_lo, z_hi]}` (`pts` horizontal world points):
     /// `None` when the range across misses `band`. Rounding is covered: both are widened by
-    /// 8 ulps of the coordinates' magnitude (the rotation and translation round each
-    /// coordinate by at most 4).
+    /// `8·ε·m` (`ε = 2^-52`, `m` the largest coordinate of the points and the translation).
+    /// With `u = ε/2`, `d = p − t` rounds by `u|d|` per coordinate, `|d_k| <= 2m`; the frame
+    /// coordinate `c·d_x ± s·d_y` adds `γ_2 (|d_x| + |d_y|)`; and the stored `(c, s)` differs
+    /// from the exact `(cos θ, sin θ)` by at most `u` each (below one ulp, `|c|, |s| <= 1`),
+    /// which moves the exact preimage by `u (|d_x| + |d_y|)`: in all at most
+    /// `(2√2 + 8 + 4) u m < 7.5 ε m`.
     pub(crate) fn frame_box(
         &self,
         pts: impl Iterator<Item = Point2<f64>>,
