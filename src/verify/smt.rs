@@ -19,6 +19,10 @@ pub(super) struct Enc<'a> {
     /// The constant radicals and algebraic roots, one auxiliary each for the whole query
     /// (the polygon's `sqrt(3)` and a piece's `sqrt(3)` are one variable).
     consts: Consts,
+    /// Where the terms encoded so far are defined (and continuous): `(>= base 0.0)` per even
+    /// root, `(not (= d 0.0))` per division, `false` for a `piecewise`; read by the
+    /// witnesses ([`super::witness`]), which need the pieces continuous on their domains.
+    pub(super) guards: Vec<String>,
 }
 
 /// Auxiliaries for constants (`sqrt(3)`, `root_2(p)`), declared once at the top of a query.
@@ -39,7 +43,31 @@ impl<'a> Enc<'a> {
             defs: Vec::new(),
             roots: Vec::new(),
             consts: Consts::default(),
+            guards: Vec::new(),
         }
+    }
+}
+
+impl<'a> Enc<'a> {
+    /// Runs `f` with an encoder that also knows `name` as the SMT symbol `smt` (its
+    /// auxiliaries named `prefix...`), sharing this one's constants; its auxiliaries and
+    /// definitions join this encoder's (existential, at the top of the query).
+    pub(super) fn with_symbol<R>(
+        &mut self,
+        (name, smt): (&str, &str),
+        prefix: &str,
+        f: impl FnOnce(&mut Enc<'_>) -> R,
+    ) -> R {
+        let mut syms: Vec<(&str, &str)> = self.syms.to_vec();
+        syms.push((name, smt));
+        let mut local = Enc::new(&syms, prefix);
+        local.consts = std::mem::take(&mut self.consts);
+        let out = f(&mut local);
+        self.consts = std::mem::take(&mut local.consts);
+        self.aux.extend(local.aux);
+        self.defs.extend(local.defs);
+        self.guards.extend(local.guards);
+        out
     }
 }
 
@@ -92,7 +120,7 @@ impl Enc<'_> {
         Ok(format!("({op} {})", parts.join(" ")))
     }
 
-    fn expr(&mut self, e: &Expr) -> Result<String, VerifyError> {
+    pub(super) fn expr(&mut self, e: &Expr) -> Result<String, VerifyError> {
         Ok(match e {
             Expr::Num(q) => real(q),
             Expr::Pi => return Err(VerifyError::Unsupported("pi".into())),
@@ -122,6 +150,17 @@ impl Enc<'_> {
                     .iter()
                     .find(|(b, k, _)| *b == base && *k == d)
                     .map(|(_, _, n)| n.clone());
+                let sign = || crate::expr::compare::sign(b);
+                if d % 2 == 0 && !(constant && sign().is_some_and(|s| s.is_ge())) {
+                    self.guards.push(if constant && sign() == Some(std::cmp::Ordering::Less) {
+                        "false".into()
+                    } else {
+                        format!("(>= {base} 0.0)")
+                    });
+                }
+                if p < 0 && !(constant && sign().is_some_and(|s| s.is_ne())) {
+                    self.guards.push(format!("(not (= {base} 0.0))"));
+                }
                 let root = if d == 1 {
                     base
                 } else if let Some(r) = known {
@@ -153,6 +192,8 @@ impl Enc<'_> {
             Expr::Func(f, _) => return Err(VerifyError::Unsupported(f.name().into())),
             Expr::Root { coeffs, index } => self.algebraic(e, coeffs, *index)?,
             Expr::Piecewise(bs) => {
+                // Not continuous in general: no witness relies on it.
+                self.guards.push("false".into());
                 let mut out = match bs.last() {
                     Some((v, Formula::True)) => self.expr(v)?,
                     _ => self.fresh("undef"),
@@ -251,7 +292,7 @@ impl Enc<'_> {
         Ok(name)
     }
 
-    fn formula(&mut self, f: &Formula) -> Result<String, VerifyError> {
+    pub(super) fn formula(&mut self, f: &Formula) -> Result<String, VerifyError> {
         Ok(match f {
             Formula::True => "true".into(),
             Formula::False => "false".into(),
@@ -356,7 +397,7 @@ pub(super) fn hit_formula(spec: &Spec, region: &Region, k: usize, f: &Expr) -> F
 }
 
 /// The obstacle coordinates and the parameters, as SMT symbols (`par_NAME` for a parameter).
-fn symbols(spec: &Spec) -> Vec<(String, String)> {
+pub(super) fn symbols(spec: &Spec) -> Vec<(String, String)> {
     let mut out = vec![
         ("xo".to_string(), "xo".to_string()),
         ("yo".into(), "yo".into()),
@@ -382,7 +423,7 @@ pub(super) fn header(out: &mut String, kind: QueryKind, logic: &str, case: &str,
     let _ = writeln!(
         out,
         "; z3: corners runs it with (check-sat-using {}) in place of (check-sat).",
-        if kind == QueryKind::Completeness {
+        if !logic.starts_with("QF_") {
             Z3_QUANTIFIED
         } else {
             Z3_EXISTENTIAL
@@ -425,7 +466,7 @@ pub(super) fn declare(out: &mut String, enc: &Enc<'_>) {
 }
 
 /// The cell's constraint on its coordinate: `(< lo var)`, `(= var b)`, ...
-fn cell_constraint(enc: &mut Enc<'_>, cell: &Cell, var: &str) -> Result<Vec<String>, VerifyError> {
+pub(super) fn cell_constraint(enc: &mut Enc<'_>, cell: &Cell, var: &str) -> Result<Vec<String>, VerifyError> {
     Ok(match cell {
         Cell::Line => Vec::new(),
         Cell::Open(lo, hi) => {
@@ -443,7 +484,7 @@ fn cell_constraint(enc: &mut Enc<'_>, cell: &Cell, var: &str) -> Result<Vec<Stri
 }
 
 /// `piece 2, 4 < xo < 6`: the case a query covers.
-fn case(what: &str, cell: &Cell, var: &str) -> String {
+pub(super) fn case(what: &str, cell: &Cell, var: &str) -> String {
     match cell {
         Cell::Line => what.to_string(),
         _ => format!("{what}, {}", cell.describe(var)),
@@ -453,7 +494,7 @@ fn case(what: &str, cell: &Cell, var: &str) -> String {
 /// The start of a query: its header (`head`: kind, logic, case, parameter names), `decls`,
 /// the declarations of what `enc` holds once the parameters' assumptions are encoded, those
 /// assumptions, and the cell's `bounds`.
-fn open_query(
+pub(super) fn open_query(
     head: (QueryKind, &str, &str, &[&str]),
     decls: &str,
     spec: &Spec,
@@ -518,6 +559,7 @@ pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, Verify
                 case,
                 smt2: q,
                 parts: Vec::new(),
+                witness: None,
                 cell: None,
             });
         }
@@ -581,11 +623,13 @@ pub(super) fn completeness_query(
         let _ = writeln!(q, "(assert (forall ({bound}) {body}))");
     }
     let _ = writeln!(q, "(check-sat)\n(get-value (xo yo))\n(exit)");
+    let witness = super::witness::witness_query(spec, region, formula, var, cell, &case)?;
     Ok(SmtQuery {
         kind: QueryKind::Completeness,
         case,
         smt2: q,
         parts: Vec::new(),
+        witness: witness.map(Box::new),
         cell: Some(Box::new(Refinable {
             cell: cell.clone(),
             formula: formula.clone(),
@@ -657,12 +701,14 @@ pub(super) fn point_query(
         case: "the point".into(),
         smt2: q,
         parts: Vec::new(),
+        witness: None,
         cell: None,
     })
 }
 
 /// Writes each query to `DIR/<kind>.smt2` (`DIR/<kind>-<n>.smt2` when a direction has several,
-/// numbered from 1 in order), creating `DIR`; returns the paths.
+/// numbered from 1 in order), and its witness query, if any, beside it
+/// (`DIR/<kind>-<n>.witnesses.smt2`), creating `DIR`; returns the paths.
 pub fn emit(queries: &[SmtQuery], dir: &Path) -> Result<Vec<PathBuf>, VerifyError> {
     let io = |e: std::io::Error, p: &Path| VerifyError::Io(format!("{}: {e}", p.display()));
     std::fs::create_dir_all(dir).map_err(|e| io(e, dir))?;
@@ -678,9 +724,16 @@ pub fn emit(queries: &[SmtQuery], dir: &Path) -> Result<Vec<PathBuf>, VerifyErro
             } else {
                 format!("{}-{:02}.smt2", q.kind.name(), n)
             };
-            let path = dir.join(name);
+            let path = dir.join(&name);
             std::fs::write(&path, &q.smt2).map_err(|e| io(e, &path))?;
-            Ok(path)
+            let mut paths = vec![path];
+            if let Some(w) = &q.witness {
+                let path = dir.join(name.replace(".smt2", ".witnesses.smt2"));
+                std::fs::write(&path, &w.smt2).map_err(|e| io(e, &path))?;
+                paths.push(path);
+            }
+            Ok(paths)
         })
-        .collect()
+        .collect::<Result<Vec<_>, _>>()
+        .map(|ps| ps.into_iter().flatten().collect())
 }

@@ -202,6 +202,7 @@ pub fn run_solver(
     // term-level ite) decides it; the existential ones go to nlsat after clausification.
     let qe = solver == Solver::Z3 && quantified;
     let mut run = query.clone();
+    run.witness = None;
     if solver == Solver::Z3 {
         let tactic = if qe {
             super::smt::Z3_QUANTIFIED
