@@ -68,6 +68,9 @@ struct Local<'a> {
     bo: Expr,
     /// `hit_k` in the piece's variable.
     hit: Formula,
+    /// The parameters' assumptions (asserted in every query, so what they decide holds in
+    /// every model).
+    asm: crate::expr::Assumptions,
 }
 
 /// An end of a band certificate: the height `s(e)` and what puts `e` in `dom ∩ T`.
@@ -80,36 +83,13 @@ fn value(e: &Expr) -> Option<f64> {
     e.eval(&[] as &[(&str, f64)]).ok().filter(|v| v.is_finite())
 }
 
-/// `parts` as one conjunction, its constant parts decided exactly (`None`: one is false).
-fn conj(parts: Vec<Formula>) -> Option<Formula> {
-    let mut keep = Vec::new();
-    for p in parts {
-        if p.free_symbols().is_empty() {
-            match decide(&p) {
-                Some(true) => continue,
-                Some(false) => return None,
-                None => {}
-            }
-        }
-        keep.push(p);
+/// The parameters' assumptions, for deciding signs.
+fn assumptions(spec: &Spec) -> crate::expr::Assumptions {
+    let mut a = crate::expr::Assumptions::new();
+    for p in &spec.params {
+        p.assumptions.iter().for_each(|f| a.assume(f.clone()));
     }
-    Some(Formula::and(keep))
-}
-
-/// `lo <= x <= hi` where `lo`, `hi` are `a`, `b` in some order.
-fn between(x: &Expr, a: &Expr, b: &Expr) -> Vec<Formula> {
-    let (lo, hi) = match compare(a, b) {
-        Some(Ordering::Greater) => (b, a),
-        Some(_) => (a, b),
-        None => {
-            let p = ((x.clone() - a.clone()) * (x.clone() - b.clone())).simplify();
-            return vec![Formula::rel(p, Rel::Le, Expr::zero())];
-        }
-    };
-    vec![
-        Formula::rel(lo.clone(), Rel::Le, x.clone()),
-        Formula::rel(x.clone(), Rel::Le, hi.clone()),
-    ]
+    a
 }
 
 /// Whether `[lo, hi]` (either end infinite) meets the cell's range, with a margin (`f64` only
@@ -148,7 +128,61 @@ impl<'a> Local<'a> {
             ao,
             bo,
             hit: hit_formula(spec, region, k, &piece.f),
+            asm: assumptions(spec),
         }
+    }
+
+    /// The order of `a` and `b`, exactly or under the assumptions.
+    fn order(&self, a: &Expr, b: &Expr) -> Option<Ordering> {
+        compare(a, b).or_else(|| {
+            let s = self.asm.sign(&(a.clone() - b.clone()).simplify());
+            if s.is_positive() {
+                Some(Ordering::Greater)
+            } else if s.is_negative() {
+                Some(Ordering::Less)
+            } else if s == crate::expr::Sign::Zero {
+                Some(Ordering::Equal)
+            } else {
+                None
+            }
+        })
+    }
+
+    /// `parts` as one conjunction, the parts the assumptions decide dropped or absorbing
+    /// (`None`: one is false).
+    fn conj(&self, parts: Vec<Formula>) -> Option<Formula> {
+        let mut keep = Vec::new();
+        for p in parts {
+            let decided = if p.free_symbols().is_empty() {
+                decide(&p)
+            } else if p.free_symbols().iter().any(|s| s == "xo" || s == "yo") {
+                None
+            } else {
+                self.asm.implies(&p)
+            };
+            match decided {
+                Some(true) => continue,
+                Some(false) => return None,
+                None => keep.push(p),
+            }
+        }
+        Some(Formula::and(keep))
+    }
+
+    /// `lo <= x <= hi` where `lo`, `hi` are `a`, `b` in some order.
+    fn between(&self, x: &Expr, a: &Expr, b: &Expr) -> Vec<Formula> {
+        let (lo, hi) = match self.order(a, b) {
+            Some(Ordering::Greater) => (b, a),
+            Some(_) => (a, b),
+            None => {
+                let p = ((x.clone() - a.clone()) * (x.clone() - b.clone())).simplify();
+                return vec![Formula::rel(p, Rel::Le, Expr::zero())];
+            }
+        };
+        vec![
+            Formula::rel(lo.clone(), Rel::Le, x.clone()),
+            Formula::rel(x.clone(), Rel::Le, hi.clone()),
+        ]
     }
 
     fn f_at(&self, e: &Expr) -> Expr {
@@ -202,7 +236,7 @@ impl<'a> Local<'a> {
         };
         let vb: Option<Vec<f64>> = self.verts.iter().map(|v| value(&v.1)).collect();
         let (Some(va), Some(vb)) = (&self.va, vb) else {
-            return all();
+            return self.active_pair_symbolic(p, q).unwrap_or_else(all);
         };
         let ends = (p.map(value), q.map(value));
         let samples: Vec<f64> = match ends {
@@ -235,11 +269,36 @@ impl<'a> Local<'a> {
         out
     }
 
+    /// The active pair at one interior point of `(p, q)`, decided under the assumptions
+    /// (`None` when they do not decide it).
+    fn active_pair_symbolic(&self, p: Option<&Expr>, q: Option<&Expr>) -> Option<Vec<(usize, usize)>> {
+        let t = match (p, q) {
+            (Some(a), Some(b)) => (a.clone() + b.clone()) / Expr::int(2),
+            (Some(a), None) => a.clone() + Expr::one(),
+            (None, Some(b)) => b.clone() - Expr::one(),
+            (None, None) => Expr::zero(),
+        };
+        let m = self.piece.f.diff(self.var).subs(self.var, &t).simplify();
+        let h: Vec<Expr> = self
+            .verts
+            .iter()
+            .map(|(a, b)| (b.clone() - m.clone() * a.clone()).simplify())
+            .collect();
+        let n = h.len();
+        let extreme = |want: Ordering| {
+            (0..n).find(|&i| {
+                (0..n).all(|j| i == j || self.order(&h[i], &h[j]).is_some_and(|o| o == want))
+            })
+        };
+        let (u, l) = (extreme(Ordering::Greater)?, extreme(Ordering::Less)?);
+        Some(vec![(u.min(l), u.max(l))])
+    }
+
     /// The band certificates of the pair `(i, j)` on the sub-interval `[p, q]`.
     fn bands(&self, i: usize, j: usize, p: Option<&Expr>, q: Option<&Expr>) -> Vec<Formula> {
         let ((ai, bi), (aj, bj)) = (&self.verts[i], &self.verts[j]);
         let mut guard = Vec::new();
-        match compare(ai, aj) {
+        match self.order(ai, aj) {
             // A vertical chord: the corner points cover it.
             Some(Ordering::Equal) => return Vec::new(),
             Some(_) => {}
@@ -257,7 +316,7 @@ impl<'a> Local<'a> {
         }
         for e in [p, q].into_iter().flatten() {
             let mut member = self.dom(e);
-            member.extend(between(&(self.ao.clone() - e.clone()), ai, aj));
+            member.extend(self.between(&(self.ao.clone() - e.clone()), ai, aj));
             let run = self.ao.clone() - e.clone() - ai.clone();
             let s = (self.f_at(e) + bi.clone() + run * slope.clone()).simplify();
             ends.push(End { s, member });
@@ -278,7 +337,7 @@ impl<'a> Local<'a> {
                     .chain(&e2.member)
                     .cloned()
                     .chain([inside]);
-                out.extend(conj(parts.collect()));
+                out.extend(self.conj(parts.collect()));
             }
         }
         out
