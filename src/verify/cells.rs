@@ -118,7 +118,8 @@ fn piecewise_guards(e: &Expr, var: &str, out: &mut Vec<Expr>) {
     }
 }
 
-fn value(e: &Expr) -> Option<f64> {
+/// `e`'s finite `f64` value, if it has one (no symbols).
+pub(super) fn value(e: &Expr) -> Option<f64> {
     e.eval(&[] as &[(&str, f64)]).ok().filter(|v| v.is_finite())
 }
 

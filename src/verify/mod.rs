@@ -21,14 +21,19 @@
 //!   `forall t. not (t in dom_k and O - c_k(t) in P)` for every piece `k` (one universal
 //!   quantifier over the reals per piece, `NRA`), one query per cell, with the same per clause
 //!   as its [`SmtQuery::parts`] (run when the whole cell gets no answer). A model is a point
-//!   the formula calls unsafe that no trajectory point reaches.
+//!   the formula calls unsafe that no trajectory point reaches. Each cell is first put to its
+//!   quantifier-free witness query ([`SmtQuery::witness`], `witness.rs`): `formula(O)` and no
+//!   explicit witness (a trajectory point, or a band segment by the intermediate value
+//!   theorem) reaches `O`; its `unsat` proves the cell, its model proves nothing unless exact
+//!   arithmetic confirms it a false alarm, and otherwise the quantified query decides. The
+//!   report says which proved each cell (`unsat by witnesses`, `unsat by nlqsat`).
 //!
 //! The cells are the formula's own breakpoints: the constants its `piecewise` guards compare
 //! `xo` (or `yo`) with, ordered exactly, cut the line into open intervals and points, on each
 //! of which every `piecewise` is one branch (`cells.rs`); the queries have no `ite`, and the
 //! cells together cover the line, so all of them `unsat` is the one unsplit query `unsat`.
-//! z3 runs the existential queries with `(then simplify elim-term-ite tseitin-cnf
-//! qfnra-nlsat)` and the quantified ones with `(then elim-term-ite nlqsat)`.
+//! z3 runs the existential queries (soundness, witnesses) with `(then simplify elim-term-ite
+//! tseitin-cnf qfnra-nlsat)` and the quantified ones with `(then elim-term-ite nlqsat)`.
 //!
 //! Parameters are real constants constrained by their assumptions (`param c > 0`), existential
 //! at the top of every query: `unsat` proves the direction for every admissible value (the
@@ -56,7 +61,8 @@
 //!
 //! [`run_solver`] runs `z3`, `cvc5` or `yices-smt2` from `PATH` on one query with a time limit
 //! (z3 and cvc5 without an executable: their Python modules, PyPI `z3-solver` and `cvc5`,
-//! driven through `python3`; yices never on the quantified query: it has no quantifiers).
+//! driven through `python3`; yices never on the quantified query: it has no quantifiers, so
+//! it proves completeness by the witness queries or not at all).
 //! [`verify`] runs the queries and gives a [`VerifyReport`] with one line per query (its
 //! direction, case, answer and seconds), stopping at the first model:
 //!
@@ -88,6 +94,7 @@ mod brute;
 mod cells;
 mod certificate;
 mod confirm;
+mod encode;
 mod report;
 mod run;
 mod sexpr;
@@ -252,7 +259,7 @@ pub enum SolverAnswer {
 
 #[cfg(test)]
 mod tests {
-    use super::smt::{power, real};
+    use super::encode::{power, real};
     use super::solver::parse_answer;
     use super::*;
 

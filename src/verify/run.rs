@@ -110,7 +110,14 @@ fn run_one(
         let confirmed = match &answer {
             SolverAnswer::Unsat => true,
             SolverAnswer::Sat { model, .. } => matches!(
-                confirm(spec, region, QueryKind::Completeness, model, solver, timeout),
+                confirm(
+                    spec,
+                    region,
+                    QueryKind::Completeness,
+                    model,
+                    solver,
+                    timeout
+                ),
                 Confirmation::Confirmed(_)
             ),
             SolverAnswer::Unknown(_) => false,
@@ -215,4 +222,41 @@ pub fn verify_all(
         .map(|s| verify(spec, region, s, timeout))
         .collect::<Result<_, _>>()?;
     Ok(MultiReport { reports })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model of the witness query proves nothing: at (1000, 1000), which the formula calls
+    /// safe, exact arithmetic refutes it as a false alarm, and the quantified query decides.
+    #[test]
+    fn a_witness_model_is_not_a_counterexample() {
+        if !z3_available() {
+            assert!(
+                std::env::var_os("CORNERS_REQUIRE_CLIENTS").is_none(),
+                "z3 is required (CORNERS_REQUIRE_CLIENTS)"
+            );
+            eprintln!("SKIPPED: z3 not installed (.ci/verify-deps.sh)");
+            return;
+        }
+        let src = "vehicle rectangle(4, 2)\ntrajectory\n    y = -2*x for 0 <= x <= 5\n";
+        let spec = crate::lang::parse(src, "s").expect("parses");
+        let region = crate::region::generate(&spec).expect("generates");
+        let queries = smt_queries(&spec, &region).expect("encodes");
+        let mut q = queries
+            .into_iter()
+            .find(|q| q.kind == QueryKind::Completeness)
+            .expect("a completeness query");
+        let w = q.witness.as_mut().expect("a witness query");
+        w.smt2 = "(set-option :produce-models true)\n(set-logic QF_NRA)\n\
+                  (declare-const xo Real)\n(declare-const yo Real)\n\
+                  (assert (= xo 1000.0))\n(assert (= yo 1000.0))\n\
+                  (check-sat)\n(get-value (xo yo))\n(exit)\n"
+            .into();
+        let timeout = Duration::from_secs(20);
+        let ran = run_with_parts(&spec, &region, &q, Solver::Z3, timeout, 0).expect("runs");
+        assert_eq!(ran.answer, SolverAnswer::Unsat, "{}", ran.case);
+        assert_eq!(ran.methods, ["nlqsat"]);
+    }
 }

@@ -48,8 +48,9 @@
 //! sub-interval (every pair when the piece or the polygon is symbolic), and certificates whose
 //! `ao` range misses the cell are dropped: both choices change only how much `W` covers.
 
-use super::cells::Cell;
-use super::smt::{cell_constraint, hit_formula, open_query, symbols, Enc};
+use super::cells::{value, Cell};
+use super::encode::Enc;
+use super::smt::{cell_constraint, hit_formula, open_query, symbols};
 use super::*;
 use crate::expr::compare::{compare, decide};
 use std::cmp::Ordering;
@@ -77,10 +78,6 @@ struct Local<'a> {
 struct End {
     s: Expr,
     member: Vec<Formula>,
-}
-
-fn value(e: &Expr) -> Option<f64> {
-    e.eval(&[] as &[(&str, f64)]).ok().filter(|v| v.is_finite())
 }
 
 /// The parameters' assumptions, for deciding signs.
@@ -240,7 +237,9 @@ impl<'a> Local<'a> {
         };
         let ends = (p.map(value), q.map(value));
         let samples: Vec<f64> = match ends {
-            (Some(Some(a)), Some(Some(b))) => (1..4).map(|k| a + (b - a) * k as f64 / 4.0).collect(),
+            (Some(Some(a)), Some(Some(b))) => {
+                (1..4).map(|k| a + (b - a) * k as f64 / 4.0).collect()
+            }
             (Some(Some(a)), None) => (0..3).map(|k| a + 2f64.powi(k)).collect(),
             (None, Some(Some(b))) => (0..3).map(|k| b - 2f64.powi(k)).collect(),
             (None, None) => vec![-1.0, 0.0, 1.0],
@@ -253,9 +252,9 @@ impl<'a> Local<'a> {
                 return all();
             };
             let h: Vec<f64> = (0..n).map(|i| vb[i] - m * va[i]).collect();
-            let (hi, lo) = h.iter().fold((f64::MIN, f64::MAX), |(a, b), &x| {
-                (a.max(x), b.min(x))
-            });
+            let (hi, lo) = h
+                .iter()
+                .fold((f64::MIN, f64::MAX), |(a, b), &x| (a.max(x), b.min(x)));
             let tol = 1e-9 * (1.0 + hi.abs().max(lo.abs()));
             for u in (0..n).filter(|&i| h[i] >= hi - tol) {
                 for l in (0..n).filter(|&i| h[i] <= lo + tol) {
@@ -271,7 +270,11 @@ impl<'a> Local<'a> {
 
     /// The active pair at one interior point of `(p, q)`, decided under the assumptions
     /// (`None` when they do not decide it).
-    fn active_pair_symbolic(&self, p: Option<&Expr>, q: Option<&Expr>) -> Option<Vec<(usize, usize)>> {
+    fn active_pair_symbolic(
+        &self,
+        p: Option<&Expr>,
+        q: Option<&Expr>,
+    ) -> Option<Vec<(usize, usize)>> {
         let t = match (p, q) {
             (Some(a), Some(b)) => (a.clone() + b.clone()) / Expr::int(2),
             (Some(a), None) => a.clone() + Expr::one(),
@@ -455,7 +458,9 @@ pub(super) fn witness_query(
         let dom = Formula::and(local.dom(&Expr::sym(local.var)));
         let undef = enc.with_symbol((local.var, &u), &prefix, |e| {
             e.guards.clear();
-            let f = e.expr(&local.piece.f).map(|_| std::mem::take(&mut e.guards));
+            let f = e
+                .expr(&local.piece.f)
+                .map(|_| std::mem::take(&mut e.guards));
             f.and_then(|g| Ok((e.formula(&dom)?, g)))
         });
         match undef {

@@ -16,11 +16,15 @@ use std::process::Command;
 use std::time::Duration;
 
 fn load(name: &str) -> (Spec, Region) {
-    let path = format!("examples/{name}.corners");
-    let src = std::fs::read_to_string(&path).expect("example");
-    let spec = corners::lang::parse(&src, &path).expect("parses");
+    let spec = load_spec(name);
     let region = corners::region::generate(&spec).expect("generates");
     (spec, region)
+}
+
+fn load_spec(name: &str) -> Spec {
+    let path = format!("examples/{name}.corners");
+    let src = std::fs::read_to_string(&path).expect("example");
+    corners::lang::parse(&src, &path).expect("parses")
 }
 
 fn z3() -> bool {
@@ -43,10 +47,11 @@ fn smt_of_figure1() {
     insta::assert_snapshot!("figure1_completeness", joined(&q, QueryKind::Completeness));
 }
 
-/// Every query of direction `kind`, one after the other.
+/// Every query of direction `kind`, one after the other, each followed by its witness query.
 fn joined(q: &[corners::verify::SmtQuery], kind: QueryKind) -> String {
     q.iter()
         .filter(|q| q.kind == kind)
+        .flat_map(|q| std::iter::once(q).chain(q.witness.as_deref()))
         .map(|q| q.smt2.as_str())
         .collect::<Vec<_>>()
         .join("\n")
@@ -327,12 +332,17 @@ fn every_installed_solver_runs() {
         }
         let r = verify(&spec, &region, solver, TIMEOUT).expect("runs");
         assert!(r.proved_in(QueryKind::Soundness), "{}: {r}", solver.name());
+        assert!(r.proved(), "{}: {r}", solver.name());
         if solver == Solver::Yices {
-            // No quantifiers: the completeness query is not run, so it is not proved.
-            assert!(!r.proved(), "{r}");
-            assert!(r.to_string().contains("yices has no quantifiers"), "{r}");
-        } else {
-            assert!(r.proved(), "{}: {r}", solver.name());
+            // No quantifiers: completeness is proved by the quantifier-free witness queries
+            // alone (the quantified fallback is never run by yices).
+            assert!(
+                r.outcomes
+                    .iter()
+                    .filter(|o| o.kind == QueryKind::Completeness)
+                    .all(|o| o.method == "witnesses"),
+                "{r}"
+            );
         }
     }
     if !z3() {
@@ -546,43 +556,75 @@ pub(crate) fn mutant_tally(
     );
 }
 
-/// Every polynomial example, and the symbolic ACAS X for every admissible c, b, w, h > 0:
-/// both directions proved, every query `unsat`.
+/// Every polynomial and radical example (the quartic at a = b = 1), and the symbolic ACAS X for
+/// every admissible c, b, w, h > 0: both directions proved, every query `unsat`, each
+/// completeness query saying how (the witnesses, or nlqsat).
 #[test]
-fn every_polynomial_example_verifies() {
+fn every_algebraic_example_verifies() {
     if !z3() {
         return;
     }
-    for name in ["figure1", "acasx", "asymmetric", "xofy", "acasx_symbolic"] {
-        let (spec, region) = load(name);
+    let quartic = [("a", 1), ("b", 1)];
+    for (name, sets) in [
+        ("figure1", &[][..]),
+        ("acasx", &[]),
+        ("asymmetric", &[]),
+        ("xofy", &[]),
+        ("acasx_symbolic", &[]),
+        ("uav", &[]),
+        ("dubins", &[]),
+        ("quartic_symbolic", &quartic[..]),
+    ] {
+        let spec = load_spec(name);
+        let sets: Vec<(String, Expr)> = sets
+            .iter()
+            .map(|(k, v)| (k.to_string(), Expr::int(*v)))
+            .collect();
+        let spec = spec.instantiate(&sets).expect("sets");
+        let region = corners::region::generate(&spec).expect("generates");
         let r = verify(&spec, &region, Solver::Z3, Duration::from_secs(60)).expect("runs");
         for kind in [QueryKind::Soundness, QueryKind::Completeness] {
             assert!(r.proved_in(kind), "{name} {}: {r}", kind.name());
         }
         assert!(r.proved() && r.to_string().starts_with("verified\n"), "{r}");
+        for o in r
+            .outcomes
+            .iter()
+            .filter(|o| o.kind == QueryKind::Completeness)
+        {
+            assert!(
+                ["witnesses", "nlqsat", "witnesses and nlqsat"].contains(&o.method.as_str()),
+                "{name} [{}]: {:?}",
+                o.case,
+                o.method
+            );
+        }
+        let text = r.to_string();
+        assert!(text.contains("unsat by "), "{text}");
     }
 }
 
-/// The UAV turn and the Dubins path (circle arcs, sqrt(3) in the hexagon): soundness proved
-/// cell by cell, every query `unsat`. (Their completeness is not in CI: a few cells stay
-/// unknown to z3's nlqsat within a minute; BENCHMARKS.md.)
+/// The curved examples' completeness is proved by the witnesses alone (each cell's
+/// quantifier-free query `unsat`), which nlqsat could not do within a minute.
 #[test]
-fn curved_examples_are_sound() {
+fn curved_completeness_by_witnesses() {
     if !z3() {
         return;
     }
     for name in ["uav", "dubins"] {
         let (spec, region) = load(name);
         let q = smt_queries(&spec, &region).expect("encodes");
-        let sound: Vec<_> = q
+        let complete: Vec<_> = q
             .iter()
-            .filter(|q| q.kind == QueryKind::Soundness)
+            .filter(|q| q.kind == QueryKind::Completeness)
             .collect();
-        assert!(sound.len() > 10, "{name}: split in cells");
-        for q in sound {
+        assert!(complete.len() > 10, "{name}: split in cells");
+        for q in complete {
+            let w = q.witness.as_ref().expect("a witness query");
+            assert!(!w.smt2.contains("(forall ") && w.smt2.contains("(set-logic QF_NRA)"));
             let a =
-                corners::verify::run_solver(q, Solver::Z3, Duration::from_secs(60)).expect("runs");
-            assert_eq!(a, SolverAnswer::Unsat, "{name} [{}]", q.case);
+                corners::verify::run_solver(w, Solver::Z3, Duration::from_secs(60)).expect("runs");
+            assert_eq!(a, SolverAnswer::Unsat, "{name} [{}]", w.case);
         }
     }
 }
