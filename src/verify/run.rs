@@ -105,32 +105,38 @@ fn run_one(
     solver: Solver,
     timeout: Duration,
 ) -> Result<(SolverAnswer, &'static str), VerifyError> {
+    // What the witness query said when it proved nothing (kept for an unknown answer).
+    let mut witnesses = None;
     if let Some(w) = &q.witness {
         let answer = run_solver(w, solver, timeout)?;
         let confirmed = match &answer {
             SolverAnswer::Unsat => true,
-            SolverAnswer::Sat { model, .. } => matches!(
-                confirm(
-                    spec,
-                    region,
-                    QueryKind::Completeness,
-                    model,
-                    solver,
-                    timeout
-                ),
-                Confirmation::Confirmed(_)
-            ),
-            SolverAnswer::Unknown(_) => false,
+            SolverAnswer::Sat { model, .. } => {
+                let kind = QueryKind::Completeness;
+                let exact = confirm(spec, region, kind, model, solver, timeout);
+                matches!(exact, Confirmation::Confirmed(_))
+            }
+            SolverAnswer::Unknown(why) => {
+                witnesses = Some(why.clone());
+                false
+            }
         };
         if confirmed {
             return Ok((answer, "witnesses"));
         }
+        witnesses.get_or_insert_with(|| "a point no certificate covers".into());
     }
     let method = match q.kind {
         QueryKind::Completeness => quantified(solver),
         QueryKind::Soundness => "",
     };
-    Ok((run_solver(q, solver, timeout)?, method))
+    Ok(match (run_solver(q, solver, timeout)?, witnesses) {
+        (SolverAnswer::Unknown(why), Some(w)) => (
+            SolverAnswer::Unknown(format!("{why}; witnesses: {w}")),
+            method,
+        ),
+        (answer, _) => (answer, method),
+    })
 }
 
 /// Adds `m` to `methods` once.
