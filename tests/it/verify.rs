@@ -662,3 +662,30 @@ fn curved_mutants_are_refuted() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The witnesses rely on each piece being defined (so continuous) on its whole domain, and
+/// their query proves that too: with the UAV arc `sqrt(100 - x^2)` given the domain
+/// `5 <= x <= 11` (where it is undefined past 10) and the region left as generated, no witness
+/// query is `unsat` (its auxiliary for the arc's value could take any value there).
+#[test]
+fn witnesses_need_the_pieces_defined_on_their_domains() {
+    if !z3() {
+        return;
+    }
+    let (mut spec, region) = load("uav");
+    spec.pieces[0].hi = Some(corners::lang::Bound {
+        value: Expr::int(11),
+        inclusive: true,
+    });
+    let q = smt_queries(&spec, &region).expect("encodes");
+    let complete: Vec<_> = q
+        .iter()
+        .filter(|q| q.kind == QueryKind::Completeness)
+        .collect();
+    for q in complete.iter().take(4) {
+        let w = q.witness.as_ref().expect("a witness query");
+        assert!(w.smt2.contains("(<= w_u1 11.0)"), "{}", w.smt2);
+        let a = corners::verify::run_solver(w, Solver::Z3, TIMEOUT).expect("runs");
+        assert!(matches!(a, SolverAnswer::Sat { .. }), "[{}]: {a:?}", w.case);
+    }
+}
