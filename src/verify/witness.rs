@@ -348,7 +348,8 @@ impl<'a> Local<'a> {
 
     /// Every certificate of the piece whose `ao` range meets `range` (`None`: no filter).
     fn certificates(&self, region: &Region, range: Option<(f64, f64)>) -> Vec<Formula> {
-        let v = |e: Option<&Expr>, inf: f64| e.map_or(Some(inf), value);
+        // An end's value; an infinite or symbolic end filters nothing.
+        let v = |e: Option<&Expr>, inf: f64| e.and_then(value).unwrap_or(inf);
         let (amin, amax) = match &self.va {
             Some(va) => va
                 .iter()
@@ -357,10 +358,7 @@ impl<'a> Local<'a> {
         };
         let lo = self.piece.lo.as_ref().map(|b| &b.value);
         let hi = self.piece.hi.as_ref().map(|b| &b.value);
-        let (dlo, dhi) = (
-            v(lo, f64::NEG_INFINITY).unwrap_or(f64::NEG_INFINITY),
-            v(hi, f64::INFINITY).unwrap_or(f64::INFINITY),
-        );
+        let (dlo, dhi) = (v(lo, f64::NEG_INFINITY), v(hi, f64::INFINITY));
         let splits = self.splits(region);
         let mut out = Vec::new();
         // Points at the split points.
@@ -373,10 +371,7 @@ impl<'a> Local<'a> {
         let mut corners = Vec::new();
         for w in splits.windows(2) {
             let (p, q) = (w[0].as_ref(), w[1].as_ref());
-            let (pv, qv) = (
-                v(p, f64::NEG_INFINITY).unwrap_or(f64::NEG_INFINITY),
-                v(q, f64::INFINITY).unwrap_or(f64::INFINITY),
-            );
+            let (pv, qv) = (v(p, f64::NEG_INFINITY), v(q, f64::INFINITY));
             for (i, j) in self.active_pairs(p, q) {
                 let (lo, hi) = match &self.va {
                     Some(va) => (va[i].min(va[j]), va[i].max(va[j])),
