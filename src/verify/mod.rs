@@ -21,14 +21,19 @@
 //!   `forall t. not (t in dom_k and O - c_k(t) in P)` for every piece `k` (one universal
 //!   quantifier over the reals per piece, `NRA`), one query per cell, with the same per clause
 //!   as its [`SmtQuery::parts`] (run when the whole cell gets no answer). A model is a point
-//!   the formula calls unsafe that no trajectory point reaches.
+//!   the formula calls unsafe that no trajectory point reaches. Each cell is first put to its
+//!   quantifier-free witness query ([`SmtQuery::witness`], `witness.rs`): `formula(O)` and no
+//!   explicit witness (a trajectory point, or a band segment by the intermediate value
+//!   theorem) reaches `O`; its `unsat` proves the cell, its model proves nothing unless exact
+//!   arithmetic confirms it a false alarm, and otherwise the quantified query decides. The
+//!   report says which proved each cell (`unsat by witnesses`, `unsat by nlqsat`).
 //!
 //! The cells are the formula's own breakpoints: the constants its `piecewise` guards compare
 //! `xo` (or `yo`) with, ordered exactly, cut the line into open intervals and points, on each
 //! of which every `piecewise` is one branch (`cells.rs`); the queries have no `ite`, and the
 //! cells together cover the line, so all of them `unsat` is the one unsplit query `unsat`.
-//! z3 runs the existential queries with `(then simplify elim-term-ite tseitin-cnf
-//! qfnra-nlsat)` and the quantified ones with `(then elim-term-ite nlqsat)`.
+//! z3 runs the existential queries (soundness, witnesses) with `(then simplify elim-term-ite
+//! tseitin-cnf qfnra-nlsat)` and the quantified ones with `(then elim-term-ite nlqsat)`.
 //!
 //! Parameters are real constants constrained by their assumptions (`param c > 0`), existential
 //! at the top of every query: `unsat` proves the direction for every admissible value (the
@@ -56,7 +61,8 @@
 //!
 //! [`run_solver`] runs `z3`, `cvc5` or `yices-smt2` from `PATH` on one query with a time limit
 //! (z3 and cvc5 without an executable: their Python modules, PyPI `z3-solver` and `cvc5`,
-//! driven through `python3`; yices never on the quantified query: it has no quantifiers).
+//! driven through `python3`; yices never on the quantified query: it has no quantifiers, so
+//! it proves completeness by the witness queries or not at all).
 //! [`verify`] runs the queries and gives a [`VerifyReport`] with one line per query (its
 //! direction, case, answer and seconds), stopping at the first model:
 //!
@@ -88,13 +94,19 @@ mod brute;
 mod cells;
 mod certificate;
 mod confirm;
+mod encode;
+mod report;
+mod run;
 mod sexpr;
 mod smt;
 mod solver;
+mod witness;
 
 pub use brute::{brute_force, BruteForce};
 pub use certificate::{certify, Certificate, CertificateOptions, Disagreement};
 pub use confirm::{confirm, Confirmation};
+pub use report::{MultiReport, QueryOutcome, Verdict, VerifyReport};
+pub use run::{verify, verify_all};
 pub use sexpr::ModelValue;
 use smt::point_query;
 pub use smt::{emit, smt_queries};
@@ -171,6 +183,10 @@ pub struct SmtQuery {
     pub parts: Vec<SmtQuery>,
     /// A completeness query's cell and resolved formula (to split an unknown cell further).
     pub(crate) cell: Option<Box<smt::Refinable>>,
+    /// A completeness query's quantifier-free witness query ([`witness`]), tried first:
+    /// `unsat` proves the same obligation; a model proves nothing (the quantified query, or
+    /// the exact check of the model, decides).
+    pub witness: Option<Box<SmtQuery>>,
     /// The SMT-LIB 2 text, ending with `(check-sat)` and `(get-value (xo yo))`.
     pub smt2: String,
 }
@@ -241,438 +257,9 @@ pub enum SolverAnswer {
     Unknown(String),
 }
 
-/// What [`verify`] found for one query.
-#[derive(Clone, Debug, PartialEq)]
-pub struct QueryOutcome {
-    /// The query.
-    pub kind: QueryKind,
-    /// The case it covers ([`SmtQuery::case`]).
-    pub case: String,
-    /// The solver's answer.
-    pub answer: SolverAnswer,
-    /// For a model: the formula's value there in `f64` (`None` when it cannot be evaluated).
-    pub formula: Option<bool>,
-    /// For a model: the brute-force check there (`f64` sampling; informative only).
-    pub brute: Option<BruteForce>,
-    /// For a model: the check in exact arithmetic ([`confirm`]).
-    pub exact: Option<Confirmation>,
-    /// Wall-clock seconds the query took.
-    pub seconds: f64,
-}
-
-impl QueryOutcome {
-    /// Whether the query is proved (`unsat`).
-    pub fn proved(&self) -> bool {
-        self.answer == SolverAnswer::Unsat
-    }
-}
-
-/// The overall verdict.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Verdict {
-    /// Both queries are `unsat`.
-    Verified,
-    /// A model of one query.
-    Counterexample {
-        /// `xo`.
-        xo: f64,
-        /// `yo`.
-        yo: f64,
-    },
-    /// No answer (`timeout`, or a reason).
-    Unknown(String),
-}
-
-/// The result of [`verify`]; its `Display` starts with the verdict line.
-#[derive(Clone, Debug, PartialEq)]
-pub struct VerifyReport {
-    /// The solver used.
-    pub solver: Solver,
-    /// One outcome per query run (running stops at the first model).
-    pub outcomes: Vec<QueryOutcome>,
-    /// The verdict.
-    pub verdict: Verdict,
-}
-
-impl VerifyReport {
-    /// Whether every query is proved: the only outcome `corners verify` exits 0 for.
-    pub fn proved(&self) -> bool {
-        self.verdict == Verdict::Verified
-    }
-
-    /// Whether every query of direction `kind` ran and is proved (and there is one).
-    pub fn proved_in(&self, kind: QueryKind) -> bool {
-        let mut of = self.outcomes.iter().filter(|o| o.kind == kind).peekable();
-        of.peek().is_some() && of.all(QueryOutcome::proved) && self.ran_all(kind)
-    }
-
-    fn ran_all(&self, kind: QueryKind) -> bool {
-        self.outcomes
-            .iter()
-            .filter(|o| o.kind == kind)
-            .all(|o| !matches!(o.answer, SolverAnswer::Sat { .. }))
-    }
-
-    /// One line per query not proved: `soundness (z3): unknown (timeout)`.
-    pub fn failures(&self) -> Vec<String> {
-        self.outcomes
-            .iter()
-            .filter(|o| !o.proved())
-            .map(|o| {
-                format!(
-                    "{} ({}) [{}]: {}",
-                    o.kind.name(),
-                    self.solver.name(),
-                    o.case,
-                    answer_text(o)
-                )
-            })
-            .collect()
-    }
-}
-
-fn answer_text(o: &QueryOutcome) -> String {
-    match &o.answer {
-        SolverAnswer::Unsat => "unsat".to_string(),
-        SolverAnswer::Sat { .. } => format!("sat ({})", o.kind.meaning()),
-        SolverAnswer::Unknown(r) => format!("unknown ({r})"),
-    }
-}
-
-impl fmt::Display for VerifyReport {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match &self.verdict {
-            Verdict::Verified => writeln!(f, "verified")?,
-            Verdict::Counterexample { xo, yo } => {
-                write!(f, "counterexample: xo={xo} yo={yo}")?;
-                let exact = self.outcomes.iter().find_map(|o| o.exact.as_ref());
-                match exact {
-                    Some(Confirmation::Confirmed(_)) => {
-                        writeln!(f, " (confirmed in exact arithmetic)")?
-                    }
-                    Some(Confirmation::Spurious(_)) => {
-                        writeln!(f, " (spurious: exact arithmetic refutes the model)")?
-                    }
-                    _ => writeln!(f, " (not confirmed in exact arithmetic)")?,
-                }
-            }
-            Verdict::Unknown(r) => writeln!(f, "unknown ({r})")?,
-        }
-        for o in &self.outcomes {
-            writeln!(
-                f,
-                "  {} ({}) [{}]: {} [{:.2} s]",
-                o.kind.name(),
-                self.solver.name(),
-                o.case,
-                answer_text(o),
-                o.seconds
-            )?;
-            let SolverAnswer::Sat { model, .. } = &o.answer else {
-                continue;
-            };
-            let show = |v: &ModelValue| match &v.exact {
-                Some(e) if e.to_string().len() <= 60 => format!("{e}"),
-                Some(_) => format!("{} (exact value held)", v.approx),
-                None => format!("{} (approximate)", v.approx),
-            };
-            write!(
-                f,
-                "    model: xo = {}, yo = {}",
-                show(&model.xo),
-                show(&model.yo)
-            )?;
-            if let Some(t) = &model.t {
-                write!(f, ", t = {}", show(t))?;
-            }
-            writeln!(f)?;
-            if let Some(c) = &o.exact {
-                writeln!(f, "    exact check: {c}")?;
-            }
-            if let Some(v) = o.formula {
-                writeln!(
-                    f,
-                    "    formula there (f64): {}",
-                    if v { "unsafe" } else { "safe" }
-                )?;
-            } else {
-                writeln!(f, "    formula there (f64): cannot be evaluated")?;
-            }
-            if let Some(b) = o.brute {
-                let decided = matches!(
-                    o.exact,
-                    Some(Confirmation::Confirmed(_) | Confirmation::Spurious(_))
-                );
-                let what = if b.is_unsafe(1e-9) {
-                    "unsafe"
-                } else if b.is_safe(1e-9) {
-                    "safe"
-                } else if decided {
-                    "too close to the boundary for f64 sampling (the exact check decides)"
-                } else {
-                    "too close to the boundary for f64 sampling to tell"
-                };
-                write!(f, "    brute force there: {what} (depth {:.3e}", b.depth)?;
-                if let Some((k, t)) = b.at {
-                    write!(f, " at piece {}, t = {t}", k + 1)?;
-                }
-                writeln!(f, ")")?;
-            }
-        }
-        Ok(())
-    }
-}
-
-/// `corners verify`: builds the queries ([`smt_queries`]), runs `solver` on each, and checks a model in exact
-/// arithmetic ([`confirm`]), by evaluating the formula in `f64` and by brute force.
-pub fn verify(
-    spec: &Spec,
-    region: &Region,
-    solver: Solver,
-    timeout: Duration,
-) -> Result<VerifyReport, VerifyError> {
-    let queries = smt_queries(spec, region)?;
-    let mut outcomes = Vec::new();
-    let mut verdict = Verdict::Verified;
-    let mut refuted = Vec::new();
-    for q in &queries {
-        // One model is enough: running stops at the first.
-        if !refuted.is_empty() {
-            break;
-        }
-        let start = Instant::now();
-        let (answer, case) = run_with_parts(spec, region, q, solver, timeout, 0)?;
-        let seconds = start.elapsed().as_secs_f64();
-        let (mut formula, mut brute, mut exact) = (None, None, None);
-        match &answer {
-            SolverAnswer::Unsat => {}
-            SolverAnswer::Sat { xo, yo, model } => {
-                // A symbolic spec's model has parameter values the checks do not see.
-                if spec.params.is_empty() {
-                    formula = region.formula.eval(&[("xo", *xo), ("yo", *yo)]).ok();
-                    brute = Some(brute_force(spec, region, *xo, *yo, 200_000));
-                }
-                exact = Some(confirm(spec, region, q.kind, model, solver, timeout));
-                refuted.push(q.kind);
-                if !matches!(verdict, Verdict::Counterexample { .. }) {
-                    verdict = Verdict::Counterexample { xo: *xo, yo: *yo };
-                }
-            }
-            SolverAnswer::Unknown(r) => {
-                if verdict == Verdict::Verified {
-                    verdict = Verdict::Unknown(format!("{} [{case}]: {r}", q.kind.name()));
-                }
-            }
-        }
-        outcomes.push(QueryOutcome {
-            kind: q.kind,
-            case,
-            answer,
-            formula,
-            brute,
-            exact,
-            seconds,
-        });
-    }
-    Ok(VerifyReport {
-        solver,
-        outcomes,
-        verdict,
-    })
-}
-
-/// How many times an unknown cell is split in three ([`run_with_parts`]).
-const MAX_BISECT: u32 = 2;
-
-/// Runs `q`; when it has no answer, its [`SmtQuery::parts`] one by one (proved when every
-/// part is), then, still open, its cell split in three ([`smt::bisect`], proved when every
-/// third is); refuted by any model. Returns the answer and the case it is about.
-fn run_with_parts(
-    spec: &Spec,
-    region: &Region,
-    q: &SmtQuery,
-    solver: Solver,
-    timeout: Duration,
-    depth: u32,
-) -> Result<(SolverAnswer, String), VerifyError> {
-    let answer = run_solver(q, solver, timeout)?;
-    let SolverAnswer::Unknown(why) = &answer else {
-        return Ok((answer, q.case.clone()));
-    };
-    // A query the solver cannot take (yices: quantifiers) is not split either.
-    if why.starts_with("not run") {
-        return Ok((answer, q.case.clone()));
-    }
-    let mut open = Vec::new();
-    for p in &q.parts {
-        match run_solver(p, solver, timeout)? {
-            SolverAnswer::Unsat => {}
-            SolverAnswer::Unknown(r) => open.push(format!("{}: {r}", p.case)),
-            sat => return Ok((sat, p.case.clone())),
-        }
-    }
-    if open.is_empty() && !q.parts.is_empty() {
-        return Ok((
-            SolverAnswer::Unsat,
-            format!("{} (clause by clause, {} queries)", q.case, q.parts.len()),
-        ));
-    }
-    // Still open: a bounded cell split in three, each part whole (MAX_BISECT times at most).
-    let mut split = None;
-    if let Some(sub) = (depth < MAX_BISECT)
-        .then(|| smt::bisect(spec, region, q))
-        .flatten()
-    {
-        let mut still = Vec::new();
-        for p in &sub {
-            match run_with_parts(spec, region, p, solver, timeout, depth + 1)? {
-                (SolverAnswer::Unsat, _) => {}
-                (SolverAnswer::Unknown(r), case) => still.push(format!("{case}: {r}")),
-                sat => return Ok(sat),
-            }
-        }
-        if still.is_empty() {
-            return Ok((
-                SolverAnswer::Unsat,
-                format!("{} (split in {} cells)", q.case, sub.len()),
-            ));
-        }
-        split = Some(still.join(", "));
-    }
-    let mut reason = why.clone();
-    if !open.is_empty() {
-        reason.push_str(&format!("; clause by clause: {}", open.join(", ")));
-    }
-    if let Some(s) = split {
-        reason.push_str(&format!("; split: {s}"));
-    }
-    Ok((SolverAnswer::Unknown(reason), q.case.clone()))
-}
-
-/// [`verify`] with every installed solver ([`Solver::available`]), one report each.
-#[derive(Clone, Debug, PartialEq)]
-pub struct MultiReport {
-    /// One report per installed solver.
-    pub reports: Vec<VerifyReport>,
-}
-
-impl MultiReport {
-    /// Every query proved by some solver and refuted by none.
-    pub fn proved(&self) -> bool {
-        let all = self.reports.iter().flat_map(|r| &r.outcomes);
-        let mut cases: Vec<(QueryKind, &str)> = Vec::new();
-        for o in all.clone() {
-            if !cases.contains(&(o.kind, o.case.as_str())) {
-                cases.push((o.kind, o.case.as_str()));
-            }
-        }
-        let of = |k: QueryKind| cases.iter().filter(move |c| c.0 == k);
-        !self.reports.is_empty()
-            && [QueryKind::Soundness, QueryKind::Completeness]
-                .iter()
-                .all(|&k| of(k).count() > 0)
-            && cases.iter().all(|&(k, c)| {
-                let same = all.clone().filter(|o| o.kind == k && o.case == c);
-                same.clone().any(QueryOutcome::proved)
-                    && !same
-                        .clone()
-                        .any(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
-            })
-    }
-
-    /// `soundness: proved by z3 (34 of 34); unknown with cvc5 (2 of 34: timeout)`, per direction.
-    pub fn summary(&self) -> Vec<String> {
-        [QueryKind::Soundness, QueryKind::Completeness]
-            .iter()
-            .map(|&k| {
-                let (mut proved, mut refuted, mut unknown) = (Vec::new(), Vec::new(), Vec::new());
-                for r in &self.reports {
-                    let name = r.solver.name();
-                    let os: Vec<&QueryOutcome> =
-                        r.outcomes.iter().filter(|o| o.kind == k).collect();
-                    let n = os.len();
-                    let p = os.iter().filter(|o| o.proved()).count();
-                    if p > 0 {
-                        proved.push(format!("{name} ({p} of {n})"));
-                    }
-                    let s = os
-                        .iter()
-                        .filter(|o| matches!(o.answer, SolverAnswer::Sat { .. }))
-                        .count();
-                    if s > 0 {
-                        refuted.push(format!("{name} ({s} of {n})"));
-                    }
-                    let why: Vec<String> = os
-                        .iter()
-                        .filter_map(|o| match &o.answer {
-                            SolverAnswer::Unknown(w) => Some(format!("{}: {w}", o.case)),
-                            _ => None,
-                        })
-                        .collect();
-                    if !why.is_empty() {
-                        unknown.push(format!("{name} ({} of {n}: {})", why.len(), why.join(", ")));
-                    }
-                }
-                let mut parts = Vec::new();
-                for (what, who) in [
-                    ("proved by", proved),
-                    ("refuted by", refuted),
-                    ("unknown with", unknown),
-                ] {
-                    if !who.is_empty() {
-                        parts.push(format!("{what} {}", who.join(", ")));
-                    }
-                }
-                format!("{}: {}", k.name(), parts.join("; "))
-            })
-            .collect()
-    }
-}
-
-impl fmt::Display for MultiReport {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(
-            f,
-            "{}",
-            if self.proved() {
-                "verified"
-            } else {
-                "not verified"
-            }
-        )?;
-        for line in self.summary() {
-            writeln!(f, "  {line}")?;
-        }
-        for r in &self.reports {
-            writeln!(f, "\n{}:", r.solver.name())?;
-            write!(f, "{r}")?;
-        }
-        Ok(())
-    }
-}
-
-/// [`verify`] with each installed solver; an error when none is installed.
-pub fn verify_all(
-    spec: &Spec,
-    region: &Region,
-    timeout: Duration,
-) -> Result<MultiReport, VerifyError> {
-    let installed: Vec<Solver> = Solver::ALL.into_iter().filter(|s| s.available()).collect();
-    if installed.is_empty() {
-        return Err(VerifyError::Solver(
-            "no solver installed (z3, cvc5 or yices: see .ci/verify-deps.sh)".into(),
-        ));
-    }
-    let reports = installed
-        .into_iter()
-        .map(|s| verify(spec, region, s, timeout))
-        .collect::<Result<_, _>>()?;
-    Ok(MultiReport { reports })
-}
-
 #[cfg(test)]
 mod tests {
-    use super::smt::{power, real};
+    use super::encode::{power, real};
     use super::solver::parse_answer;
     use super::*;
 
