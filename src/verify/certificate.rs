@@ -58,6 +58,9 @@ pub struct CertificateOptions {
     pub delta: Option<f64>,
     /// The most cells examined before giving up (the certificate then fails).
     pub max_cells: usize,
+    /// Keep every proved cell in [`Certificate::proved_cells`] (for a check by exact
+    /// arithmetic; off by default: a run proves up to millions of cells).
+    pub record: bool,
 }
 
 impl Default for CertificateOptions {
@@ -66,6 +69,7 @@ impl Default for CertificateOptions {
             window: None,
             delta: None,
             max_cells: 4_000_000,
+            record: false,
         }
     }
 }
@@ -77,6 +81,18 @@ pub enum Disagreement {
     MissedDetection,
     /// The formula says unsafe; no trajectory point reaches any point of the cell.
     FalseAlarm,
+}
+
+/// A cell both sets are decided on (recorded with [`CertificateOptions::record`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProvedCell {
+    /// The closed cell `[xmin, xmax, ymin, ymax]`.
+    pub cell: [f64; 4],
+    /// Whether every point of it is unsafe (else every point is safe).
+    pub unsafe_: bool,
+    /// For an unsafe cell, the trajectory point that covers it: the piece's index in the spec
+    /// and the `f64` value `t0` of its variable (`cell - c_k(t0)` lies inside `P`).
+    pub witness: Option<(usize, f64)>,
 }
 
 /// The result of [`certify`]; its `Display` starts with the verdict line.
@@ -103,6 +119,11 @@ pub struct Certificate {
     pub unexplained_count: usize,
     /// A cell every point of which is a counterexample, and which way.
     pub refuted: Option<([f64; 4], Disagreement)>,
+    /// For a refuted missed detection, the trajectory point that covers the cell (piece index
+    /// and `t0`, as in [`ProvedCell::witness`]).
+    pub refuted_witness: Option<(usize, f64)>,
+    /// The proved cells, when [`CertificateOptions::record`] asked for them.
+    pub proved_cells: Vec<ProvedCell>,
     /// Whether the cell budget ran out.
     pub exhausted: bool,
     /// Cells examined.
@@ -220,6 +241,8 @@ pub fn certify(
         unexplained: Vec::new(),
         unexplained_count: 0,
         refuted: None,
+        refuted_witness: None,
+        proved_cells: Vec::new(),
         exhausted: false,
         cells: 0,
         seconds: 0.0,
@@ -237,18 +260,26 @@ pub fn certify(
         let formula = problem.formula_on(cell);
         if formula.is_some() || smallest {
             match (formula, problem.implicit_on(cell, formula)) {
-                (Some(a), Some(b)) if a == b => {
+                (Some(a), Some(b)) if a == b.is_unsafe() => {
                     cert.proved += 1;
                     cert.proved_area += share;
+                    if opts.record {
+                        cert.proved_cells.push(ProvedCell {
+                            cell,
+                            unsafe_: a,
+                            witness: b.witness(),
+                        });
+                    }
                     continue;
                 }
-                (Some(a), Some(_)) => {
+                (Some(a), Some(b)) => {
                     let kind = if a {
                         Disagreement::FalseAlarm
                     } else {
                         Disagreement::MissedDetection
                     };
                     cert.refuted = Some((cell, kind));
+                    cert.refuted_witness = b.witness();
                     break;
                 }
                 _ => {}
@@ -315,6 +346,28 @@ fn split(cell: [f64; 4], stack: &mut Vec<[f64; 4]>) {
         let m = 0.5 * (c + d);
         stack.push([a, b, m, d]);
         stack.push([a, b, c, m]);
+    }
+}
+
+/// The implicit formulation's verdict on a whole cell.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Implicit {
+    /// Unsafe: piece `k` at `t0` covers the cell.
+    Reached(usize, f64),
+    /// Safe: no trajectory point reaches the cell.
+    Missed,
+}
+
+impl Implicit {
+    fn is_unsafe(self) -> bool {
+        matches!(self, Implicit::Reached(..))
+    }
+
+    fn witness(self) -> Option<(usize, f64)> {
+        match self {
+            Implicit::Reached(k, t0) => Some((k, t0)),
+            Implicit::Missed => None,
+        }
     }
 }
 
@@ -451,17 +504,17 @@ impl<'a> Problem<'a> {
 
     /// The implicit formulation's value on every point of the cell, if proved; `hint` (the
     /// formula's value) says which proof to try first.
-    fn implicit_on(&self, cell: [f64; 4], hint: Option<bool>) -> Option<bool> {
+    fn implicit_on(&self, cell: [f64; 4], hint: Option<bool>) -> Option<Implicit> {
         if hint == Some(false) {
             if self.safe(cell) {
-                return Some(false);
+                return Some(Implicit::Missed);
             }
-            return self.witness(cell).then_some(true);
+            return self.witness(cell);
         }
-        if self.witness(cell) {
-            return Some(true);
+        if let Some(w) = self.witness(cell) {
+            return Some(w);
         }
-        self.safe(cell).then_some(false)
+        self.safe(cell).then_some(Implicit::Missed)
     }
 
     /// The range of a piece's variable that can bring the polygon over the cell, within the
@@ -557,10 +610,10 @@ impl<'a> Problem<'a> {
         above && below
     }
 
-    /// Whether one trajectory point puts the polygon over the whole cell (the cell is unsafe).
-    fn witness(&self, cell: [f64; 4]) -> bool {
+    /// One trajectory point that puts the polygon over the whole cell (the cell is unsafe).
+    fn witness(&self, cell: [f64; 4]) -> Option<Implicit> {
         let centre = [0.5 * (cell[0] + cell[1]), 0.5 * (cell[2] + cell[3])];
-        for p in &self.pieces {
+        for (k, p) in self.pieces.iter().enumerate() {
             let Some(r) = self.reach(p, cell) else {
                 continue;
             };
@@ -602,12 +655,12 @@ impl<'a> Problem<'a> {
                             .offset(p, cell, iv(t0, t0), false)
                             .is_some_and(|q| self.inside(&q))
                     {
-                        return true;
+                        return Some(Implicit::Reached(k, t0));
                     }
                 }
             }
         }
-        false
+        None
     }
 
     /// Whether no trajectory point puts the polygon over any point of the cell (it is safe).
@@ -682,7 +735,7 @@ impl<'a> Problem<'a> {
                 formula[b as usize] = true;
             }
             if let Some(b) = self.implicit_on(point, None) {
-                implicit[b as usize] = true;
+                implicit[b.is_unsafe() as usize] = true;
             }
             if formula == [true; 2] || implicit == [true; 2] {
                 return true;

@@ -93,7 +93,7 @@ mod smt;
 mod solver;
 
 pub use brute::{brute_force, BruteForce};
-pub use certificate::{certify, Certificate, CertificateOptions, Disagreement};
+pub use certificate::{certify, Certificate, CertificateOptions, Disagreement, ProvedCell};
 pub use confirm::{confirm, Confirmation};
 pub use sexpr::ModelValue;
 use smt::point_query;

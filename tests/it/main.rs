@@ -4,6 +4,7 @@
 
 mod call;
 mod certificate;
+mod certificate_scales;
 mod checker;
 mod cli;
 mod clients;

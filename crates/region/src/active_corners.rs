@@ -70,12 +70,19 @@ fn active_corners_numeric(
     t1: Option<&Expr>,
 ) -> (usize, usize) {
     let (a, b) = (t0.map(approx), t1.map(approx));
+    // On an unbounded sub-interval the samples step away from its end by 2^-60 to 2^60: no
+    // step is right for every scale (a piece 1e-6 wide whose slope underflows to 0 at a step
+    // of 1, where the tangent is parallel to a side), and the best clearance picks the sample.
+    let steps = || (-15..=15).map(|k| 2f64.powi(4 * k));
     let samples: Vec<f64> = match (a, b) {
         (Some(a), Some(b)) => (1..8).map(|k| a + (b - a) * k as f64 / 8.0).collect(),
-        (Some(a), None) => (0..8).map(|k| a + 2f64.powi(k)).collect(),
-        (None, Some(b)) => (0..8).map(|k| b - 2f64.powi(k)).collect(),
-        (None, None) => (-4..4).map(|k| k as f64 * 8.0).collect(),
+        (Some(a), None) => steps().map(|s| a + s).collect(),
+        (None, Some(b)) => steps().map(|s| b - s).collect(),
+        (None, None) => steps().flat_map(|s| [s, -s]).chain([0.0]).collect(),
     };
+    // A step that rounds to the end (large ends) would read the tangent at the end itself.
+    let inside = |t: &f64| a.is_none_or(|a| *t > a) && b.is_none_or(|b| *t < b);
+    let samples: Vec<f64> = samples.into_iter().filter(inside).collect();
     let sides: Vec<(f64, f64)> = polygon
         .sides()
         .iter()
