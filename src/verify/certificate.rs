@@ -393,10 +393,42 @@ struct Problem<'a> {
     /// The formula's atoms (relations).
     atoms: Vec<&'a Formula>,
     pieces: Vec<PieceIv<'a>>,
-    /// The effective polygon's vertices (enclosures), counterclockwise.
-    poly: Vec<[Interval; 2]>,
+    /// The effective polygon's edges, counterclockwise.
+    edges: Vec<Edge>,
     /// Its extent `[xmin, xmax, ymin, ymax]`, rounded outward.
     extent: [f64; 4],
+    /// The sub-ranges of the trajectory parameter still to examine in [`Problem::safe`]
+    /// (one buffer for the whole run).
+    t_stack: std::cell::RefCell<Vec<Interval>>,
+}
+
+/// An edge of the effective polygon from vertex `a`, for the cross products `e x (q - a)`.
+struct Edge {
+    /// The start vertex (enclosures).
+    a: [Interval; 2],
+    /// The edge vector `b - a` (enclosures, computed once).
+    e: [Interval; 2],
+    /// The midpoints of `a` and `e`, for the unrigorous search of a witness.
+    approx: [f64; 4],
+}
+
+impl Edge {
+    /// The edges of the polygon `poly` (vertex enclosures, in order); `None` when an edge
+    /// vector has no enclosure.
+    fn all(poly: &[[Interval; 2]]) -> Option<Vec<Edge>> {
+        let mid = |i: Interval| 0.5 * (i.lo + i.hi);
+        (0..poly.len())
+            .map(|i| {
+                let (a, b) = (poly[i], poly[(i + 1) % poly.len()]);
+                let e = [b[0].sub(&a[0])?, b[1].sub(&a[1])?];
+                Some(Edge {
+                    a,
+                    e,
+                    approx: [mid(a[0]), mid(a[1]), mid(e[0]), mid(e[1])],
+                })
+            })
+            .collect()
+    }
 }
 
 /// The most sub-ranges of the trajectory parameter examined for one safe decision.
@@ -449,6 +481,9 @@ impl<'a> Problem<'a> {
                 .map(|p| p[1].hi)
                 .fold(f64::NEG_INFINITY, f64::max),
         ];
+        let edges = Edge::all(&poly).ok_or_else(|| {
+            VerifyError::Certificate("no enclosure of an edge of the effective polygon".into())
+        })?;
         let mut pieces = Vec::with_capacity(spec.pieces.len());
         for p in &spec.pieces {
             let name = p.var.name();
@@ -487,7 +522,8 @@ impl<'a> Problem<'a> {
             formula: &region.formula,
             atoms,
             pieces,
-            poly,
+            edges,
+            t_stack: std::cell::RefCell::new(Vec::new()),
             extent,
         })
     }
@@ -564,16 +600,36 @@ impl<'a> Problem<'a> {
     /// Enclosures of the edges' cross products `e_i x (q - p_i)` over the box `q` (positive
     /// inside: the polygon is counterclockwise).
     fn crosses(&self, q: &[Interval; 2]) -> impl Iterator<Item = Option<Interval>> + '_ {
-        let n = self.poly.len();
         let q = *q;
-        (0..n).map(move |i| {
-            let (a, b) = (self.poly[i], self.poly[(i + 1) % n]);
-            let ex = b[0].sub(&a[0])?;
-            let ey = b[1].sub(&a[1])?;
-            let dx = q[0].sub(&a[0])?;
-            let dy = q[1].sub(&a[1])?;
-            ex.mul(&dy)?.sub(&ey.mul(&dx)?)
+        self.edges.iter().map(move |edge| {
+            let dx = q[0].sub(&edge.a[0])?;
+            let dy = q[1].sub(&edge.a[1])?;
+            edge.e[0].mul(&dy)?.sub(&edge.e[1].mul(&dx)?)
         })
+    }
+
+    /// How deep the point `o - c_p(t)` lies in the polygon (the least cross product, positive
+    /// inside), in plain `f64`: only the search for a witness reads it, never a proof.
+    fn depth(&self, p: &PieceIv, o: [f64; 2], t: f64) -> f64 {
+        let v = p.f.eval(&[(p.name, t)]).unwrap_or(f64::NAN);
+        let (cx, cy) = match p.var {
+            Axis::X => (t, v),
+            Axis::Y => (v, t),
+        };
+        let (dx, dy) = (o[0] - cx, o[1] - cy);
+        let d = self
+            .edges
+            .iter()
+            .map(|e| {
+                let [ax, ay, ex, ey] = e.approx;
+                ex * (dy - ay) - ey * (dx - ax)
+            })
+            .fold(f64::INFINITY, f64::min);
+        if d.is_nan() {
+            f64::NEG_INFINITY
+        } else {
+            d
+        }
     }
 
     /// Whether every point of the box `q` is in the closed polygon.
@@ -618,35 +674,33 @@ impl<'a> Problem<'a> {
                 continue;
             };
             // The deepest samples of the cell's centre, refined locally, then proved.
-            let depth = |t: f64| -> f64 {
-                let Some(q) = self.offset(
-                    p,
-                    [centre[0], centre[0], centre[1], centre[1]],
-                    iv(t, t),
-                    false,
-                ) else {
-                    return f64::NEG_INFINITY;
-                };
-                self.crosses(&q)
-                    .map(|c| c.map_or(f64::NEG_INFINITY, |c| c.lo))
-                    .fold(f64::INFINITY, f64::min)
-            };
+            let depth = |t: f64| self.depth(p, centre, t);
             let n = WITNESS_SAMPLES;
-            let ts: Vec<f64> = (0..=n)
-                .map(|k| r.lo + (r.hi - r.lo) * (k as f64) / (n as f64))
-                .collect();
-            let mut best: Vec<(f64, f64)> = ts.iter().map(|&t| (depth(t), t)).collect();
+            let mut best = [(0.0, 0.0); WITNESS_SAMPLES + 1];
+            for (k, b) in best.iter_mut().enumerate() {
+                let t = r.lo + (r.hi - r.lo) * (k as f64) / (n as f64);
+                *b = (depth(t), t);
+            }
             best.sort_by(|a, b| b.0.total_cmp(&a.0));
             let step = (r.hi - r.lo) / (n as f64);
             for &(_, t) in best.iter().take(3) {
-                // Golden-section refinement of the depth around the sample.
+                // Golden-section refinement of the depth around the sample (one new
+                // evaluation per step: the inner point of the kept part is reused).
+                const G: f64 = 0.381_966_011_250_105_2; // (3 - sqrt 5) / 2
                 let (mut a, mut b) = ((t - step).max(r.lo), (t + step).min(r.hi));
+                let (mut m1, mut m2) = (a + G * (b - a), b - G * (b - a));
+                let (mut d1, mut d2) = (depth(m1), depth(m2));
                 for _ in 0..24 {
-                    let (m1, m2) = (a + 0.382 * (b - a), a + 0.618 * (b - a));
-                    if depth(m1) < depth(m2) {
+                    if d1 < d2 {
                         a = m1;
+                        (m1, d1) = (m2, d2);
+                        m2 = b - G * (b - a);
+                        d2 = depth(m2);
                     } else {
                         b = m2;
+                        (m2, d2) = (m1, d1);
+                        m1 = a + G * (b - a);
+                        d1 = depth(m1);
                     }
                 }
                 for t0 in [0.5 * (a + b), t] {
@@ -666,7 +720,7 @@ impl<'a> Problem<'a> {
     /// Whether no trajectory point puts the polygon over any point of the cell (it is safe).
     fn safe(&self, cell: [f64; 4]) -> bool {
         let mut budget = T_BUDGET;
-        let mut stack: Vec<Interval> = Vec::new();
+        let mut stack = self.t_stack.borrow_mut();
         for p in &self.pieces {
             let Some(r) = self.reach(p, cell) else {
                 continue;
@@ -695,9 +749,9 @@ impl<'a> Problem<'a> {
 
     /// The 3 x 3 grid points of `cell` grown by `h` on every side (its diameter is `delta`
     /// when the cell's sides are at most `h`).
-    fn grid(cell: [f64; 4], h: f64) -> impl Iterator<Item = [f64; 4]> {
+    fn grid(cell: [f64; 4], h: f64) -> [[f64; 4]; 9] {
         let (x0, x1, y0, y1) = (cell[0] - h, cell[1] + h, cell[2] - h, cell[3] + h);
-        (0..9).map(move |k| {
+        std::array::from_fn(|k| {
             let x = x0 + (x1 - x0) * ((k / 3) as f64) / 2.0;
             let y = y0 + (y1 - y0) * ((k % 3) as f64) / 2.0;
             [x, x, y, y]
@@ -707,7 +761,7 @@ impl<'a> Problem<'a> {
     /// Whether an atom of the formula changes truth value in the grown cell: two grid points
     /// where it is decided differently.
     fn seam_near(&self, cell: [f64; 4], h: f64) -> bool {
-        let points: Vec<[f64; 4]> = Self::grid(cell, h).collect();
+        let points = Self::grid(cell, h);
         self.atoms.iter().any(|atom| {
             let mut seen = [false; 2];
             for &[x, _, y, _] in &points {
@@ -727,20 +781,20 @@ impl<'a> Problem<'a> {
 
     /// Whether a boundary point of the formula's set or of the implicit set lies in the cell
     /// grown by `h` on every side: two of its 3 x 3 grid points get different point verdicts.
+    /// The formula's verdicts first: they are cheap, and near the boundary they usually
+    /// differ already.
     fn boundary_near(&self, cell: [f64; 4], h: f64) -> bool {
-        let mut formula = [false; 2];
-        let mut implicit = [false; 2];
-        for point in Self::grid(cell, h) {
-            if let Some(b) = self.formula_on(point) {
-                formula[b as usize] = true;
-            }
-            if let Some(b) = self.implicit_on(point, None) {
-                implicit[b.is_unsafe() as usize] = true;
-            }
-            if formula == [true; 2] || implicit == [true; 2] {
-                return true;
-            }
-        }
-        false
+        let points = Self::grid(cell, h);
+        let differ = |verdict: &dyn Fn([f64; 4]) -> Option<bool>| {
+            let mut seen = [false; 2];
+            points.iter().any(|&point| {
+                if let Some(b) = verdict(point) {
+                    seen[b as usize] = true;
+                }
+                seen == [true; 2]
+            })
+        };
+        differ(&|point| self.formula_on(point))
+            || differ(&|point| self.implicit_on(point, None).map(Implicit::is_unsafe))
     }
 }
