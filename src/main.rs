@@ -82,6 +82,10 @@ enum Command {
         /// Write the SMT-LIB queries to DIR (and run no solver).
         #[arg(long, value_name = "DIR")]
         emit: Option<PathBuf>,
+        /// Write each SMT-LIB query to DIR with z3's proof of every unsat one beside it, and
+        /// DIR/index.tsv (query, direction, case, solver, verdict, proof).
+        #[arg(long, value_name = "DIR", conflicts_with_all = ["emit", "certificate"])]
+        proofs: Option<PathBuf>,
         /// Check this formula (JSON, as `region --format json` writes it) against the spec's
         /// implicit formulation, instead of the generated one.
         #[arg(long, value_name = "FILE.json")]
@@ -182,6 +186,7 @@ fn run(command: Command) -> Result<(), String> {
             spec,
             sets,
             emit: dir,
+            proofs,
             formula,
             solver,
             timeout,
@@ -197,7 +202,7 @@ fn run(command: Command) -> Result<(), String> {
                 corners::verify::smt_queries(&spec, &region),
                 Err(corners::verify::VerifyError::Unsupported(_))
             );
-            if certificate || (smt_unsupported && dir.is_none()) {
+            if certificate || (smt_unsupported && dir.is_none() && proofs.is_none()) {
                 let opts = corners::verify::CertificateOptions {
                     window: window.map(|w| [w[0], w[1], w[2], w[3]]),
                     delta,
@@ -211,6 +216,9 @@ fn run(command: Command) -> Result<(), String> {
                 } else {
                     Err("not verified: the interval certificate does not hold".into())
                 };
+            }
+            if let Some(dir) = proofs {
+                return verify_proofs(&spec, &region, &dir, verify_timeout(timeout)?);
             }
             if let Some(dir) = dir {
                 let queries =
@@ -319,6 +327,42 @@ fn formula_file(path: &Path, sets: &[String]) -> Result<corners::expr::Formula, 
 }
 
 /// `--timeout` seconds as a `Duration`: positive, finite, at most 1000000 (11.6 days).
+/// `verify --proofs DIR`: the queries, z3's proofs and the index; exit 0 only when every
+/// query is proved.
+fn verify_proofs(
+    spec: &corners::lang::Spec,
+    region: &corners::region::Region,
+    dir: &std::path::Path,
+    timeout: std::time::Duration,
+) -> Result<(), String> {
+    let queries = corners::verify::smt_queries(spec, region).map_err(|e| e.to_string())?;
+    let entries =
+        corners::verify::write_proofs(&queries, dir, timeout).map_err(|e| e.to_string())?;
+    let mut failed = Vec::new();
+    for e in &entries {
+        println!(
+            "{}: {} ({}, {}): {}{}",
+            e.query,
+            e.verdict,
+            e.kind.name(),
+            e.case,
+            e.solver,
+            e.proof
+                .as_ref()
+                .map_or(String::new(), |p| format!(", proof {p}"))
+        );
+        if e.proof.is_none() {
+            failed.push(format!("{} {}", e.query, e.verdict));
+        }
+    }
+    println!("index: {}", dir.join("index.tsv").display());
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("not proved: {}", failed.join("; ")))
+    }
+}
+
 fn verify_timeout(seconds: f64) -> Result<std::time::Duration, String> {
     const MAX: f64 = 1e6;
     if !(seconds.is_finite() && seconds > 0.0 && seconds <= MAX) {

@@ -12,6 +12,7 @@ mod geodetic;
 mod plan;
 mod plot;
 mod program;
+mod proofs;
 mod readme;
 mod region_oracle;
 mod region_snapshots;
