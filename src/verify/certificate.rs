@@ -40,6 +40,14 @@
 //! arithmetic operation, [`crate::expr::interval::LIBM_ULPS`] per transcendental function),
 //! the cells' bounds and the witnesses `t0` are exact `f64` values, so each decision above
 //! holds over the reals.
+//!
+//! Scale: no size or tolerance is absolute. Cells stop at `h` and `h / 64` (fractions of
+//! `delta`), the trajectory parameter is bisected down to 1e-9 of its reachable range (plus
+//! 1e-300, which only keeps that width positive), the witness search steps in fractions of the
+//! same range, and rounding is by ulps. `tests/it/certificate_scales.rs` runs the certificate on
+//! examples scaled by 1e-6 and 1e6 and moved to (1e7, 1e7), checking its cells against exact
+//! arithmetic (it found the generator picking a wrong active corner at scale 1e-6, fixed in
+//! `corners_region::active_corners`).
 
 use super::VerifyError;
 use crate::expr::{Child, Expr, Formula, Interval};

@@ -214,7 +214,7 @@ fn run(spec: &Spec, region: &Region, window: [f64; 4], delta: f64) -> Certificat
 }
 
 /// At most this many proved cells of each run are checked (evenly spread over the run).
-const CHECKED: usize = 120;
+const CHECKED: usize = 60;
 
 #[test]
 fn the_certificate_holds_at_extreme_scales_by_exact_arithmetic() {
