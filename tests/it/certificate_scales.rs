@@ -315,3 +315,47 @@ fn a_mutant_beyond_twice_delta_is_refuted_at_extreme_scales() {
         }
     }
 }
+
+/// The generator's formula at every placement agrees with the oracle of the natural example
+/// at the mapped points of a grid over the window (where the oracle is certain): the cheap
+/// form of the missed detection the certificate found at scale 1e-6 (a wrong active corner
+/// on the unbounded `exp` piece, where the generator sampled the slope at fixed steps 1..128).
+#[test]
+fn the_generated_formula_at_every_placement_matches_the_oracle() {
+    for name in NAMES {
+        let (natural, _) = load(&scaled(name, "1", (0, 0)));
+        let natural_oracle = Oracle::new(&natural).expect("numeric");
+        for at in &PLACEMENTS[1..] {
+            let what = format!("{name} at scale {} centre {:?}", at.s, at.centre);
+            let (_, region) = load(&scaled(name, at.s, at.centre));
+            let (w, _) = window_and_delta(name, &PLACEMENTS[0]);
+            let (cx, cy) = (at.centre.0 as f64, at.centre.1 as f64);
+            let mut checked = 0;
+            for i in 0..=48 {
+                for j in 0..=24 {
+                    let x = w[0] + (w[1] - w[0]) * i as f64 / 48.0;
+                    let y = w[2] + (w[3] - w[2]) * j as f64 / 24.0;
+                    let truth = match natural_oracle.classify((x, y)) {
+                        Verdict::Unsafe => true,
+                        Verdict::Safe => false,
+                        Verdict::Uncertain => continue,
+                    };
+                    let (xs, ys) = (at.sf * x + cx, at.sf * y + cy);
+                    // The oracle is certain only farther than its margin (1e-11 relative) from
+                    // the boundary, far beyond the rounding of the mapped point and of f64
+                    // evaluation.
+                    let says = region
+                        .formula
+                        .eval(&[("xo", xs), ("yo", ys)])
+                        .expect("numeric formula");
+                    assert_eq!(
+                        says, truth,
+                        "{what}: at ({xs:e}, {ys:e}), natural ({x}, {y})"
+                    );
+                    checked += 1;
+                }
+            }
+            assert!(checked > 1000, "{what}: {checked} points");
+        }
+    }
+}
