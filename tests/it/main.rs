@@ -4,6 +4,7 @@
 
 mod call;
 mod certificate;
+mod certificate_scales;
 mod checker;
 mod cli;
 mod clients;
@@ -12,6 +13,7 @@ mod geodetic;
 mod plan;
 mod plot;
 mod program;
+mod proofs;
 mod readme;
 mod region_oracle;
 mod region_snapshots;
