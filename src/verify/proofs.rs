@@ -13,7 +13,9 @@
 //! reconstructions of Isabelle/HOL (`smt` method) or Lean's `lean-smt` do for the rules they
 //! support. The query runs with z3's default `(check-sat)` (the tactics `corners verify`
 //! uses, `nlsat`/`nlqsat`, produce no proofs), so a query that z3 proves only with those
-//! tactics is listed `unknown` with no proof.
+//! tactics is listed `unknown` with no proof. A completeness query is written as its
+//! quantifier-free witness query where it has one (`witness.rs`: its `unsat`, with the
+//! intermediate value argument of that module, implies the quantified query's).
 
 use super::solver::{on_path, run_limited, z3_command};
 use super::*;
@@ -79,10 +81,18 @@ pub fn write_proofs(
     let argv = z3_command().ok_or_else(|| {
         VerifyError::Solver("z3 not found: install it (python3 -m pip install z3-solver)".into())
     })?;
+    // A completeness query with explicit witnesses is proved by its quantifier-free witness
+    // query (its `unsat` implies the quantified one's, `witness.rs`), which z3's default
+    // solver can prove with a proof term; the quantified one needs `nlqsat`, which gives none.
     let with: Vec<SmtQuery> = queries
         .iter()
         .map(|q| SmtQuery {
-            smt2: with_proofs(&q.smt2),
+            smt2: with_proofs(&q.witness.as_deref().unwrap_or(q).smt2),
+            witness: None,
+            case: match q.witness {
+                Some(_) => format!("{}, by witnesses", q.case),
+                None => q.case.clone(),
+            },
             ..q.clone()
         })
         .collect();

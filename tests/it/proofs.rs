@@ -3,7 +3,7 @@
 //! verdict and proof.
 
 use crate::verify::cli;
-use corners::verify::{smt_queries, z3_available, QueryKind};
+use corners::verify::{smt_queries, z3_available};
 use std::path::Path;
 
 fn z3() -> bool {
@@ -28,7 +28,13 @@ fn figure1_queries_are_written_with_a_proof_of_each_unsat_one() {
     let dir = std::env::temp_dir().join(format!("corners-proofs-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let d = dir.display().to_string();
-    let (code, out, err) = cli(&["examples/figure1.corners", "--proofs", &d, "--timeout", "3"]);
+    let (code, out, err) = cli(&[
+        "examples/figure1.corners",
+        "--proofs",
+        &d,
+        "--timeout",
+        "10",
+    ]);
     assert!(!err.contains("panicked"), "{err}");
 
     let src = std::fs::read_to_string("examples/figure1.corners").expect("example");
@@ -51,7 +57,10 @@ fn figure1_queries_are_written_with_a_proof_of_each_unsat_one() {
             panic!("six columns: {row:?}");
         };
         assert_eq!(direction, q.kind.name(), "{row:?}");
-        assert_eq!(case, q.case, "{row:?}");
+        match q.witness {
+            Some(_) => assert_eq!(case, format!("{}, by witnesses", q.case), "{row:?}"),
+            None => assert_eq!(case, q.case, "{row:?}"),
+        }
         assert_eq!(solver, "z3");
         let smt2 = std::fs::read_to_string(dir.join(file)).expect("the query file");
         assert!(
@@ -59,10 +68,9 @@ fn figure1_queries_are_written_with_a_proof_of_each_unsat_one() {
             "{file}: {smt2}"
         );
         assert!(!smt2.contains("(get-value"), "{file}");
-        // Figure 1's soundness queries are linear in t once xo, yo are fixed: z3 proves them.
-        if q.kind == QueryKind::Soundness {
-            assert_eq!(verdict, "unsat", "{row:?}\n{out}");
-        }
+        // Figure 1's soundness queries are linear in t once xo, yo are fixed, and each
+        // completeness cell has a quantifier-free witness query: z3 proves every one.
+        assert_eq!(verdict, "unsat", "{row:?}\n{out}");
         if verdict != "unsat" {
             assert_eq!(proof, "-", "{row:?}");
             assert!(
