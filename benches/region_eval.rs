@@ -9,7 +9,18 @@
 //! conservative evaluation (`Program::eval_conservative`, outward-rounded enclosures) and
 //! batch evaluation (`Program::eval_batch`, 64 points per pass), on the same points.
 //!
+//! The group `batch_vs_export` times, on the same 65,536 points around the uav region (issue
+//! 12: the batch path at most 3 times the export per point), scalar `Program::eval`,
+//! `Program::eval_batch`, `Program::eval_batch_par` (rayon's global pool) and the build-time
+//! Rust export's `uav::is_unsafe` (`corners-codegen-example`).
+//!
 //!     cargo bench --bench region_eval
+//!
+//! With `CORNERS_PROFILE=MODE` (`scalar`, `batch` or `export`) the binary instead runs that
+//! mode 10 times over the `batch_vs_export` points in `profiled_MODE`, for instruction counts:
+//!
+//!     valgrind --tool=callgrind --collect-atstart=no --toggle-collect='region_eval::profiled_*' \
+//!         target/release/deps/region_eval-HASH
 
 // criterion_group! defines an undocumented public function.
 #![allow(missing_docs)]
@@ -17,7 +28,7 @@
 use corners::compile::compile;
 use corners::detect::program::Program;
 use corners::expr::Formula;
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{black_box, criterion_group, BenchmarkId, Criterion, Throughput};
 
 const EXAMPLES: [&str; 4] = ["figure1", "uav", "dubins", "acasx"];
 const POINTS: usize = 1024;
@@ -33,8 +44,13 @@ fn tree(f: &Formula, x: f64, y: f64) -> bool {
     f.eval(&[("xo", x), ("yo", y)]).unwrap_or(true)
 }
 
-/// Deterministic points around the unsafe region (splitmix64).
+/// [`POINTS`] deterministic points around the unsafe region.
 fn points(f: &Formula) -> Vec<(f64, f64)> {
+    points_n(f, POINTS)
+}
+
+/// `n` deterministic points uniform around the unsafe region (splitmix64).
+fn points_n(f: &Formula, n: usize) -> Vec<(f64, f64)> {
     let mut state = 0x5eed_u64;
     let mut uniform = |lo: f64, hi: f64| {
         state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
@@ -51,7 +67,7 @@ fn points(f: &Formula) -> Vec<(f64, f64)> {
         }
     }
     let (dx, dy) = (0.3 * (x1 - x0), 0.3 * (y1 - y0));
-    (0..POINTS)
+    (0..n)
         .map(|_| (uniform(x0 - dx, x1 + dx), uniform(y0 - dy, y1 + dy)))
         .collect()
 }
@@ -146,5 +162,162 @@ fn region_modes(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, region_eval, region_modes);
-criterion_main!(benches);
+/// Points of `batch_vs_export`: 16 rayon tasks of `PAR_CHUNK`.
+const MANY: usize = 16 * corners::detect::program::PAR_CHUNK;
+
+/// The uav region's program, the `batch_vs_export` points, and the scalar verdicts there,
+/// checked against the export's.
+struct Uav {
+    compiled: corners::compile::CompiledRegion,
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+}
+
+impl Uav {
+    fn new() -> Self {
+        let f = formula("uav");
+        let (xs, ys): (Vec<f64>, Vec<f64>) = points_n(&f, MANY).into_iter().unzip();
+        let compiled = compile(&f, &[]).unwrap();
+        let uav = Uav { compiled, xs, ys };
+        let program = uav.program();
+        let mut scratch = vec![0.0; program.n_regs()];
+        for (&x, &y) in uav.xs.iter().zip(&uav.ys) {
+            let v = program.eval(&[], x, y, &mut scratch);
+            assert_eq!(
+                v,
+                Ok(uav::is_unsafe(x, y)),
+                "program and export at ({x}, {y})"
+            );
+        }
+        uav
+    }
+
+    fn program(&self) -> Program<'_> {
+        self.compiled.program().unwrap()
+    }
+}
+
+use corners_codegen_example::uav;
+
+/// The scratch of `eval_batch`.
+fn batch_scratch(p: &Program<'_>) -> (Vec<corners::detect::program::Lanes>, Vec<u64>) {
+    use corners::detect::program::LANES;
+    (
+        vec![[0.0; LANES]; p.n_regs()],
+        vec![0u64; p.batch_reach_len()],
+    )
+}
+
+/// Unsafe points by scalar `eval`.
+fn scalar_count(p: &Program<'_>, xs: &[f64], ys: &[f64], scratch: &mut [f64]) -> usize {
+    let mut n = 0usize;
+    for (&x, &y) in xs.iter().zip(ys) {
+        n += p
+            .eval(&[], black_box(x), black_box(y), scratch)
+            .unwrap_or(true) as usize;
+    }
+    n
+}
+
+/// Unsafe points by `eval_batch`.
+fn batch_count(
+    p: &Program<'_>,
+    xs: &[f64],
+    ys: &[f64],
+    out: &mut [bool],
+    (lanes, masks): &mut (Vec<corners::detect::program::Lanes>, Vec<u64>),
+) -> usize {
+    p.eval_batch(&[], black_box(xs), ys, out, lanes, masks)
+        .unwrap();
+    out.iter().filter(|&&v| v).count()
+}
+
+/// Unsafe points by the export.
+fn export_count(xs: &[f64], ys: &[f64]) -> usize {
+    xs.iter()
+        .zip(ys)
+        .filter(|&(&x, &y)| uav::is_unsafe(black_box(x), black_box(y)))
+        .count()
+}
+
+fn batch_vs_export(c: &mut Criterion) {
+    let uav = Uav::new();
+    let p = uav.program();
+    let (xs, ys) = (&uav.xs[..], &uav.ys[..]);
+    let mut scratch = vec![0.0; p.n_regs()];
+    let mut batch = batch_scratch(&p);
+    let mut out = vec![false; MANY];
+    eprintln!(
+        "batch_vs_export: uav, {} instructions, {MANY} points, {} threads in rayon's pool",
+        uav.compiled.code.len(),
+        rayon_threads()
+    );
+    let mut group = c.benchmark_group("batch_vs_export");
+    group.throughput(Throughput::Elements(MANY as u64));
+    group.bench_function("eval", |b| {
+        b.iter(|| scalar_count(&p, xs, ys, &mut scratch))
+    });
+    group.bench_function("eval_batch", |b| {
+        b.iter(|| batch_count(&p, xs, ys, &mut out, &mut batch))
+    });
+    group.bench_function("eval_batch_par", |b| {
+        b.iter(|| {
+            p.eval_batch_par(&[], black_box(xs), ys, &mut out).unwrap();
+            out.iter().filter(|&&v| v).count()
+        })
+    });
+    group.bench_function("export_is_unsafe", |b| b.iter(|| export_count(xs, ys)));
+    group.finish();
+}
+
+/// The threads `eval_batch_par` spreads over: rayon's global pool (`RAYON_NUM_THREADS`,
+/// default one per core).
+fn rayon_threads() -> usize {
+    std::env::var("RAYON_NUM_THREADS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from))
+}
+
+#[inline(never)]
+fn profiled_scalar(p: &Program<'_>, xs: &[f64], ys: &[f64]) -> usize {
+    let mut scratch = vec![0.0; p.n_regs()];
+    (0..10).map(|_| scalar_count(p, xs, ys, &mut scratch)).sum()
+}
+
+#[inline(never)]
+fn profiled_batch(p: &Program<'_>, xs: &[f64], ys: &[f64]) -> usize {
+    let (mut scratch, mut out) = (batch_scratch(p), vec![false; xs.len()]);
+    (0..10)
+        .map(|_| batch_count(p, xs, ys, &mut out, &mut scratch))
+        .sum()
+}
+
+#[inline(never)]
+fn profiled_export(xs: &[f64], ys: &[f64]) -> usize {
+    (0..10).map(|_| export_count(xs, ys)).sum()
+}
+
+/// `CORNERS_PROFILE=MODE`: one mode, 10 passes over the `batch_vs_export` points.
+fn profile(mode: &str) {
+    let uav = Uav::new();
+    let p = uav.program();
+    let (xs, ys) = (&uav.xs[..], &uav.ys[..]);
+    let n = match mode {
+        "scalar" => profiled_scalar(&p, xs, ys),
+        "batch" => profiled_batch(&p, xs, ys),
+        "export" => profiled_export(xs, ys),
+        _ => panic!("CORNERS_PROFILE: scalar, batch or export, not {mode:?}"),
+    };
+    eprintln!("{mode}: {n} unsafe verdicts in 10 passes over {MANY} points");
+}
+
+criterion_group!(benches, region_eval, region_modes, batch_vs_export);
+
+fn main() {
+    if let Ok(mode) = std::env::var("CORNERS_PROFILE") {
+        return profile(&mode);
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

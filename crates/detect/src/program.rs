@@ -26,7 +26,8 @@
 //!
 //! # Batches
 //! [`Program::eval_batch`] evaluates a slice of obstacles [`LANES`] at a time, with the verdicts
-//! of [`Program::eval`] bit for bit.
+//! of [`Program::eval`] bit for bit; with the `rayon` feature, `Program::eval_batch_par`
+//! spreads a large slice over a thread pool.
 //!
 //! # Safety of untrusted programs
 //! A [`Program`] is validated when it is made ([`Program::new`]): every register, constant
@@ -55,8 +56,12 @@ use core::fmt;
 
 mod batch;
 pub mod conservative;
+#[cfg(feature = "rayon")]
+mod par;
 pub use batch::{BatchError, Lanes, LANES};
 pub use conservative::Enclosure;
+#[cfg(feature = "rayon")]
+pub use par::PAR_CHUNK;
 
 /// A register index (into the scratch slice).
 pub type Reg = u32;

@@ -230,8 +230,6 @@ impl Formula {
             .compiled
             .program()
             .map_err(|e| RegionError::new_err(e.to_string()))?;
-        let threads =
-            threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
         let (xs, ys) = (&*xv, &*yv);
         let result = py.detach(|| -> Result<Vec<bool>, EvalFailure> {
             if let Some(i) = xs

@@ -17,17 +17,21 @@
 //! that reach the writer. Constants in registers of their own are loaded once per call. Costly
 //! operations (roots, `sin`, `powf`, ...) run only for the lanes that reach them.
 
-use super::{check_param_count, math, Cmp, Op, Program, ProgramError};
+use super::{check_param_count, math, Cmp, Op, Program, ProgramError, Reg};
 use crate::roots::{sign_change_root, MAX_DEGREE};
 
 /// Obstacles per batch: one bit of a `u64` mask each.
 pub const LANES: usize = 64;
 
+// The masks are `u64`s; lanes are packed and unpacked eight at a time.
+const _: () = assert!(LANES <= 64 && LANES % 8 == 0);
+
 /// One register of a batch: a value per lane.
 pub type Lanes = [f64; LANES];
 
-/// Reaching lanes up to which an instruction runs lane by lane rather than on the whole batch.
-const SPARSE_MAX: u32 = 12;
+/// Reaching lanes up to which an instruction runs lane by lane rather than on the whole batch
+/// (a lane costs about five times its share of a whole-batch operation).
+const SPARSE_MAX: u32 = LANES as u32 / 5;
 
 /// Why a batch could not be evaluated: the first failing obstacle and why.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -61,7 +65,8 @@ impl Program<'_> {
     /// let xo: Vec<f64> = (0..100).map(f64::from).collect();
     /// let yo = vec![50.0; 100];
     /// let mut out = vec![false; 100];
-    /// let (mut regs, mut reach) = ([[0.0; LANES]; 2], [0u64; 3 + 2]);
+    /// let mut regs = [[0.0; LANES]; 2];
+    /// let mut reach = vec![0u64; p.batch_reach_len()];
     /// p.eval_batch(&[], &xo, &yo, &mut out, &mut regs, &mut reach).unwrap();
     /// assert!(out[50] && !out[51]);
     /// ```
@@ -88,28 +93,11 @@ impl Program<'_> {
         let found = regs.len();
         let r = regs.get_mut(..n_regs).ok_or(too_small(n_regs, found))?;
         let found = reach.len();
-        let (reach, shared) = reach
-            .get_mut(..n_reach)
-            .ok_or(too_small(n_reach, found))?
-            .split_at_mut(self.code.len());
-        // Writers per register (the inputs count as one), then 1 for "more than one".
-        shared.fill(0);
-        shared[..2 + self.n_params].fill(1);
-        for op in self.code {
-            if let (Some(d), _) = op.regs() {
-                shared[d as usize] += 1;
-            }
-        }
-        for w in shared.iter_mut() {
-            *w = u64::from(*w > 1);
-        }
-        for op in self.code {
-            if let Op::Const { dst, k } = *op {
-                if shared[dst as usize] == 0 {
-                    r[dst as usize] = [self.consts[k as usize]; LANES];
-                }
-            }
-        }
+        let reach = reach.get_mut(..n_reach).ok_or(too_small(n_reach, found))?;
+        let (masks, rest) = reach.split_at_mut(self.code.len());
+        let (flags, rest) = rest.split_at_mut(n_regs);
+        let (live, next) = rest.split_at_mut(self.code.len());
+        let live = &*prepare(self.code, self.consts, params, r, flags, live, next);
         for (b, ((x, y), o)) in xo
             .chunks(LANES)
             .zip(yo.chunks(LANES))
@@ -121,107 +109,143 @@ impl Program<'_> {
             r[1][..len].copy_from_slice(y);
             r[0][len..].fill(0.0);
             r[1][len..].fill(0.0);
-            // Every batch, as every scalar evaluation: a program may write these registers.
-            for (p, ri) in params.iter().zip(&mut r[2..]) {
-                *ri = [*p; LANES];
+            // Every batch, as every scalar evaluation, when the program writes them.
+            for ((p, ri), f) in params.iter().zip(&mut r[2..]).zip(&flags[2..]) {
+                if *f == SHARED {
+                    *ri = [*p; LANES];
+                }
             }
-            let all = if len == LANES {
-                u64::MAX
-            } else {
-                (1u64 << len) - 1
-            };
-            let (verdicts, failed) = run(self.code, self.consts, r, reach, shared, all);
+            // Chunks are not empty: 1 <= len <= LANES <= 64.
+            let all = u64::MAX >> (64 - len);
+            let (verdicts, failed) = run(self.code, self.consts, r, masks, flags, live, next, all);
             if failed != 0 {
                 return Err(BatchError {
                     index: b * LANES + failed.trailing_zeros() as usize,
                     error: ProgramError::NoBranch,
                 });
             }
-            for (i, v) in o.iter_mut().enumerate() {
-                *v = verdicts >> i & 1 == 1;
+            for (v, bit) in o.iter_mut().zip(&BIT) {
+                *v = verdicts & bit != 0;
             }
         }
         Ok(())
     }
 
-    /// The length [`Program::eval_batch`] needs of its `reach` slice: a mask per instruction
-    /// and a flag per register.
+    /// The length [`Program::eval_batch`] needs of its `reach` slice: a mask, a list entry
+    /// and a jump target per instruction, and a flag per register.
     pub fn batch_reach_len(&self) -> usize {
-        self.code.len() + self.n_regs
+        3 * self.code.len() + self.n_regs
     }
 }
 
-/// One batch: the lanes `all` enter at instruction 0; returns the masks of the lanes that
-/// return `true` and of those that fail.
+/// Register flag: written by several instructions (the inputs count as one).
+const SHARED: u64 = 1;
+
+/// Register flag: the same value in every lane and batch of a call (a constant, a parameter
+/// the program does not write, or an operation on such registers only, in a register of its
+/// own), computed once per call before the first batch.
+const UNIFORM: u64 = 2;
+
+/// The work of a call before its first batch: the register `flags`, the uniform registers
+/// computed and the parameters loaded, `next[pc]` the first instruction from `pc` on that a
+/// batch runs, and the list of those instructions (the returned prefix of `live`).
+///
+/// A uniform instruction is skipped by every batch: its register already holds, in every
+/// lane, the value the instruction computes, because its operands hold the same values in
+/// every lane (induction over the code, in order: every operand is a constant, a parameter
+/// or an earlier uniform register).
+fn prepare<'l>(
+    code: &[Op],
+    consts: &[f64],
+    params: &[f64],
+    r: &mut [Lanes],
+    flags: &mut [u64],
+    live: &'l mut [u64],
+    next: &mut [u64],
+) -> &'l [u64] {
+    flags.fill(0);
+    flags[..2 + params.len()].fill(1);
+    for op in code {
+        if let (Some(d), _) = op.regs() {
+            flags[d as usize] += 1;
+        }
+    }
+    for f in flags.iter_mut() {
+        *f = if *f > 1 { SHARED } else { 0 };
+    }
+    for ((p, ri), f) in params.iter().zip(&mut r[2..]).zip(&mut flags[2..]) {
+        *ri = [*p; LANES];
+        if *f == 0 {
+            *f = UNIFORM;
+        }
+    }
+    for op in code {
+        let d = match op.regs() {
+            (Some(d), _) if flags[d as usize] == 0 && reads_uniform(op, flags) => d as usize,
+            _ => continue,
+        };
+        // Lane 0 computes it (as every lane would), then every lane gets it.
+        let w = Write { m: 1, flags };
+        exec(op, consts, r, w);
+        r[d] = [r[d][0]; LANES];
+        flags[d] = UNIFORM;
+    }
+    let mut n = 0;
+    let mut first = code.len() as u64;
+    for pc in (0..code.len()).rev() {
+        let uniform = matches!(code[pc].regs(), (Some(d), _) if flags[d as usize] == UNIFORM);
+        if !uniform {
+            first = pc as u64;
+            n += 1;
+        }
+        next[pc] = first;
+    }
+    let live = &mut live[..n];
+    let mut k = 0;
+    for (pc, op) in code.iter().enumerate() {
+        if !matches!(op.regs(), (Some(d), _) if flags[d as usize] == UNIFORM) {
+            live[k] = pc as u64;
+            k += 1;
+        }
+    }
+    live
+}
+
+/// Whether every register `op` reads is uniform.
+fn reads_uniform(op: &Op, flags: &[u64]) -> bool {
+    let uniform = |reg: Reg| flags[reg as usize] == UNIFORM;
+    match *op {
+        Op::Root { a, n, .. } => (a..a + n).all(uniform),
+        _ => op.regs().1.into_iter().flatten().all(uniform),
+    }
+}
+
+/// One batch: the lanes `all` enter at instruction 0 and run the instructions of `live`
+/// (every other one is uniform, see [`prepare`]); returns the masks of the lanes that return
+/// `true` and of those that fail.
+#[allow(clippy::too_many_arguments)]
 fn run(
     code: &[Op],
     consts: &[f64],
     r: &mut [Lanes],
-    reach: &mut [u64],
-    shared: &[u64],
+    masks: &mut [u64],
+    flags: &[u64],
+    live: &[u64],
+    next: &[u64],
     all: u64,
 ) -> (u64, u64) {
-    reach.fill(0);
+    masks.fill(0);
     let (mut verdicts, mut failed) = (0u64, 0u64);
     let mut fall = all;
-    for (pc, op) in code.iter().enumerate() {
-        let m = fall | reach[pc];
+    for &pc in live {
+        let pc = pc as usize;
+        let m = fall | masks[pc];
         fall = m;
         if m == 0 {
             continue;
         }
-        let w = Write { m, shared };
+        let op = &code[pc];
         match *op {
-            // A constant in a register of its own is loaded once, before the first batch.
-            Op::Const { dst, .. } if shared[dst as usize] == 0 => {}
-            Op::Const { dst, k } => w.put(r, dst, [consts[k as usize]; LANES]),
-            Op::Copy { dst, a } => {
-                let t = r[a as usize];
-                w.put(r, dst, t);
-            }
-            Op::Add { dst, a, b } => w.binary(r, dst, a, b, |x, y| x + y),
-            Op::Sub { dst, a, b } => w.binary(r, dst, a, b, |x, y| x - y),
-            Op::AddZ { dst, a, b } => w.binary(r, dst, a, b, |x, y| (x + y) + 0.0),
-            Op::SubZ { dst, a, b } => w.binary(r, dst, a, b, |x, y| (x - y) + 0.0),
-            Op::Mul { dst, a, b } => w.binary(r, dst, a, b, |x, y| x * y),
-            Op::Div { dst, a, b } => w.binary(r, dst, a, b, |x, y| x / y),
-            Op::Neg { dst, a } => w.unary(r, dst, a, |x| -x),
-            Op::Abs { dst, a } => w.unary(r, dst, a, math::abs),
-            Op::Sqrt { dst, a } => w.unary(r, dst, a, math::sqrt),
-            Op::Powi { dst, a, n } => sparse(r, dst, m, |r, i| math::powi(r[a as usize][i], n)),
-            Op::OddRoot { dst, a, k, odd } => {
-                let q = consts[k as usize];
-                sparse(r, dst, m, |r, i| {
-                    let x = r[a as usize][i];
-                    let v = math::powf(math::abs(x), q);
-                    if x < 0.0 && odd {
-                        -v
-                    } else {
-                        v
-                    }
-                })
-            }
-            Op::Root { dst, a, n, index } => {
-                let mut c = [0.0; MAX_DEGREE + 1];
-                let c = &mut c[..n as usize];
-                sparse(r, dst, m, |r, i| {
-                    for (j, cj) in c.iter_mut().enumerate() {
-                        *cj = r[a as usize + j][i];
-                    }
-                    sign_change_root(c, index)
-                })
-            }
-            Op::Powf { dst, a, b } => sparse(r, dst, m, |r, i| {
-                math::powf(r[a as usize][i], r[b as usize][i])
-            }),
-            Op::Sin { dst, a } => sparse(r, dst, m, |r, i| math::sin(r[a as usize][i])),
-            Op::Cos { dst, a } => sparse(r, dst, m, |r, i| math::cos(r[a as usize][i])),
-            Op::Tan { dst, a } => sparse(r, dst, m, |r, i| math::tan(r[a as usize][i])),
-            Op::Asin { dst, a } => sparse(r, dst, m, |r, i| math::asin(r[a as usize][i])),
-            Op::Acos { dst, a } => sparse(r, dst, m, |r, i| math::acos(r[a as usize][i])),
-            Op::Atan { dst, a } => sparse(r, dst, m, |r, i| math::atan(r[a as usize][i])),
-            Op::Exp { dst, a } => sparse(r, dst, m, |r, i| math::exp(r[a as usize][i])),
-            Op::Log { dst, a } => sparse(r, dst, m, |r, i| math::ln(r[a as usize][i])),
             Op::Branch {
                 a,
                 cmp,
@@ -230,12 +254,12 @@ fn run(
                 other,
             } => {
                 let holds = compare(&r[a as usize], cmp, &r[b as usize]) & m;
-                reach[then as usize] |= holds;
-                reach[other as usize] |= m & !holds;
+                masks[next[then as usize] as usize] |= holds;
+                masks[next[other as usize] as usize] |= m & !holds;
                 fall = 0;
             }
             Op::Jump { to } => {
-                reach[to as usize] |= m;
+                masks[next[to as usize] as usize] |= m;
                 fall = 0;
             }
             Op::Ret { value } => {
@@ -248,23 +272,80 @@ fn run(
                 failed |= m;
                 fall = 0;
             }
+            _ => exec(op, consts, r, Write { m, flags }),
         }
     }
     (verdicts, failed)
 }
 
-/// How an instruction stores: `m` the lanes that reach it, `shared[r]` 1 for a register
-/// written by several instructions.
+/// The instruction `op` (not a jump, `Ret` or `Fail`) for the lanes of `w.m`.
+#[inline(always)]
+fn exec(op: &Op, consts: &[f64], r: &mut [Lanes], w: Write<'_>) {
+    let m = w.m;
+    match *op {
+        Op::Const { dst, k } => w.put(r, dst, [consts[k as usize]; LANES]),
+        Op::Copy { dst, a } => {
+            let t = r[a as usize];
+            w.put(r, dst, t);
+        }
+        Op::Add { dst, a, b } => w.binary(r, dst, a, b, |x, y| x + y),
+        Op::Sub { dst, a, b } => w.binary(r, dst, a, b, |x, y| x - y),
+        Op::AddZ { dst, a, b } => w.binary(r, dst, a, b, |x, y| (x + y) + 0.0),
+        Op::SubZ { dst, a, b } => w.binary(r, dst, a, b, |x, y| (x - y) + 0.0),
+        Op::Mul { dst, a, b } => w.binary(r, dst, a, b, |x, y| x * y),
+        Op::Div { dst, a, b } => w.binary(r, dst, a, b, |x, y| x / y),
+        Op::Neg { dst, a } => w.unary(r, dst, a, |x| -x),
+        Op::Abs { dst, a } => w.unary(r, dst, a, math::abs),
+        Op::Sqrt { dst, a } => w.unary(r, dst, a, math::sqrt),
+        Op::Powi { dst, a, n } => sparse(r, dst, m, |r, i| math::powi(r[a as usize][i], n)),
+        Op::OddRoot { dst, a, k, odd } => {
+            let q = consts[k as usize];
+            sparse(r, dst, m, |r, i| {
+                let x = r[a as usize][i];
+                let v = math::powf(math::abs(x), q);
+                if x < 0.0 && odd {
+                    -v
+                } else {
+                    v
+                }
+            })
+        }
+        Op::Root { dst, a, n, index } => {
+            let mut c = [0.0; MAX_DEGREE + 1];
+            let c = &mut c[..n as usize];
+            sparse(r, dst, m, |r, i| {
+                for (j, cj) in c.iter_mut().enumerate() {
+                    *cj = r[a as usize + j][i];
+                }
+                sign_change_root(c, index)
+            })
+        }
+        Op::Powf { dst, a, b } => sparse(r, dst, m, |r, i| {
+            math::powf(r[a as usize][i], r[b as usize][i])
+        }),
+        Op::Sin { dst, a } => sparse(r, dst, m, |r, i| math::sin(r[a as usize][i])),
+        Op::Cos { dst, a } => sparse(r, dst, m, |r, i| math::cos(r[a as usize][i])),
+        Op::Tan { dst, a } => sparse(r, dst, m, |r, i| math::tan(r[a as usize][i])),
+        Op::Asin { dst, a } => sparse(r, dst, m, |r, i| math::asin(r[a as usize][i])),
+        Op::Acos { dst, a } => sparse(r, dst, m, |r, i| math::acos(r[a as usize][i])),
+        Op::Atan { dst, a } => sparse(r, dst, m, |r, i| math::atan(r[a as usize][i])),
+        Op::Exp { dst, a } => sparse(r, dst, m, |r, i| math::exp(r[a as usize][i])),
+        Op::Log { dst, a } => sparse(r, dst, m, |r, i| math::ln(r[a as usize][i])),
+        Op::Branch { .. } | Op::Jump { .. } | Op::Ret { .. } | Op::Fail => {}
+    }
+}
+
+/// How an instruction stores: `m` the lanes that reach it, `flags` those of the registers.
 #[derive(Clone, Copy)]
 struct Write<'s> {
     m: u64,
-    shared: &'s [u64],
+    flags: &'s [u64],
 }
 
 impl Write<'_> {
     #[inline(always)]
     fn shared(self, d: usize) -> bool {
-        self.shared[d] != 0
+        self.flags[d] == SHARED
     }
 
     /// `r[dst] = t` for every lane, or only for the lanes of `m` when `dst` is shared.
@@ -274,8 +355,9 @@ impl Write<'_> {
         if !self.shared(dst as usize) {
             *d = t;
         } else {
-            for (i, (di, ti)) in d.iter_mut().zip(t).enumerate() {
-                *di = if self.m >> i & 1 == 1 { ti } else { *di };
+            // A branch-free select on the bits, which the compiler vectorises.
+            for ((di, ti), bit) in d.iter_mut().zip(t).zip(&BIT) {
+                *di = if self.m & bit != 0 { ti } else { *di };
             }
         }
     }
@@ -316,6 +398,17 @@ impl Write<'_> {
     }
 }
 
+/// `BIT[i]`: lane `i`'s bit in a mask.
+const BIT: [u64; LANES] = {
+    let mut bit = [0u64; LANES];
+    let mut i = 0;
+    while i < LANES {
+        bit[i] = 1 << i;
+        i += 1;
+    }
+    bit
+};
+
 /// `r[dst][i] = f(r, i)` for the lanes of `m` only.
 #[inline(always)]
 fn sparse(r: &mut [Lanes], dst: u32, mut m: u64, mut f: impl FnMut(&[Lanes], usize) -> f64) {
@@ -330,11 +423,13 @@ fn sparse(r: &mut [Lanes], dst: u32, mut m: u64, mut f: impl FnMut(&[Lanes], usi
 /// The mask of the lanes where `a[i] CMP b[i]` holds ([`Cmp::holds`]).
 #[inline(always)]
 fn compare(a: &Lanes, cmp: Cmp, b: &Lanes) -> u64 {
+    /// Each lane's bit where the comparison holds, OR-ed together: a select and a
+    /// reduction the compiler vectorises (a shift by the lane index would not be).
     #[inline(always)]
     fn bits(a: &Lanes, b: &Lanes, f: impl Fn(f64, f64) -> bool) -> u64 {
         let mut out = 0u64;
-        for i in 0..LANES {
-            out |= (f(a[i], b[i]) as u64) << i;
+        for ((x, y), bit) in a.iter().zip(b).zip(&BIT) {
+            out |= if f(*x, *y) { *bit } else { 0 };
         }
         out
     }
@@ -345,5 +440,28 @@ fn compare(a: &Lanes, cmp: Cmp, b: &Lanes) -> u64 {
         Cmp::Ne => bits(a, b, |x, y| x != y),
         Cmp::Ge => bits(a, b, |x, y| x >= y),
         Cmp::Gt => bits(a, b, |x, y| x > y),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The packing of comparisons into masks, against one bit at a time.
+        #[test]
+        fn masks_bit_by_bit(
+            a in proptest::array::uniform32(prop_oneof![-2.0f64..2.0, Just(f64::NAN), Just(-0.0)]),
+            b in proptest::array::uniform32(prop_oneof![-2.0f64..2.0, Just(f64::NAN), Just(0.0)]),
+        ) {
+            // 64 lanes from 32 values each, b rotated against a.
+            let a: Lanes = core::array::from_fn(|i| a[i % 32]);
+            let b: Lanes = core::array::from_fn(|i| b[(i + 7) % 32]);
+            for cmp in [Cmp::Lt, Cmp::Le, Cmp::Eq, Cmp::Ne, Cmp::Ge, Cmp::Gt] {
+                let want = (0..LANES).fold(0u64, |w, i| w | u64::from(cmp.holds(a[i], b[i])) << i);
+                prop_assert_eq!(compare(&a, cmp, &b), want, "{:?}", cmp);
+            }
+        }
     }
 }

@@ -579,7 +579,7 @@ mod batch {
         assert_eq!(
             p.eval_batch(&[1.0], &[0.0; 2], &[0.0; 2], &mut out, &mut regs, &mut []),
             err(ProgramError::ScratchTooSmall {
-                needed: 4,
+                needed: 6,
                 found: 0
             })
         );
@@ -595,6 +595,116 @@ mod batch {
             Ok(())
         );
         assert_eq!(out, [true, true]);
+    }
+}
+
+/// `Program::eval_batch_par` (the `rayon` feature) against `Program::eval_batch`.
+#[cfg(feature = "rayon")]
+mod par {
+    use super::conservative_ops::value_op;
+    use super::*;
+    use crate::program::{Lanes, LANES, PAR_CHUNK};
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+        /// Random programs on several chunks and a partial one: the verdicts and the first
+        /// failure of the serial batch path, which `batch_is_scalar` checks against `eval`.
+        #[test]
+        fn par_is_serial(
+            code in proptest::collection::vec(value_op(), 1..24),
+            n in 0usize..(3 * PAR_CHUNK + 70),
+            seed in any::<u64>(),
+        ) {
+            let consts = [0.5, -1.0, 1.0 / 3.0, 2.0];
+            let prelude = (3..12).map(|dst| Op::Copy { dst, a: dst % 3 });
+            let code = with_targets(prelude.chain(code).collect());
+            if let Ok(p) = Program::new(&code, &consts, 12, 1) {
+                let mut s = seed | 1;
+                let mut next = move || {
+                    s ^= s << 13;
+                    s ^= s >> 7;
+                    s ^= s << 17;
+                    (s >> 11) as f64 / (1u64 << 53) as f64 * 20.0 - 10.0
+                };
+                let xo: Vec<f64> = (0..n).map(|_| next()).collect();
+                let yo: Vec<f64> = (0..n).map(|_| next()).collect();
+                let (mut want, mut got) = (vec![false; n], vec![false; n]);
+                let mut regs: Vec<Lanes> = vec![[0.0; LANES]; 12];
+                let mut reach = vec![0u64; p.batch_reach_len()];
+                let serial = p.eval_batch(&[0.25], &xo, &yo, &mut want, &mut regs, &mut reach);
+                let par = p.eval_batch_par(&[0.25], &xo, &yo, &mut got);
+                prop_assert_eq!(par, serial);
+                if serial.is_ok() {
+                    prop_assert_eq!(got, want);
+                }
+            }
+        }
+    }
+
+    /// Failures in two chunks: the error names the first failing obstacle, and every verdict
+    /// before its batch is written; the arguments are checked as by `eval_batch`.
+    #[test]
+    fn par_reports_the_first_failure() {
+        // unsafe(xo, yo) = xo <= yo, undefined where xo >= consts[0]
+        let code = [
+            Op::Const { dst: 2, k: 0 },
+            Op::Branch {
+                a: 0,
+                cmp: Cmp::Ge,
+                b: 2,
+                then: 4,
+                other: 2,
+            },
+            Op::Branch {
+                a: 0,
+                cmp: Cmp::Le,
+                b: 1,
+                then: 3,
+                other: 5,
+            },
+            Op::Ret { value: true },
+            Op::Fail,
+            Op::Ret { value: false },
+        ];
+        let bound = [2.0 * PAR_CHUNK as f64 + 100.5];
+        let p = Program::new(&code, &bound, 3, 0).unwrap();
+        let n = 4 * PAR_CHUNK;
+        // xo = i: the third chunk fails from its 101st obstacle on, the fourth throughout.
+        let xo: Vec<f64> = (0..n).map(|i| i as f64).collect();
+        let yo = vec![1000.0; n];
+        let mut out = vec![false; n];
+        assert_eq!(
+            p.eval_batch_par(&[], &xo, &yo, &mut out),
+            Err(BatchError {
+                index: 2 * PAR_CHUNK + 101,
+                error: ProgramError::NoBranch
+            })
+        );
+        let batch_start = (2 * PAR_CHUNK + 101) / LANES * LANES;
+        for (i, v) in out[..batch_start].iter().enumerate() {
+            assert_eq!(*v, xo[i] <= 1000.0, "obstacle {i}");
+        }
+        assert_eq!(
+            p.eval_batch_par(&[1.0], &xo, &yo, &mut out),
+            Err(BatchError {
+                index: 0,
+                error: ProgramError::ParamCount {
+                    expected: 0,
+                    found: 1
+                }
+            })
+        );
+        assert_eq!(
+            p.eval_batch_par(&[], &xo, &yo[1..], &mut out),
+            Err(BatchError {
+                index: 0,
+                error: ProgramError::LengthMismatch {
+                    xo: n,
+                    yo: n - 1,
+                    out: n
+                }
+            })
+        );
     }
 }
 
