@@ -14,8 +14,13 @@
 //! changes no verdict because a lane only reads a register whose writer it ran: a register
 //! written by one instruction holds, for every lane that ran it, that lane's value; a register
 //! written by several (the value of a `piecewise`, the inputs) is stored only for the lanes
-//! that reach the writer. Constants in registers of their own are loaded once per call. Costly
-//! operations (roots, `sin`, `powf`, ...) run only for the lanes that reach them.
+//! that reach the writer. Costly operations (roots, `sin`, `powf`, ...), and every operation
+//! or comparison that few lanes reach, run only for the lanes that reach them.
+//!
+//! Uniform registers (constants, parameters the program does not write, and operations on
+//! those only, each in a register of its own) are computed once per call, before the first
+//! batch, by lane 0 and copied to every lane, and their instructions are left out of the
+//! batches' pass: a lane that reaches one finds the value it would have computed.
 
 use super::{check_param_count, math, Cmp, Op, Program, ProgramError, Reg};
 use crate::roots::{sign_change_root, MAX_DEGREE};
@@ -185,7 +190,11 @@ fn prepare<'l>(
             _ => continue,
         };
         // Lane 0 computes it (as every lane would), then every lane gets it.
-        let w = Write { m: 1, flags };
+        let w = Write {
+            m: 1,
+            few: true,
+            flags,
+        };
         exec(op, consts, r, w);
         r[d] = [r[d][0]; LANES];
         flags[d] = UNIFORM;
@@ -237,12 +246,18 @@ fn run(
     masks.fill(0);
     let (mut verdicts, mut failed) = (0u64, 0u64);
     let mut fall = all;
+    // Whether `m` has few lanes, recounted only when it changes (no `popcnt` instruction
+    // in baseline x86-64, and a run of straight-line code keeps its mask).
+    let (mut counted, mut few) = (0u64, true);
     for &pc in live {
         let pc = pc as usize;
         let m = fall | masks[pc];
         fall = m;
         if m == 0 {
             continue;
+        }
+        if m != counted {
+            (counted, few) = (m, m.count_ones() <= SPARSE_MAX);
         }
         let op = &code[pc];
         match *op {
@@ -253,7 +268,12 @@ fn run(
                 then,
                 other,
             } => {
-                let holds = compare(&r[a as usize], cmp, &r[b as usize]) & m;
+                let (a, b) = (&r[a as usize], &r[b as usize]);
+                let holds = if few {
+                    compare_sparse(a, cmp, b, m)
+                } else {
+                    compare(a, cmp, b) & m
+                };
                 masks[next[then as usize] as usize] |= holds;
                 masks[next[other as usize] as usize] |= m & !holds;
                 fall = 0;
@@ -272,7 +292,7 @@ fn run(
                 failed |= m;
                 fall = 0;
             }
-            _ => exec(op, consts, r, Write { m, flags }),
+            _ => exec(op, consts, r, Write { m, few, flags }),
         }
     }
     (verdicts, failed)
@@ -283,11 +303,12 @@ fn run(
 fn exec(op: &Op, consts: &[f64], r: &mut [Lanes], w: Write<'_>) {
     let m = w.m;
     match *op {
-        Op::Const { dst, k } => w.put(r, dst, [consts[k as usize]; LANES]),
-        Op::Copy { dst, a } => {
-            let t = r[a as usize];
-            w.put(r, dst, t);
+        // (Register 0 is read and ignored.)
+        Op::Const { dst, k } => {
+            let k = consts[k as usize];
+            w.unary(r, dst, 0, |_| k)
         }
+        Op::Copy { dst, a } => w.unary(r, dst, a, |x| x),
         Op::Add { dst, a, b } => w.binary(r, dst, a, b, |x, y| x + y),
         Op::Sub { dst, a, b } => w.binary(r, dst, a, b, |x, y| x - y),
         Op::AddZ { dst, a, b } => w.binary(r, dst, a, b, |x, y| (x + y) + 0.0),
@@ -335,10 +356,12 @@ fn exec(op: &Op, consts: &[f64], r: &mut [Lanes], w: Write<'_>) {
     }
 }
 
-/// How an instruction stores: `m` the lanes that reach it, `flags` those of the registers.
+/// How an instruction stores: `m` the lanes that reach it, `few` whether they are at most
+/// [`SPARSE_MAX`], `flags` those of the registers.
 #[derive(Clone, Copy)]
 struct Write<'s> {
     m: u64,
+    few: bool,
     flags: &'s [u64],
 }
 
@@ -365,7 +388,7 @@ impl Write<'_> {
     #[inline(always)]
     fn unary(self, r: &mut [Lanes], dst: u32, a: u32, f: impl Fn(f64) -> f64) {
         let (d, a) = (dst as usize, a as usize);
-        if self.m.count_ones() <= SPARSE_MAX {
+        if self.few {
             sparse(r, dst, self.m, |r, i| f(r[a][i]));
         } else if !self.shared(d) && d > a {
             // In place (the common case: a fresh register computed from older ones).
@@ -383,7 +406,7 @@ impl Write<'_> {
     #[inline(always)]
     fn binary(self, r: &mut [Lanes], dst: u32, a: u32, b: u32, f: impl Fn(f64, f64) -> f64) {
         let (d, a, b) = (dst as usize, a as usize, b as usize);
-        if self.m.count_ones() <= SPARSE_MAX {
+        if self.few {
             sparse(r, dst, self.m, |r, i| f(r[a][i], r[b][i]));
         } else if !self.shared(d) && d > a && d > b {
             let (lo, hi) = r.split_at_mut(d);
@@ -420,6 +443,20 @@ fn sparse(r: &mut [Lanes], dst: u32, mut m: u64, mut f: impl FnMut(&[Lanes], usi
     }
 }
 
+/// The lanes of `m` where `a[i] CMP b[i]` holds, one lane at a time.
+#[inline(always)]
+fn compare_sparse(a: &Lanes, cmp: Cmp, b: &Lanes, mut m: u64) -> u64 {
+    let mut holds = 0u64;
+    while m != 0 {
+        let i = m.trailing_zeros() as usize;
+        if cmp.holds(a[i], b[i]) {
+            holds |= 1 << i;
+        }
+        m &= m - 1;
+    }
+    holds
+}
+
 /// The mask of the lanes where `a[i] CMP b[i]` holds ([`Cmp::holds`]).
 #[inline(always)]
 fn compare(a: &Lanes, cmp: Cmp, b: &Lanes) -> u64 {
@@ -449,9 +486,10 @@ mod tests {
     use proptest::prelude::*;
 
     proptest! {
-        /// The packing of comparisons into masks, against one bit at a time.
+        /// Comparisons packed into masks, whole-batch and lane by lane, against one bit at a time.
         #[test]
         fn masks_bit_by_bit(
+            m in any::<u64>().prop_map(|m| m & (u64::MAX >> (64 - LANES))),
             a in proptest::array::uniform32(prop_oneof![-2.0f64..2.0, Just(f64::NAN), Just(-0.0)]),
             b in proptest::array::uniform32(prop_oneof![-2.0f64..2.0, Just(f64::NAN), Just(0.0)]),
         ) {
@@ -461,6 +499,7 @@ mod tests {
             for cmp in [Cmp::Lt, Cmp::Le, Cmp::Eq, Cmp::Ne, Cmp::Ge, Cmp::Gt] {
                 let want = (0..LANES).fold(0u64, |w, i| w | u64::from(cmp.holds(a[i], b[i])) << i);
                 prop_assert_eq!(compare(&a, cmp, &b), want, "{:?}", cmp);
+                prop_assert_eq!(compare_sparse(&a, cmp, &b, m), want & m, "{:?} on {:x}", cmp, m);
             }
         }
     }
