@@ -269,11 +269,7 @@ fn run(
                 other,
             } => {
                 let (a, b) = (&r[a as usize], &r[b as usize]);
-                let holds = if few {
-                    compare_sparse(a, cmp, b, m)
-                } else {
-                    compare(a, cmp, b) & m
-                };
+                let holds = compare(a, cmp, b, m, few);
                 masks[next[then as usize] as usize] |= holds;
                 masks[next[other as usize] as usize] |= m & !holds;
                 fall = 0;
@@ -443,40 +439,38 @@ fn sparse(r: &mut [Lanes], dst: u32, mut m: u64, mut f: impl FnMut(&[Lanes], usi
     }
 }
 
-/// The lanes of `m` where `a[i] CMP b[i]` holds, one lane at a time.
+/// The lanes of `m` where `a[i] CMP b[i]` holds ([`Cmp::holds`]): lane by lane when they
+/// are `few`, else for the whole batch, each lane's bit selected and OR-ed together, a loop
+/// the compiler vectorises (a shift by the lane index would not be).
 #[inline(always)]
-fn compare_sparse(a: &Lanes, cmp: Cmp, b: &Lanes, mut m: u64) -> u64 {
-    let mut holds = 0u64;
-    while m != 0 {
-        let i = m.trailing_zeros() as usize;
-        if cmp.holds(a[i], b[i]) {
-            holds |= 1 << i;
-        }
-        m &= m - 1;
-    }
-    holds
-}
-
-/// The mask of the lanes where `a[i] CMP b[i]` holds ([`Cmp::holds`]).
-#[inline(always)]
-fn compare(a: &Lanes, cmp: Cmp, b: &Lanes) -> u64 {
-    /// Each lane's bit where the comparison holds, OR-ed together: a select and a
-    /// reduction the compiler vectorises (a shift by the lane index would not be).
+fn compare(a: &Lanes, cmp: Cmp, b: &Lanes, m: u64, few: bool) -> u64 {
     #[inline(always)]
-    fn bits(a: &Lanes, b: &Lanes, f: impl Fn(f64, f64) -> bool) -> u64 {
-        let mut out = 0u64;
-        for ((x, y), bit) in a.iter().zip(b).zip(&BIT) {
-            out |= if f(*x, *y) { *bit } else { 0 };
+    fn bits(a: &Lanes, b: &Lanes, m: u64, few: bool, f: impl Fn(f64, f64) -> bool) -> u64 {
+        let mut holds = 0u64;
+        if few {
+            let mut rest = m;
+            while rest != 0 {
+                let i = rest.trailing_zeros() as usize;
+                if f(a[i], b[i]) {
+                    holds |= 1 << i;
+                }
+                rest &= rest - 1;
+            }
+        } else {
+            for ((x, y), bit) in a.iter().zip(b).zip(&BIT) {
+                holds |= if f(*x, *y) { *bit } else { 0 };
+            }
+            holds &= m;
         }
-        out
+        holds
     }
     match cmp {
-        Cmp::Lt => bits(a, b, |x, y| x < y),
-        Cmp::Le => bits(a, b, |x, y| x <= y),
-        Cmp::Eq => bits(a, b, |x, y| x == y),
-        Cmp::Ne => bits(a, b, |x, y| x != y),
-        Cmp::Ge => bits(a, b, |x, y| x >= y),
-        Cmp::Gt => bits(a, b, |x, y| x > y),
+        Cmp::Lt => bits(a, b, m, few, |x, y| x < y),
+        Cmp::Le => bits(a, b, m, few, |x, y| x <= y),
+        Cmp::Eq => bits(a, b, m, few, |x, y| x == y),
+        Cmp::Ne => bits(a, b, m, few, |x, y| x != y),
+        Cmp::Ge => bits(a, b, m, few, |x, y| x >= y),
+        Cmp::Gt => bits(a, b, m, few, |x, y| x > y),
     }
 }
 
@@ -498,8 +492,8 @@ mod tests {
             let b: Lanes = core::array::from_fn(|i| b[(i + 7) % 32]);
             for cmp in [Cmp::Lt, Cmp::Le, Cmp::Eq, Cmp::Ne, Cmp::Ge, Cmp::Gt] {
                 let want = (0..LANES).fold(0u64, |w, i| w | u64::from(cmp.holds(a[i], b[i])) << i);
-                prop_assert_eq!(compare(&a, cmp, &b), want, "{:?}", cmp);
-                prop_assert_eq!(compare_sparse(&a, cmp, &b, m), want & m, "{:?} on {:x}", cmp, m);
+                prop_assert_eq!(compare(&a, cmp, &b, m, false), want & m, "{:?} on {:x}", cmp, m);
+                prop_assert_eq!(compare(&a, cmp, &b, m, true), want & m, "{:?} on {:x}", cmp, m);
             }
         }
     }
