@@ -9,15 +9,16 @@
 //! conservative evaluation (`Program::eval_conservative`, outward-rounded enclosures) and
 //! batch evaluation (`Program::eval_batch`, 64 points per pass), on the same points.
 //!
-//! The group `batch_vs_export` times, on the same 65,536 points around the uav region (issue
-//! 12: the batch path at most 3 times the export per point), scalar `Program::eval`,
+//! The group `batch_vs_export` times, on the same 65,536 points near the uav region (two sets,
+//! see `Uav`; issue 12: the batch path at most 3 times the export per point), scalar `Program::eval`,
 //! `Program::eval_batch`, `Program::eval_batch_par` (rayon's global pool) and the build-time
 //! Rust export's `uav::is_unsafe` (`corners-codegen-example`).
 //!
 //!     cargo bench --bench region_eval
 //!
-//! With `CORNERS_PROFILE=MODE` (`scalar`, `batch` or `export`) the binary instead runs that
-//! mode 10 times over the `batch_vs_export` points in `profiled_MODE`, for instruction counts:
+//! With `CORNERS_PROFILE=MODE` (`scalar`, `batch` or `export`, then optionally `/eq15_box`)
+//! the binary instead runs that mode 10 times over a `batch_vs_export` point set in
+//! `profiled_MODE`, for instruction counts:
 //!
 //!     valgrind --tool=callgrind --collect-atstart=no --toggle-collect='region_eval::profiled_*' \
 //!         target/release/deps/region_eval-HASH
@@ -51,14 +52,7 @@ fn points(f: &Formula) -> Vec<(f64, f64)> {
 
 /// `n` deterministic points uniform around the unsafe region (splitmix64).
 fn points_n(f: &Formula, n: usize) -> Vec<(f64, f64)> {
-    let mut state = 0x5eed_u64;
-    let mut uniform = |lo: f64, hi: f64| {
-        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        lo + (hi - lo) * (((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64)
-    };
+    let mut uniform = splitmix();
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     for _ in 0..20_000 {
         let (x, y) = (uniform(-40.0, 40.0), uniform(-40.0, 40.0));
@@ -70,6 +64,18 @@ fn points_n(f: &Formula, n: usize) -> Vec<(f64, f64)> {
     (0..n)
         .map(|_| (uniform(x0 - dx, x1 + dx), uniform(y0 - dy, y1 + dy)))
         .collect()
+}
+
+/// A deterministic stream of numbers uniform in `[lo, hi)` (splitmix64).
+fn splitmix() -> impl FnMut(f64, f64) -> f64 {
+    let mut state = 0x5eed_u64;
+    move |lo: f64, hi: f64| {
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        lo + (hi - lo) * (((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64)
+    }
 }
 
 /// Plain evaluation of the register program at every point: how many are unsafe (an
@@ -165,29 +171,40 @@ fn region_modes(c: &mut Criterion) {
 /// Points of `batch_vs_export`: 16 rayon tasks of `PAR_CHUNK`.
 const MANY: usize = 16 * corners::detect::program::PAR_CHUNK;
 
-/// The uav region's program, the `batch_vs_export` points, and the scalar verdicts there,
-/// checked against the export's.
+/// The uav region's program and the two `batch_vs_export` point sets: `around`, uniform in
+/// the region's bounding box enlarged by 30 % (as `region_eval`), and `eq15_box`, uniform in
+/// the box of `eq15`'s `uav_export_modes` (-10..25 x -5..20, another random sequence), where
+/// most points are decided by the first comparisons; the scalar verdicts are checked against
+/// the export's at every point.
 struct Uav {
     compiled: corners::compile::CompiledRegion,
-    xs: Vec<f64>,
-    ys: Vec<f64>,
+    sets: [(&'static str, Vec<f64>, Vec<f64>); 2],
 }
 
 impl Uav {
     fn new() -> Self {
         let f = formula("uav");
         let (xs, ys): (Vec<f64>, Vec<f64>) = points_n(&f, MANY).into_iter().unzip();
+        let mut uniform = splitmix();
+        let (bx, by): (Vec<f64>, Vec<f64>) = (0..MANY)
+            .map(|_| (uniform(-10.0, 25.0), uniform(-5.0, 20.0)))
+            .unzip();
         let compiled = compile(&f, &[]).unwrap();
-        let uav = Uav { compiled, xs, ys };
+        let uav = Uav {
+            compiled,
+            sets: [("around", xs, ys), ("eq15_box", bx, by)],
+        };
         let program = uav.program();
         let mut scratch = vec![0.0; program.n_regs()];
-        for (&x, &y) in uav.xs.iter().zip(&uav.ys) {
-            let v = program.eval(&[], x, y, &mut scratch);
-            assert_eq!(
-                v,
-                Ok(uav::is_unsafe(x, y)),
-                "program and export at ({x}, {y})"
-            );
+        for (_, xs, ys) in &uav.sets {
+            for (&x, &y) in xs.iter().zip(ys) {
+                let v = program.eval(&[], x, y, &mut scratch);
+                assert_eq!(
+                    v,
+                    Ok(uav::is_unsafe(x, y)),
+                    "program and export at ({x}, {y})"
+                );
+            }
         }
         uav
     }
@@ -243,7 +260,6 @@ fn export_count(xs: &[f64], ys: &[f64]) -> usize {
 fn batch_vs_export(c: &mut Criterion) {
     let uav = Uav::new();
     let p = uav.program();
-    let (xs, ys) = (&uav.xs[..], &uav.ys[..]);
     let mut scratch = vec![0.0; p.n_regs()];
     let mut batch = batch_scratch(&p);
     let mut out = vec![false; MANY];
@@ -254,19 +270,28 @@ fn batch_vs_export(c: &mut Criterion) {
     );
     let mut group = c.benchmark_group("batch_vs_export");
     group.throughput(Throughput::Elements(MANY as u64));
-    group.bench_function("eval", |b| {
-        b.iter(|| scalar_count(&p, xs, ys, &mut scratch))
-    });
-    group.bench_function("eval_batch", |b| {
-        b.iter(|| batch_count(&p, xs, ys, &mut out, &mut batch))
-    });
-    group.bench_function("eval_batch_par", |b| {
-        b.iter(|| {
-            p.eval_batch_par(&[], black_box(xs), ys, &mut out).unwrap();
-            out.iter().filter(|&&v| v).count()
-        })
-    });
-    group.bench_function("export_is_unsafe", |b| b.iter(|| export_count(xs, ys)));
+    for (set, xs, ys) in &uav.sets {
+        let (xs, ys) = (&xs[..], &ys[..]);
+        eprintln!(
+            "batch_vs_export/{set}: {} of {MANY} points unsafe",
+            export_count(xs, ys)
+        );
+        group.bench_function(BenchmarkId::new("eval", set), |b| {
+            b.iter(|| scalar_count(&p, xs, ys, &mut scratch))
+        });
+        group.bench_function(BenchmarkId::new("eval_batch", set), |b| {
+            b.iter(|| batch_count(&p, xs, ys, &mut out, &mut batch))
+        });
+        group.bench_function(BenchmarkId::new("eval_batch_par", set), |b| {
+            b.iter(|| {
+                p.eval_batch_par(&[], black_box(xs), ys, &mut out).unwrap();
+                out.iter().filter(|&&v| v).count()
+            })
+        });
+        group.bench_function(BenchmarkId::new("export_is_unsafe", set), |b| {
+            b.iter(|| export_count(xs, ys))
+        });
+    }
     group.finish();
 }
 
@@ -298,18 +323,22 @@ fn profiled_export(xs: &[f64], ys: &[f64]) -> usize {
     (0..10).map(|_| export_count(xs, ys)).sum()
 }
 
-/// `CORNERS_PROFILE=MODE`: one mode, 10 passes over the `batch_vs_export` points.
+/// `CORNERS_PROFILE=MODE` or `MODE/SET`: one mode, 10 passes over a `batch_vs_export` point
+/// set (`around` unless `SET` is `eq15_box`).
 fn profile(mode: &str) {
     let uav = Uav::new();
     let p = uav.program();
-    let (xs, ys) = (&uav.xs[..], &uav.ys[..]);
+    let (mode, set) = mode.split_once('/').unwrap_or((mode, "around"));
+    let Some((_, xs, ys)) = uav.sets.iter().find(|s| s.0 == set) else {
+        panic!("CORNERS_PROFILE: the point set is around or eq15_box, not {set:?}")
+    };
     let n = match mode {
         "scalar" => profiled_scalar(&p, xs, ys),
         "batch" => profiled_batch(&p, xs, ys),
         "export" => profiled_export(xs, ys),
         _ => panic!("CORNERS_PROFILE: scalar, batch or export, not {mode:?}"),
     };
-    eprintln!("{mode}: {n} unsafe verdicts in 10 passes over {MANY} points");
+    eprintln!("{mode}/{set}: {n} unsafe verdicts in 10 passes over {MANY} points");
 }
 
 criterion_group!(benches, region_eval, region_modes, batch_vs_export);

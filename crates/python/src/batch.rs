@@ -28,14 +28,16 @@ impl<'p> Batch<'p> {
         out: &mut [bool],
         threads: Option<usize>,
     ) -> Result<(), BatchError> {
-        let run = || self.program.eval_batch_par(params, xo, yo, out);
-        match threads {
-            None => run(),
-            // A pool that cannot be had (no threads to spawn): the global one.
-            Some(n) => rayon::ThreadPoolBuilder::new()
+        let run = |out: &mut [bool]| self.program.eval_batch_par(params, xo, yo, out);
+        let pool = threads.map(|n| {
+            rayon::ThreadPoolBuilder::new()
                 .num_threads(n.max(1))
                 .build()
-                .map_or_else(|_| run(), |pool| pool.install(run)),
+        });
+        match pool {
+            Some(Ok(pool)) => pool.install(|| run(out)),
+            // The default, or a pool that cannot be had (no threads to spawn): the global one.
+            None | Some(Err(_)) => run(out),
         }
     }
 }
