@@ -9,14 +9,14 @@
 //! conservative evaluation (`Program::eval_conservative`, outward-rounded enclosures) and
 //! batch evaluation (`Program::eval_batch`, 64 points per pass), on the same points.
 //!
-//! The group `batch_vs_export` times, on the same 65,536 points near the uav region (two sets,
+//! The group `batch_vs_export` times, on the same points near the uav region (three sets,
 //! see `Uav`; issue 12: the batch path at most 3 times the export per point), scalar `Program::eval`,
 //! `Program::eval_batch`, `Program::eval_batch_par` (rayon's global pool) and the build-time
 //! Rust export's `uav::is_unsafe` (`corners-codegen-example`).
 //!
 //!     cargo bench --bench region_eval
 //!
-//! With `CORNERS_PROFILE=MODE` (`scalar`, `batch` or `export`, then optionally `/eq15_box`)
+//! With `CORNERS_PROFILE=MODE` (`scalar`, `batch` or `export`, then optionally `/SET`)
 //! the binary instead runs that mode 10 times over a `batch_vs_export` point set in
 //! `profiled_MODE`, for instruction counts:
 //!
@@ -174,11 +174,13 @@ const MANY: usize = 16 * corners::detect::program::PAR_CHUNK;
 /// The uav region's program and the two `batch_vs_export` point sets: `around`, uniform in
 /// the region's bounding box enlarged by 30 % (as `region_eval`), and `eq15_box`, uniform in
 /// the box of `eq15`'s `uav_export_modes` (-10..25 x -5..20, another random sequence), where
-/// most points are decided by the first comparisons; the scalar verdicts are checked against
-/// the export's at every point.
+/// most points are decided by the first comparisons; and `eq15_box_1024`, its first 1024
+/// points (as many as `eq15` takes: repeated every iteration, a sequence short enough for the
+/// branch predictor to learn much of it, which favours the export's branches). The scalar
+/// verdicts are checked against the export's at every point.
 struct Uav {
     compiled: corners::compile::CompiledRegion,
-    sets: [(&'static str, Vec<f64>, Vec<f64>); 2],
+    sets: [(&'static str, Vec<f64>, Vec<f64>); 3],
 }
 
 impl Uav {
@@ -192,7 +194,11 @@ impl Uav {
         let compiled = compile(&f, &[]).unwrap();
         let uav = Uav {
             compiled,
-            sets: [("around", xs, ys), ("eq15_box", bx, by)],
+            sets: [
+                ("around", xs, ys),
+                ("eq15_box_1024", bx[..1024].to_vec(), by[..1024].to_vec()),
+                ("eq15_box", bx, by),
+            ],
         };
         let program = uav.program();
         let mut scratch = vec![0.0; program.n_regs()];
@@ -264,27 +270,29 @@ fn batch_vs_export(c: &mut Criterion) {
     let mut batch = batch_scratch(&p);
     let mut out = vec![false; MANY];
     eprintln!(
-        "batch_vs_export: uav, {} instructions, {MANY} points, {} threads in rayon's pool",
+        "batch_vs_export: uav, {} instructions, {} threads in rayon's pool",
         uav.compiled.code.len(),
         rayon_threads()
     );
     let mut group = c.benchmark_group("batch_vs_export");
-    group.throughput(Throughput::Elements(MANY as u64));
     for (set, xs, ys) in &uav.sets {
         let (xs, ys) = (&xs[..], &ys[..]);
+        let out = &mut out[..xs.len()];
+        group.throughput(Throughput::Elements(xs.len() as u64));
         eprintln!(
-            "batch_vs_export/{set}: {} of {MANY} points unsafe",
-            export_count(xs, ys)
+            "batch_vs_export/{set}: {} of {} points unsafe",
+            export_count(xs, ys),
+            xs.len()
         );
         group.bench_function(BenchmarkId::new("eval", set), |b| {
             b.iter(|| scalar_count(&p, xs, ys, &mut scratch))
         });
         group.bench_function(BenchmarkId::new("eval_batch", set), |b| {
-            b.iter(|| batch_count(&p, xs, ys, &mut out, &mut batch))
+            b.iter(|| batch_count(&p, xs, ys, out, &mut batch))
         });
         group.bench_function(BenchmarkId::new("eval_batch_par", set), |b| {
             b.iter(|| {
-                p.eval_batch_par(&[], black_box(xs), ys, &mut out).unwrap();
+                p.eval_batch_par(&[], black_box(xs), ys, out).unwrap();
                 out.iter().filter(|&&v| v).count()
             })
         });
@@ -324,13 +332,13 @@ fn profiled_export(xs: &[f64], ys: &[f64]) -> usize {
 }
 
 /// `CORNERS_PROFILE=MODE` or `MODE/SET`: one mode, 10 passes over a `batch_vs_export` point
-/// set (`around` unless `SET` is `eq15_box`).
+/// set (`around` unless `SET` names another).
 fn profile(mode: &str) {
     let uav = Uav::new();
     let p = uav.program();
     let (mode, set) = mode.split_once('/').unwrap_or((mode, "around"));
     let Some((_, xs, ys)) = uav.sets.iter().find(|s| s.0 == set) else {
-        panic!("CORNERS_PROFILE: the point set is around or eq15_box, not {set:?}")
+        panic!("CORNERS_PROFILE: no point set {set:?}")
     };
     let n = match mode {
         "scalar" => profiled_scalar(&p, xs, ys),
@@ -338,7 +346,10 @@ fn profile(mode: &str) {
         "export" => profiled_export(xs, ys),
         _ => panic!("CORNERS_PROFILE: scalar, batch or export, not {mode:?}"),
     };
-    eprintln!("{mode}/{set}: {n} unsafe verdicts in 10 passes over {MANY} points");
+    eprintln!(
+        "{mode}/{set}: {n} unsafe verdicts in 10 passes over {} points",
+        xs.len()
+    );
 }
 
 criterion_group!(benches, region_eval, region_modes, batch_vs_export);
