@@ -102,7 +102,7 @@ impl Program<'_> {
         let (masks, rest) = reach.split_at_mut(self.code.len());
         let (flags, rest) = rest.split_at_mut(n_regs);
         let (live, next) = rest.split_at_mut(self.code.len());
-        let live = &*prepare(self.code, self.consts, params, r, flags, live, next);
+        let live = prepare(self.code, self.consts, params, r, flags, live, next);
         for (b, ((x, y), o)) in xo
             .chunks(LANES)
             .zip(yo.chunks(LANES))
