@@ -72,6 +72,19 @@ pub(super) fn hit_formula(spec: &Spec, region: &Region, k: usize, f: &Expr) -> F
     Formula::And(conj)
 }
 
+/// [`symbols`] as the `(name, SMT name)` pairs an [`Enc`] reads.
+pub(super) fn borrowed(owned: &[(String, String)]) -> Vec<(&str, &str)> {
+    owned
+        .iter()
+        .map(|(a, b)| (a.as_str(), b.as_str()))
+        .collect()
+}
+
+/// The spec's parameter names, in declaration order.
+pub(super) fn param_names(spec: &Spec) -> Vec<&str> {
+    spec.params.iter().map(|p| p.name.as_str()).collect()
+}
+
 /// The obstacle coordinates and the parameters, as SMT symbols (`par_NAME` for a parameter).
 pub(super) fn symbols(spec: &Spec) -> Vec<(String, String)> {
     let mut out = vec![
@@ -209,11 +222,7 @@ pub(super) fn open_query(
 /// the polygon or a piece), [`VerifyError::Unset`] for a parameter without a value.
 pub fn smt_queries(spec: &Spec, region: &Region) -> Result<Vec<SmtQuery>, VerifyError> {
     let owned = symbols(spec);
-    let names: Vec<&str> = spec.params.iter().map(|p| p.name.as_str()).collect();
-    let syms: Vec<(&str, &str)> = owned
-        .iter()
-        .map(|(a, b)| (a.as_str(), b.as_str()))
-        .collect();
+    let (syms, names) = (borrowed(&owned), param_names(spec));
     let var = split_var(&region.formula);
     let mut queries = Vec::new();
 
@@ -276,11 +285,7 @@ pub(super) fn completeness_query(
     case: String,
 ) -> Result<SmtQuery, VerifyError> {
     let owned = symbols(spec);
-    let syms: Vec<(&str, &str)> = owned
-        .iter()
-        .map(|(a, b)| (a.as_str(), b.as_str()))
-        .collect();
-    let names: Vec<&str> = spec.params.iter().map(|p| p.name.as_str()).collect();
+    let (syms, names) = (borrowed(&owned), param_names(spec));
     let mut enc = Enc::new(&syms, "c_");
     let bounds = cell_constraint(&mut enc, cell, var)?;
     let encoded = enc.formula(formula)?;

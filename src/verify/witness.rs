@@ -50,7 +50,7 @@
 
 use super::cells::{value, Cell};
 use super::encode::Enc;
-use super::smt::{cell_constraint, hit_formula, open_query, symbols};
+use super::smt::{borrowed, cell_constraint, hit_formula, open_query, param_names, symbols};
 use super::*;
 use crate::expr::compare::{compare, decide};
 use std::cmp::Ordering;
@@ -423,11 +423,7 @@ pub(super) fn witness_query(
     case: &str,
 ) -> Result<Option<SmtQuery>, VerifyError> {
     let owned = symbols(spec);
-    let syms: Vec<(&str, &str)> = owned
-        .iter()
-        .map(|(a, b)| (a.as_str(), b.as_str()))
-        .collect();
-    let names: Vec<&str> = spec.params.iter().map(|p| p.name.as_str()).collect();
+    let (syms, names) = (borrowed(&owned), param_names(spec));
     let mut enc = Enc::new(&syms, "w_");
     let bounds = cell_constraint(&mut enc, cell, var)?;
     let encoded = enc.formula(formula)?;

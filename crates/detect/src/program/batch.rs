@@ -49,6 +49,27 @@ pub struct BatchError {
 }
 
 impl Program<'_> {
+    /// The argument checks every batch entry point makes: the parameter count, and one
+    /// verdict slot per point.
+    pub(crate) fn check_batch(
+        &self,
+        params: &[f64],
+        xo: &[f64],
+        yo: &[f64],
+        out: &[bool],
+    ) -> Result<(), BatchError> {
+        let arg = |error| BatchError { index: 0, error };
+        check_param_count(self.n_params, params).map_err(arg)?;
+        if xo.len() != out.len() || yo.len() != out.len() {
+            return Err(arg(ProgramError::LengthMismatch {
+                xo: xo.len(),
+                yo: yo.len(),
+                out: out.len(),
+            }));
+        }
+        Ok(())
+    }
+
     /// `unsafe(xo[i], yo[i])` into `out[i]` for every `i`, as [`Program::eval`] would answer,
     /// bit for bit. `regs` needs [`Program::n_regs`] entries and `reach`
     /// [`Program::batch_reach_len`]; their contents on entry do not matter. Allocation-free.
@@ -85,14 +106,7 @@ impl Program<'_> {
         reach: &mut [u64],
     ) -> Result<(), BatchError> {
         let arg = |error| BatchError { index: 0, error };
-        check_param_count(self.n_params, params).map_err(arg)?;
-        if xo.len() != out.len() || yo.len() != out.len() {
-            return Err(arg(ProgramError::LengthMismatch {
-                xo: xo.len(),
-                yo: yo.len(),
-                out: out.len(),
-            }));
-        }
+        self.check_batch(params, xo, yo, out)?;
         let too_small = |needed, found| arg(ProgramError::ScratchTooSmall { needed, found });
         let (n_regs, n_reach) = (self.n_regs, self.batch_reach_len());
         let found = regs.len();

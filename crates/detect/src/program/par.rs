@@ -8,7 +8,7 @@ use std::vec::Vec;
 use rayon::prelude::*;
 
 use super::batch::{BatchError, Lanes, LANES};
-use super::{check_param_count, Program, ProgramError};
+use super::Program;
 
 /// Obstacles per rayon task of [`Program::eval_batch_par`]: 64 batches, so a task's work
 /// (tens of microseconds) dwarfs rayon's cost of handing it out and the scratch allocation.
@@ -21,7 +21,7 @@ impl Program<'_> {
     /// here, once per task at most). A slice of at most one chunk runs on the calling thread.
     ///
     /// Errors: those of [`Program::eval_batch`] for the arguments (`index` 0), and
-    /// [`ProgramError::NoBranch`] at the first obstacle (in input order) where the formula is
+    /// [`ProgramError::NoBranch`](super::ProgramError::NoBranch) at the first obstacle (in input order) where the formula is
     /// undefined; then every verdict before that obstacle's batch is written.
     ///
     /// ```
@@ -46,15 +46,7 @@ impl Program<'_> {
         yo: &[f64],
         out: &mut [bool],
     ) -> Result<(), BatchError> {
-        let arg = |error| BatchError { index: 0, error };
-        check_param_count(self.n_params, params).map_err(arg)?;
-        if xo.len() != out.len() || yo.len() != out.len() {
-            return Err(arg(ProgramError::LengthMismatch {
-                xo: xo.len(),
-                yo: yo.len(),
-                out: out.len(),
-            }));
-        }
+        self.check_batch(params, xo, yo, out)?;
         let scratch = || {
             let regs: Vec<Lanes> = vec![[0.0; LANES]; self.n_regs];
             (regs, vec![0u64; self.batch_reach_len()])
