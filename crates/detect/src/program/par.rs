@@ -21,8 +21,9 @@ impl Program<'_> {
     /// here, once per task at most). A slice of at most one chunk runs on the calling thread.
     ///
     /// Errors: those of [`Program::eval_batch`] for the arguments (`index` 0), and
-    /// [`ProgramError::NoBranch`](super::ProgramError::NoBranch) at the first obstacle (in input order) where the formula is
-    /// undefined; then every verdict before that obstacle's batch is written.
+    /// [`ProgramError::NoBranch`](super::ProgramError::NoBranch) at the first obstacle (in
+    /// input order) where the formula is undefined; then every verdict before that obstacle's
+    /// batch is written.
     ///
     /// ```
     /// use corners_detect::program::{Cmp, Op, Program};
