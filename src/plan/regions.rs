@@ -39,7 +39,7 @@ pub fn area_spec(spec: &Spec) -> Result<Spec, String> {
 
 /// A rectangle holding, over the reals, the vehicle swept along the trajectory of an
 /// instantiated spec (every obstacle point it meets): the trajectory's box, each piece
-/// enclosed by interval evaluation over [`SLICES`] sub-intervals of its domain (where it is
+/// enclosed by interval evaluation over `SLICES` (64) sub-intervals of its domain (where it is
 /// defined: the trajectory exists only there), plus the
 /// vehicle's symmetric box (`±` its largest coordinate, so either sign convention of the
 /// offsets is covered). `None` when a piece is unbounded or cannot be enclosed (a symbol left,

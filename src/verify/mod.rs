@@ -185,7 +185,7 @@ pub struct SmtQuery {
     pub parts: Vec<SmtQuery>,
     /// A completeness query's cell and resolved formula (to split an unknown cell further).
     pub(crate) cell: Option<Box<smt::Refinable>>,
-    /// A completeness query's quantifier-free witness query ([`witness`]), tried first:
+    /// A completeness query's quantifier-free witness query (`witness.rs`), tried first:
     /// `unsat` proves the same obligation; a model proves nothing (the quantified query, or
     /// the exact check of the model, decides).
     pub witness: Option<Box<SmtQuery>>,

@@ -209,7 +209,7 @@ pub(super) fn open_query(
 
 /// The queries whose `unsat` proves `formula <=> implicit`, each small:
 ///
-/// - soundness per piece `k` and per cell of the formula's own breakpoints ([`Split`]):
+/// - soundness per piece `k` and per cell of the formula's own breakpoints (`cells::Split`):
 ///   `cell(O) and not formula_cell(O) and t in dom_k and O - c_k(t) in P`;
 /// - completeness per cell: `cell(O) and formula_cell(O) and forall t: not hit_k(t)` for
 ///   every piece `k`, with the same per clause `C_i` as its [`SmtQuery::parts`].

@@ -177,8 +177,8 @@ pub(super) fn run_limited(
 /// Runs `solver` on one query with a time limit and reads its answer.
 ///
 /// z3 runs as `z3 -smt2 -t:MS FILE` (or through the Python module), with `(check-sat-using
-/// TACTIC)`: [`super::smt::Z3_EXISTENTIAL`] (nlsat) for an existential query,
-/// [`super::smt::Z3_QUANTIFIED`] (nlqsat) for a quantified one; cvc5 as `cvc5 --lang=smt2
+/// TACTIC)`: `Z3_EXISTENTIAL` (nlsat) for an existential query,
+/// `Z3_QUANTIFIED` (nlqsat) for a quantified one; cvc5 as `cvc5 --lang=smt2
 /// --tlimit-per=MS FILE` (or through its Python module); yices as `yices-smt2 --timeout=S
 /// FILE`, and never on a quantified query (yices has no quantifiers: the answer is unknown).
 /// The query goes through a temporary file; the process is killed one second past the limit.
