@@ -5,6 +5,10 @@ use crate::number::{serde_rational, Rational};
 use num_traits::{One, Signed, Zero};
 use serde::{Deserialize, Serialize};
 
+/// Up to this many terms, [`Expr::add_all`] finds like terms by a linear search, beyond it
+/// through a hash map.
+const LINEAR_COLLECT: usize = 16;
+
 /// An elementary function of one argument (`sqrt` is `Pow(x, 1/2)`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -168,16 +172,26 @@ impl Expr {
                 t => flat.push(t),
             }
         }
-        // Collect like terms: coefficient * rest (hashed: a linear search made a sum of n
-        // terms cost n^2, minutes for x + x^2 + ... + x^10000).
+        // Collect like terms: coefficient * rest. A long sum is hashed (a linear search made a
+        // sum of n terms cost n^2, minutes for x + x^2 + ... + x^10000); a short one, nearly
+        // every sum built, is searched linearly: hashing a term walks all of it (a rational's
+        // hash divides its way through a continued fraction) and clones it into the map,
+        // while `==` stops at the first difference. Both keep the first-seen order.
         let mut collected: Vec<(Expr, Rational)> = Vec::new();
-        let mut slot_of: std::collections::HashMap<Expr, usize> = std::collections::HashMap::new();
+        let mut slot_of: Option<std::collections::HashMap<Expr, usize>> =
+            (flat.len() > LINEAR_COLLECT).then(std::collections::HashMap::new);
         for t in flat {
             let (c, rest) = t.split_coefficient();
-            match slot_of.get(&rest) {
-                Some(&k) => collected[k].1 += c,
+            let slot = match &slot_of {
+                Some(map) => map.get(&rest).copied(),
+                None => collected.iter().position(|(r, _)| *r == rest),
+            };
+            match slot {
+                Some(k) => collected[k].1 += c,
                 None => {
-                    slot_of.insert(rest.clone(), collected.len());
+                    if let Some(map) = &mut slot_of {
+                        map.insert(rest.clone(), collected.len());
+                    }
                     collected.push((rest, c));
                 }
             }
