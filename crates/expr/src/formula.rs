@@ -157,6 +157,7 @@ impl Formula {
 
     /// `self` read as `x REL e`: the relation and the other side when `self` compares `x` with
     /// an expression (flipped when `x` stands on the right), else `None`.
+    #[inline]
     pub fn relation_of(&self, x: &Expr) -> Option<(Rel, &Expr)> {
         let Formula::Rel(a, r, b) = self else {
             return None;

@@ -27,35 +27,29 @@ impl Pool {
     /// Draw admissible points for `params` (deterministic: a fixed seed).
     pub fn sample(params: &[Param]) -> Pool {
         let names: Vec<String> = params.iter().map(|p| p.name.clone()).collect();
+        // Each parameter's symbol, made once (not once per draw).
+        let symbols: Vec<Expr> = names.iter().map(|n| Expr::sym(n)).collect();
         let mut rng = XorShift(0x9e37_79b9_7f4a_7c15);
         let mut points = Vec::new();
+        // The values drawn so far in this try, by name: one buffer for all the tries, whose
+        // prefix `env[..i]` is what the bounds of parameter `i` may use.
+        let mut env: Vec<(&str, f64)> = Vec::with_capacity(params.len());
         for _ in 0..TRIES {
             if points.len() >= POOL {
                 break;
             }
-            let mut values: Vec<f64> = Vec::with_capacity(params.len());
+            env.clear();
             let mut ok = true;
-            for (i, p) in params.iter().enumerate() {
-                let env: Vec<(&str, f64)> = names[..i]
-                    .iter()
-                    .map(String::as_str)
-                    .zip(values.iter().copied())
-                    .collect();
-                let (lo, hi) = bounds(p, &env);
-                let v = draw(&mut rng, lo, hi);
-                values.push(v);
-                let env: Vec<(&str, f64)> = names[..=i]
-                    .iter()
-                    .map(String::as_str)
-                    .zip(values.iter().copied())
-                    .collect();
+            for ((p, name), me) in params.iter().zip(&names).zip(&symbols) {
+                let (lo, hi) = bounds(p, me, &env);
+                env.push((name, draw(&mut rng, lo, hi)));
                 if !p.assumptions.iter().all(|a| holds(a, &env, 0.0)) {
                     ok = false;
                     break;
                 }
             }
             if ok {
-                points.push(values);
+                points.push(env.iter().map(|&(_, v)| v).collect());
             }
         }
         Pool { names, points }
@@ -106,12 +100,12 @@ pub fn holds(f: &Formula, env: &[(&str, f64)], slack: f64) -> bool {
     }
 }
 
-/// Numeric bounds on `p` from its assumptions `p REL e` / `e REL p` (e in earlier parameters).
-fn bounds(p: &Param, env: &[(&str, f64)]) -> (f64, f64) {
+/// Numeric bounds on `p` (whose symbol is `me`) from its assumptions `p REL e` / `e REL p`
+/// (e in earlier parameters).
+fn bounds(p: &Param, me: &Expr, env: &[(&str, f64)]) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
-    let me = Expr::sym(&p.name);
     for a in &p.assumptions {
-        let Some((rel, other)) = a.relation_of(&me) else {
+        let Some((rel, other)) = a.relation_of(me) else {
             continue;
         };
         let Ok(v) = other.eval(env) else { continue };
