@@ -193,3 +193,22 @@ fn exact_trigonometric_values_agree_with_f64() {
     }
     assert!(exact > 1000, "{exact}");
 }
+
+/// Like terms are collected alike in short sums (found by a linear search) and long ones
+/// (through a hash map, past 16 terms): the same terms in any order and grouping give one sum,
+/// and a long sum whose extra terms cancel is the short one.
+#[test]
+fn like_terms_in_short_and_long_sums() {
+    let x = s("x");
+    let term = |k: i64| n(k + 1) * x.clone().powi(k) + s("y").sqrt() * n(k);
+    let short: Vec<Expr> = (0..3).map(term).collect();
+    let long: Vec<Expr> = (0..12).map(term).chain((0..12).rev().map(term)).collect();
+    let want = Expr::add_all(short.clone());
+    assert_eq!(want.to_string(), "2*x + 3*x^2 + 3*sqrt(y) + 1");
+    // 24 terms (past the linear search) with 9 pairs cancelling and 3 left of each kind.
+    let cancel: Vec<Expr> = (3..12).flat_map(|k| [-term(k), -term(k)]).collect();
+    let mixed = Expr::add_all(long.into_iter().chain(cancel).chain(short.iter().cloned()));
+    assert_eq!(mixed, (n(3) * want.clone()).expand());
+    let reversed = Expr::add_all(short.into_iter().rev());
+    assert_eq!(reversed, want);
+}
