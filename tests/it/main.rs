@@ -4,6 +4,7 @@
 
 mod call;
 mod certificate;
+mod certify;
 mod checker;
 mod cli;
 mod clients;

@@ -560,7 +560,13 @@ proptest! {
 
 /// The formula's verdict at the exact point `(xo, yo)` (the `f64` values as rationals) and the
 /// parameters, decided in rational arithmetic (`compare::decide`); `None` where undecided.
-fn exact_verdict(f: &Formula, params: &[String], values: &[f64], xo: f64, yo: f64) -> Option<bool> {
+pub(crate) fn exact_verdict(
+    f: &Formula,
+    params: &[String],
+    values: &[f64],
+    xo: f64,
+    yo: f64,
+) -> Option<bool> {
     let q = |x: f64| Expr::num(Rational::from_float(x).expect("finite"));
     let mut pairs = vec![("xo".to_string(), q(xo)), ("yo".to_string(), q(yo))];
     pairs.extend(params.iter().cloned().zip(values.iter().map(|&v| q(v))));

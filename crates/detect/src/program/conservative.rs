@@ -113,12 +113,38 @@ impl Program<'_> {
         let r = regs.get_mut(..n_regs).ok_or(too_small(n_regs, found))?;
         let found = reach.len();
         let reach = reach.get_mut(..n_code).ok_or(too_small(n_code, found))?;
-        r[0] = Enclosure::point(xo);
-        r[1] = Enclosure::point(yo);
-        for (ri, &p) in r[2..].iter_mut().zip(params) {
-            *ri = Enclosure::point(p);
+        let plain = {
+            let mut rec = Recorder::new(r, reach, self.code.len(), 2 + params.len());
+            rec.r[0].lo = xo;
+            rec.r[1].lo = yo;
+            for (ri, &p) in rec.r[2..].iter_mut().zip(params) {
+                ri.lo = p;
+            }
+            let verdict = super::run(self.code, self.consts, &mut rec);
+            // A register written twice on the path: no unique definition to certify.
+            if rec.rewritten {
+                Err(ProgramError::NoBranch)
+            } else {
+                verdict
+            }
+        };
+        let points = |r: &mut [Enclosure]| {
+            r[0] = Enclosure::point(xo);
+            r[1] = Enclosure::point(yo);
+            for (ri, &p) in r[2..].iter_mut().zip(params) {
+                *ri = Enclosure::point(p);
+            }
+        };
+        points(r);
+        match plain {
+            // "Unsafe" may always be answered.
+            Ok(true) => Ok(true),
+            Ok(false) if certify(self.code, self.consts, r, reach) => Ok(false),
+            _ => {
+                points(r);
+                run(self.code, self.consts, r, reach)
+            }
         }
-        run(self.code, self.consts, r, reach)
     }
 
     /// The length [`Program::eval_conservative`] needs of its `reach` slice: a flag per
@@ -126,6 +152,148 @@ impl Program<'_> {
     pub fn conservative_reach_len(&self) -> usize {
         self.code.len() + self.n_regs
     }
+}
+
+/// Plain evaluation's registers in the `lo` fields of the enclosures, the path it takes in
+/// `on_path` (a flag per instruction), and whether some register is written twice on it.
+struct Recorder<'r> {
+    r: &'r mut [Enclosure],
+    on_path: &'r mut [bool],
+    written: &'r mut [bool],
+    rewritten: bool,
+}
+
+impl<'r> Recorder<'r> {
+    /// Nothing visited; the first `inputs` registers written (`xo`, `yo`, the parameters).
+    fn new(
+        r: &'r mut [Enclosure],
+        reach: &'r mut [bool],
+        n_code: usize,
+        inputs: usize,
+    ) -> Recorder<'r> {
+        let (on_path, written) = reach.split_at_mut(n_code);
+        on_path.fill(false);
+        written.fill(false);
+        written[..inputs].fill(true);
+        Recorder {
+            r,
+            on_path,
+            written,
+            rewritten: false,
+        }
+    }
+}
+
+impl super::PlainRegs for Recorder<'_> {
+    #[inline(always)]
+    fn get(&self, a: u32) -> f64 {
+        self.r[a as usize].lo
+    }
+    #[inline(always)]
+    fn set(&mut self, _pc: usize, dst: u32, v: f64) {
+        let w = &mut self.written[dst as usize];
+        self.rewritten |= *w;
+        *w = true;
+        self.r[dst as usize].lo = v;
+    }
+    #[inline(always)]
+    fn visit(&mut self, pc: usize) {
+        self.on_path[pc] = true;
+    }
+    #[inline(always)]
+    fn root(&self, a: u32, n: u32, index: u32) -> f64 {
+        let mut c = [0.0; crate::roots::MAX_DEGREE + 1];
+        for (ci, e) in c
+            .iter_mut()
+            .zip(&self.r[a as usize..a as usize + n as usize])
+        {
+            *ci = e.lo;
+        }
+        crate::roots::sign_change_root(&c[..n as usize], index)
+    }
+}
+
+/// Where a branch on the plain path must be certified: `Some(taken)` (the direction the plain
+/// path took) unless both its targets are harmless, that is on the path or a `Ret false`.
+#[inline(always)]
+fn obligation(code: &[Op], on_path: &[bool], then: u32, other: u32) -> Option<bool> {
+    let harmless = |t: u32| on_path[t as usize] || code[t as usize] == Op::Ret { value: false };
+    if harmless(then) && harmless(other) {
+        None
+    } else {
+        Some(on_path[then as usize])
+    }
+}
+
+/// Certify plain evaluation's "safe": see the module docs. `r` holds the input points; `reach`
+/// the path (`on_path`, a flag per instruction) and then a flag per register, which this
+/// overwrites with "enclosure needed". True when every obligation on the path is decided the
+/// plain way on enclosures.
+fn certify(code: &[Op], consts: &[f64], r: &mut [Enclosure], reach: &mut [bool]) -> bool {
+    let (on_path, need) = reach.split_at_mut(code.len());
+    need.fill(false);
+    // Backward: the registers the obligations read, and the operands of their definitions
+    // (each register is written once on the path, so its definition there is unique).
+    for pc in (0..code.len()).rev() {
+        if !on_path[pc] {
+            continue;
+        }
+        match code[pc] {
+            Op::Branch {
+                a, b, then, other, ..
+            } => {
+                if obligation(code, on_path, then, other).is_some() {
+                    need[a as usize] = true;
+                    need[b as usize] = true;
+                }
+            }
+            Op::Root { dst, a, n, .. } => {
+                if need[dst as usize] {
+                    need[a as usize..(a + n) as usize].fill(true);
+                }
+            }
+            op => {
+                if let (Some(d), operands) = op.regs() {
+                    if need[d as usize] {
+                        for x in operands.into_iter().flatten() {
+                            need[x as usize] = true;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // Forward: the needed enclosures, and each obligation decided on them.
+    for pc in 0..code.len() {
+        if !on_path[pc] {
+            continue;
+        }
+        match code[pc] {
+            Op::Branch {
+                a,
+                cmp,
+                b,
+                then,
+                other,
+            } => {
+                if let Some(taken) = obligation(code, on_path, then, other) {
+                    if decide(get(r, a), cmp, get(r, b)) != Some(taken) {
+                        return false;
+                    }
+                }
+            }
+            Op::Jump { .. } | Op::Ret { .. } | Op::Fail => {}
+            op => {
+                if let (Some(d), _) = op.regs() {
+                    if need[d as usize] {
+                        let (dst, v) = step(op, consts, r);
+                        r[dst as usize] = v;
+                    }
+                }
+            }
+        }
+    }
+    true
 }
 
 /// One path while every branch is decided (plain evaluation's control flow), then all
