@@ -153,7 +153,7 @@ impl Formula {
 pub fn rational_to_f64(q: &crate::Rational) -> f64 {
     const EXACT: i64 = 1 << 53;
     if let (Some(n), Some(d)) = (q.numer().to_i64(), q.denom().to_i64()) {
-        if n.abs() < EXACT && d < EXACT {
+        if n.unsigned_abs() < EXACT.unsigned_abs() && d < EXACT {
             return n as f64 / d as f64;
         }
     }
