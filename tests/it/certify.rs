@@ -1,6 +1,7 @@
 //! Conservative evaluation (`Program::eval_conservative`, which certifies plain evaluation's
 //! "safe" on enclosures) against the exact rational verdict (`compare::decide`), on random
-//! and/or/not combinations of lines, discs and hyperbolas at scales from 1e-3 to 1e7: within
+//! and/or/not combinations of lines, discs, hyperbolas, distances (`sqrt`) and
+//! `exp(x) + sin(y)` curves at scales from 1e-3 to 1e7: within
 //! 1e-12 to 1e-6 (relative) of each atom's boundary it is never "safe" where the exact verdict
 //! is "unsafe" (nor where plain evaluation is), and away from the boundaries it is plain
 //! evaluation's verdict.
@@ -8,7 +9,7 @@
 use super::rng::Rng;
 use corners::compile::compile;
 use corners::detect::program::Enclosure;
-use corners::expr::{Expr, Formula, Rational, Rel};
+use corners::expr::{Expr, Formula, Func, Rational, Rel};
 
 /// An exact constant: the `f64` itself as a rational.
 fn num(x: f64) -> Expr {
@@ -24,7 +25,22 @@ fn atom(rng: &mut Rng, s: f64, cx: f64, cy: f64) -> (Formula, (f64, f64)) {
         cy + s * rng.uniform(-1.0, 1.0),
     );
     let (dx, dy) = (x.clone() - num(px), y.clone() - num(py));
-    match rng.below(3) {
+    match rng.below(5) {
+        3 => {
+            // A distance through a square root.
+            let r = s * rng.uniform(0.1, 1.0);
+            let t = rng.uniform(0.0, std::f64::consts::TAU);
+            let f = Formula::rel((dx.powi(2) + dy.powi(2)).sqrt(), rel, num(r));
+            (f, (px + r * t.cos(), py + r * t.sin()))
+        }
+        4 => {
+            // exp(dx / s) + sin(dy / s) = c through (px + s u, py + s w).
+            let (u, w) = (rng.uniform(-1.0, 0.5), rng.uniform(-1.5, 1.5));
+            let c = u.exp() + w.sin();
+            let inv = num(1.0 / s);
+            let lhs = (dx * inv.clone()).apply(Func::Exp) + (dy * inv).apply(Func::Sin);
+            (Formula::rel(lhs, rel, num(c)), (px + s * u, py + s * w))
+        }
         0 => {
             let t = rng.uniform(0.0, std::f64::consts::TAU);
             let (nx, ny) = (t.cos(), t.sin());

@@ -22,7 +22,9 @@
 //! # Conservative evaluation
 //! [`Program::eval_conservative`] runs the same program on outward-rounded enclosures
 //! ([`conservative`]): rounding can only turn "safe" into "unsafe", so its "safe" is a proof
-//! over the reals. Away from the boundary its verdict is [`Program::eval`]'s.
+//! over the reals. Away from the boundary its verdict is [`Program::eval`]'s. It first certifies
+//! plain evaluation's path with running error bounds, and evaluates on enclosures only where
+//! those do not decide a branch.
 //!
 //! # Batches
 //! [`Program::eval_batch`] evaluates a slice of obstacles [`LANES`] at a time, with the verdicts
@@ -53,6 +55,7 @@
 
 use core::fmt;
 
+mod ball;
 mod batch;
 pub mod conservative;
 pub use batch::{BatchError, Lanes, LANES};
@@ -608,76 +611,42 @@ fn check_target(pc: usize, target: u32, len: usize) -> Result<(), ProgramError> 
     }
 }
 
-/// The registers of plain evaluation as the interpreter loop sees them: an `f64` slice
-/// ([`Program::eval`]), or the recording store of conservative evaluation, which also notes the
-/// path taken ([`conservative`]).
-pub(crate) trait PlainRegs {
-    /// The value of register `a`.
-    fn get(&self, a: Reg) -> f64;
-    /// Instruction `pc` writes `v` to register `dst`.
-    fn set(&mut self, pc: usize, dst: Reg, v: f64);
-    /// Instruction `pc` runs.
-    fn visit(&mut self, pc: usize);
-    /// `root_index` of the `n` coefficients in the registers from `a`.
-    fn root(&self, a: Reg, n: u32, index: u32) -> f64;
-}
-
-impl PlainRegs for [f64] {
-    #[inline(always)]
-    fn get(&self, a: Reg) -> f64 {
-        self[a as usize]
-    }
-    #[inline(always)]
-    fn set(&mut self, _pc: usize, dst: Reg, v: f64) {
-        self[dst as usize] = v;
-    }
-    #[inline(always)]
-    fn visit(&mut self, _pc: usize) {}
-    #[inline(always)]
-    fn root(&self, a: Reg, n: u32, index: u32) -> f64 {
-        crate::roots::sign_change_root(&self[a as usize..a as usize + n as usize], index)
-    }
-}
-
 /// The interpreter loop. `r` is exactly `n_regs` long and the program is validated, so no
 /// index below is out of range.
-#[inline(always)]
-fn run<R: PlainRegs + ?Sized>(
-    code: &[Op],
-    consts: &[f64],
-    r: &mut R,
-) -> Result<bool, ProgramError> {
+fn run(code: &[Op], consts: &[f64], r: &mut [f64]) -> Result<bool, ProgramError> {
     let mut pc = 0usize;
     loop {
-        r.visit(pc);
         let (dst, v) = match code[pc] {
             Op::Const { dst, k } => (dst, consts[k as usize]),
-            Op::Copy { dst, a } => (dst, r.get(a)),
-            Op::Add { dst, a, b } => (dst, r.get(a) + r.get(b)),
-            Op::Sub { dst, a, b } => (dst, r.get(a) - r.get(b)),
-            Op::AddZ { dst, a, b } => (dst, (r.get(a) + r.get(b)) + 0.0),
-            Op::SubZ { dst, a, b } => (dst, (r.get(a) - r.get(b)) + 0.0),
-            Op::Mul { dst, a, b } => (dst, r.get(a) * r.get(b)),
-            Op::Div { dst, a, b } => (dst, r.get(a) / r.get(b)),
-            Op::Neg { dst, a } => (dst, -r.get(a)),
-            Op::Powi { dst, a, n } => (dst, math::powi(r.get(a), n)),
-            Op::Sqrt { dst, a } => (dst, math::sqrt(r.get(a))),
+            Op::Copy { dst, a } => (dst, r[a as usize]),
+            Op::Add { dst, a, b } => (dst, r[a as usize] + r[b as usize]),
+            Op::Sub { dst, a, b } => (dst, r[a as usize] - r[b as usize]),
+            Op::AddZ { dst, a, b } => (dst, (r[a as usize] + r[b as usize]) + 0.0),
+            Op::SubZ { dst, a, b } => (dst, (r[a as usize] - r[b as usize]) + 0.0),
+            Op::Mul { dst, a, b } => (dst, r[a as usize] * r[b as usize]),
+            Op::Div { dst, a, b } => (dst, r[a as usize] / r[b as usize]),
+            Op::Neg { dst, a } => (dst, -r[a as usize]),
+            Op::Powi { dst, a, n } => (dst, math::powi(r[a as usize], n)),
+            Op::Sqrt { dst, a } => (dst, math::sqrt(r[a as usize])),
             Op::OddRoot { dst, a, k, odd } => {
-                let x = r.get(a);
+                let x = r[a as usize];
                 let v = math::powf(math::abs(x), consts[k as usize]);
                 (dst, if x < 0.0 && odd { -v } else { v })
             }
-            Op::Root { dst, a, n, index } => (dst, r.root(a, n, index)),
-            Op::Powf { dst, a, b } => (dst, math::powf(r.get(a), r.get(b))),
-            Op::Abs { dst, a } => (dst, math::abs(r.get(a))),
-            Op::Sin { dst, a } => (dst, math::sin(r.get(a))),
-            Op::Cos { dst, a } => (dst, math::cos(r.get(a))),
-            Op::Tan { dst, a } => (dst, math::tan(r.get(a))),
-            Op::Asin { dst, a } => (dst, math::asin(r.get(a))),
-            Op::Acos { dst, a } => (dst, math::acos(r.get(a))),
-            Op::Atan { dst, a } => (dst, math::atan(r.get(a))),
-            Op::Exp { dst, a } => (dst, math::exp(r.get(a))),
-            Op::Log { dst, a } => (dst, math::ln(r.get(a))),
+            Op::Root { dst, a, n, index } => {
+                let c = &r[a as usize..a as usize + n as usize];
+                (dst, crate::roots::sign_change_root(c, index))
+            }
+            Op::Powf { dst, a, b } => (dst, math::powf(r[a as usize], r[b as usize])),
+            Op::Abs { dst, a } => (dst, math::abs(r[a as usize])),
+            Op::Sin { dst, a } => (dst, math::sin(r[a as usize])),
+            Op::Cos { dst, a } => (dst, math::cos(r[a as usize])),
+            Op::Tan { dst, a } => (dst, math::tan(r[a as usize])),
+            Op::Asin { dst, a } => (dst, math::asin(r[a as usize])),
+            Op::Acos { dst, a } => (dst, math::acos(r[a as usize])),
+            Op::Atan { dst, a } => (dst, math::atan(r[a as usize])),
+            Op::Exp { dst, a } => (dst, math::exp(r[a as usize])),
+            Op::Log { dst, a } => (dst, math::ln(r[a as usize])),
             Op::Branch {
                 a,
                 cmp,
@@ -685,7 +654,7 @@ fn run<R: PlainRegs + ?Sized>(
                 then,
                 other,
             } => {
-                pc = if cmp.holds(r.get(a), r.get(b)) {
+                pc = if cmp.holds(r[a as usize], r[b as usize]) {
                     then
                 } else {
                     other
@@ -699,7 +668,7 @@ fn run<R: PlainRegs + ?Sized>(
             Op::Ret { value } => return Ok(value),
             Op::Fail => return Err(ProgramError::NoBranch),
         };
-        r.set(pc, dst, v);
+        r[dst as usize] = v;
         pc += 1;
     }
 }

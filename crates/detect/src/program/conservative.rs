@@ -31,12 +31,24 @@
 //! its radicals, poles, and the transition points of a [`Op::Root`]) every atom is decided
 //! and the verdict is plain evaluation's.
 //!
+//! # Fast path: certifying plain evaluation
+//! Before any of this, [`Program::eval_conservative`] runs plain evaluation with a running
+//! error bound per register (the `ball` module: the value of [`Program::eval`] and a radius
+//! that bounds its distance to the exact value, from the operands' radii and the operation's
+//! rounding). Where every branch on plain evaluation's path is decided by those bounds, the
+//! exact evaluation takes the same path, and its verdict (plain evaluation's) is returned
+//! without intervals. At the first branch the bounds do not decide (within rounding distance of
+//! an atom's boundary, a NaN, or an operation without a bound: `tan`, `asin`, `acos`, `powf`,
+//! odd roots, `root_k`), the evaluation above starts over on enclosures. So the guarantee is
+//! the same, and the fast path changes only the cost.
+//!
 //! # Cost
 //! No allocation; the registers live in a caller's `&mut [Enclosure]`, the reach flags of the
-//! undecided case in a `&mut [bool]`. While every branch is decided, each instruction costs a
-//! few more floating-point operations than plain evaluation (a product takes four, a bound's
-//! widening three); an undecided branch adds two passes over the code. See `BENCHMARKS.md`
-//! for the measured ratio.
+//! undecided case in a `&mut [bool]`. Away from the boundary, the fast path costs about 1.7
+//! times plain evaluation (callgrind instruction counts on uav and dubins); a point where it
+//! does not decide adds the interval evaluation, a few more floating-point operations per
+//! instruction than plain evaluation (a product takes four, a bound's widening three), and an
+//! undecided branch there two more passes over the code. See `BENCHMARKS.md`.
 
 use super::{check_param_count, Cmp, Op, Program, ProgramError};
 
@@ -113,38 +125,22 @@ impl Program<'_> {
         let r = regs.get_mut(..n_regs).ok_or(too_small(n_regs, found))?;
         let found = reach.len();
         let reach = reach.get_mut(..n_code).ok_or(too_small(n_code, found))?;
-        let plain = {
-            let mut rec = Recorder::new(r, reach, self.code.len(), 2 + params.len());
-            rec.r[0].lo = xo;
-            rec.r[1].lo = yo;
-            for (ri, &p) in rec.r[2..].iter_mut().zip(params) {
-                ri.lo = p;
-            }
-            let verdict = super::run(self.code, self.consts, &mut rec);
-            // A register written twice on the path: no unique definition to certify.
-            if rec.rewritten {
-                Err(ProgramError::NoBranch)
-            } else {
-                verdict
-            }
-        };
-        let points = |r: &mut [Enclosure]| {
-            r[0] = Enclosure::point(xo);
-            r[1] = Enclosure::point(yo);
-            for (ri, &p) in r[2..].iter_mut().zip(params) {
-                *ri = Enclosure::point(p);
-            }
-        };
-        points(r);
-        match plain {
-            // "Unsafe" may always be answered.
-            Ok(true) => Ok(true),
-            Ok(false) if certify(self.code, self.consts, r, reach) => Ok(false),
-            _ => {
-                points(r);
-                run(self.code, self.consts, r, reach)
-            }
+        // The fast path: plain evaluation with error bounds, decided at every branch.
+        let exact = |x: f64| Enclosure::new(x, 0.0, false);
+        r[0] = exact(xo);
+        r[1] = exact(yo);
+        for (ri, &p) in r[2..].iter_mut().zip(params) {
+            *ri = exact(p);
         }
+        if let Some(verdict) = super::ball::run(self.code, self.consts, r) {
+            return verdict;
+        }
+        r[0] = Enclosure::point(xo);
+        r[1] = Enclosure::point(yo);
+        for (ri, &p) in r[2..].iter_mut().zip(params) {
+            *ri = Enclosure::point(p);
+        }
+        run(self.code, self.consts, r, reach)
     }
 
     /// The length [`Program::eval_conservative`] needs of its `reach` slice: a flag per
@@ -152,148 +148,6 @@ impl Program<'_> {
     pub fn conservative_reach_len(&self) -> usize {
         self.code.len() + self.n_regs
     }
-}
-
-/// Plain evaluation's registers in the `lo` fields of the enclosures, the path it takes in
-/// `on_path` (a flag per instruction), and whether some register is written twice on it.
-struct Recorder<'r> {
-    r: &'r mut [Enclosure],
-    on_path: &'r mut [bool],
-    written: &'r mut [bool],
-    rewritten: bool,
-}
-
-impl<'r> Recorder<'r> {
-    /// Nothing visited; the first `inputs` registers written (`xo`, `yo`, the parameters).
-    fn new(
-        r: &'r mut [Enclosure],
-        reach: &'r mut [bool],
-        n_code: usize,
-        inputs: usize,
-    ) -> Recorder<'r> {
-        let (on_path, written) = reach.split_at_mut(n_code);
-        on_path.fill(false);
-        written.fill(false);
-        written[..inputs].fill(true);
-        Recorder {
-            r,
-            on_path,
-            written,
-            rewritten: false,
-        }
-    }
-}
-
-impl super::PlainRegs for Recorder<'_> {
-    #[inline(always)]
-    fn get(&self, a: u32) -> f64 {
-        self.r[a as usize].lo
-    }
-    #[inline(always)]
-    fn set(&mut self, _pc: usize, dst: u32, v: f64) {
-        let w = &mut self.written[dst as usize];
-        self.rewritten |= *w;
-        *w = true;
-        self.r[dst as usize].lo = v;
-    }
-    #[inline(always)]
-    fn visit(&mut self, pc: usize) {
-        self.on_path[pc] = true;
-    }
-    #[inline(always)]
-    fn root(&self, a: u32, n: u32, index: u32) -> f64 {
-        let mut c = [0.0; crate::roots::MAX_DEGREE + 1];
-        for (ci, e) in c
-            .iter_mut()
-            .zip(&self.r[a as usize..a as usize + n as usize])
-        {
-            *ci = e.lo;
-        }
-        crate::roots::sign_change_root(&c[..n as usize], index)
-    }
-}
-
-/// Where a branch on the plain path must be certified: `Some(taken)` (the direction the plain
-/// path took) unless both its targets are harmless, that is on the path or a `Ret false`.
-#[inline(always)]
-fn obligation(code: &[Op], on_path: &[bool], then: u32, other: u32) -> Option<bool> {
-    let harmless = |t: u32| on_path[t as usize] || code[t as usize] == Op::Ret { value: false };
-    if harmless(then) && harmless(other) {
-        None
-    } else {
-        Some(on_path[then as usize])
-    }
-}
-
-/// Certify plain evaluation's "safe": see the module docs. `r` holds the input points; `reach`
-/// the path (`on_path`, a flag per instruction) and then a flag per register, which this
-/// overwrites with "enclosure needed". True when every obligation on the path is decided the
-/// plain way on enclosures.
-fn certify(code: &[Op], consts: &[f64], r: &mut [Enclosure], reach: &mut [bool]) -> bool {
-    let (on_path, need) = reach.split_at_mut(code.len());
-    need.fill(false);
-    // Backward: the registers the obligations read, and the operands of their definitions
-    // (each register is written once on the path, so its definition there is unique).
-    for pc in (0..code.len()).rev() {
-        if !on_path[pc] {
-            continue;
-        }
-        match code[pc] {
-            Op::Branch {
-                a, b, then, other, ..
-            } => {
-                if obligation(code, on_path, then, other).is_some() {
-                    need[a as usize] = true;
-                    need[b as usize] = true;
-                }
-            }
-            Op::Root { dst, a, n, .. } => {
-                if need[dst as usize] {
-                    need[a as usize..(a + n) as usize].fill(true);
-                }
-            }
-            op => {
-                if let (Some(d), operands) = op.regs() {
-                    if need[d as usize] {
-                        for x in operands.into_iter().flatten() {
-                            need[x as usize] = true;
-                        }
-                    }
-                }
-            }
-        }
-    }
-    // Forward: the needed enclosures, and each obligation decided on them.
-    for pc in 0..code.len() {
-        if !on_path[pc] {
-            continue;
-        }
-        match code[pc] {
-            Op::Branch {
-                a,
-                cmp,
-                b,
-                then,
-                other,
-            } => {
-                if let Some(taken) = obligation(code, on_path, then, other) {
-                    if decide(get(r, a), cmp, get(r, b)) != Some(taken) {
-                        return false;
-                    }
-                }
-            }
-            Op::Jump { .. } | Op::Ret { .. } | Op::Fail => {}
-            op => {
-                if let (Some(d), _) = op.regs() {
-                    if need[d as usize] {
-                        let (dst, v) = step(op, consts, r);
-                        r[dst as usize] = v;
-                    }
-                }
-            }
-        }
-    }
-    true
 }
 
 /// One path while every branch is decided (plain evaluation's control flow), then all
