@@ -19,10 +19,16 @@ mod elementary {
 }
 
 mod interval;
+mod truth;
 
 pub use interval::*;
+pub use truth::*;
 
 /// The source of the arithmetic (`core` only; the elementary functions are named
 /// `super::elementary::NAME`), which generated Rust modules embed as
-/// `mod corners_interval { mod elementary { .. } mod interval { SOURCE } }`.
+/// `mod corners_interval { mod elementary { .. } mod interval { SOURCE } mod truth { TRUTH_SOURCE } }`.
 pub const SOURCE: &str = include_str!("interval.rs");
+
+/// The source of the comparisons ([`Truth`], `core` only, the enclosures named
+/// `super::interval::Enclosure`), embedded beside [`SOURCE`].
+pub const TRUTH_SOURCE: &str = include_str!("truth.rs");

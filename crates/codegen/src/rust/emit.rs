@@ -1,6 +1,7 @@
 //! Emitting the Rust text: formulas as `&&`/`||` chains with their `let` blocks, expressions
 //! with the fewest parentheses Rust needs, `f64` literals that round-trip.
 
+use super::fold::{enclosure_lit, f64_of};
 use super::{EId, FId, Gen, SId};
 use crate::cost::half;
 use corners_expr::dag::{ENode, FNode};
@@ -40,11 +41,18 @@ impl Gen {
         )
     }
 
+    /// The shared expressions bound before child `index` of scope `s` (on enclosures, not the
+    /// constant ones, which are literals there).
     fn bindings(&self, s: Option<SId>, index: usize) -> Vec<EId> {
-        s.and_then(|s| self.at.get(&s))
+        let mut ids = s
+            .and_then(|s| self.at.get(&s))
             .and_then(|g| g.get(&index))
             .cloned()
-            .unwrap_or_default()
+            .unwrap_or_default();
+        if self.interval() {
+            ids.retain(|&id| self.constant_enclosure(id).is_none());
+        }
+        ids
     }
 
     pub(super) fn emit_formula(&self, f: FId, indent: usize) -> String {
@@ -142,7 +150,7 @@ impl Gen {
     }
 
     fn emit_at(&self, e: EId, indent: usize, min: P) -> String {
-        if self.shared[e] {
+        if self.shared[e] && !(self.interval() && self.constant_enclosure(e).is_some()) {
             return format!("{}{}", self.prefix, e);
         }
         self.emit_node(e, indent, min)
@@ -150,6 +158,11 @@ impl Gen {
 
     /// `e` as a Rust expression, parenthesised when it binds looser than `min`.
     fn emit_node(&self, e: EId, indent: usize, min: P) -> String {
+        if self.interval() && !matches!(self.dag.expr(e), ENode::Num(_)) {
+            if let Some(c) = self.constant_enclosure(e) {
+                return enclosure_lit(c);
+            }
+        }
         let (text, prec) = match &self.dag.expr(e) {
             ENode::Num(q) if self.interval() => (lit_iv(q), P::Atom),
             ENode::Pi if self.interval() => (
@@ -237,6 +250,11 @@ impl Gen {
 
     /// A term of a sum as (negated?, magnitude): `-k * r` is printed `- k * r` (exact in IEEE).
     fn term(&self, t: EId, indent: usize) -> (bool, String) {
+        if self.interval() {
+            if let Some(c) = self.constant_enclosure(t) {
+                return (false, enclosure_lit(c));
+            }
+        }
         if !self.shared[t] {
             if let ENode::Mul(fs) = &self.dag.expr(t) {
                 let (neg, body) = self.product(fs, indent);
@@ -483,8 +501,7 @@ pub(super) enum Mode {
 /// The enclosure of a rational constant: the point where the `f64` is exact, else every real
 /// that rounds to it.
 fn lit_iv(q: &Rational) -> String {
-    let v = q.to_f64().unwrap_or(f64::NAN);
-    let exact = Rational::from_float(v).is_some_and(|r| r == *q);
+    let (v, exact) = f64_of(q);
     let f = if exact { "point" } else { "constant" };
     format!("{IV}Enclosure::{f}({})", f64_lit(v, false))
 }

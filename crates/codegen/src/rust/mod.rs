@@ -32,7 +32,11 @@
 //! hold". Its `false` ("safe") is therefore a proof over the reals that the formula is false at
 //! the exact point and parameters: rounding can only turn "safe" into "unsafe". Away from the
 //! boundary (and from domain edges, poles and transition points `root_k`, whose value is
-//! unknown on intervals) it equals `is_unsafe`. Cost: 6-25 times `is_unsafe` (BENCHMARKS.md).
+//! unknown on intervals) it equals `is_unsafe`. It calls `is_unsafe` first and returns its
+//! "unsafe" as is (conservative may always answer unsafe), so only points that plain evaluation
+//! finds safe pay for the intervals; constant subexpressions (`sqrt(3)`, multiples of `pi`) are
+//! enclosed at generation time, with the same arithmetic, and emitted as literals. Cost: see
+//! BENCHMARKS.md ("is_unsafe_conservative against is_unsafe").
 //!
 //! A symbol that is neither a parameter nor `xo`/`yo` makes the module fail to compile with a
 //! `compile_error!` naming it.
@@ -45,6 +49,7 @@ use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fmt::Write;
 
 mod emit;
+mod fold;
 mod scope;
 
 use emit::{bare, is_snake_case, rust_ident, Mode, IV};
@@ -167,7 +172,7 @@ pub fn module_with(
             &format!("[`{}`] with rounding resolved towards \"unsafe\": every operation on outward-rounded", rust_ident(fn_name)),
             "intervals (`corners_interval`), so `false` (safe) is a proof over the reals that the exact",
             "point is outside the region; `true` where some atom is undecided (within rounding of the",
-            "boundary, a domain edge, or a transition point `root_k`). Costs 6-25 times `is_unsafe`.",
+            "boundary, a domain edge, or a transition point `root_k`). Where `is_unsafe` is true, it is.",
         ],
         false,
     );
@@ -176,6 +181,17 @@ pub fn module_with(
         "pub fn {}({}) -> bool {{",
         rust_ident(&format!("{fn_name}_conservative")),
         args.join(", ")
+    );
+    // Plain evaluation first: its "unsafe" stands (conservative may always say unsafe).
+    let _ = writeln!(
+        out,
+        "    if {}({}) {{\n        return true;\n    }}",
+        rust_ident(fn_name),
+        names
+            .iter()
+            .map(|n| g.ident(n))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     prologue(&mut out, true);
     let _ = writeln!(out, "    {body_iv}");
@@ -194,9 +210,15 @@ pub fn module_with(
     out.push_str(allow_clippy);
     out.push_str("#[allow(dead_code)]\nmod corners_interval {\n");
     out.push_str(ELEMENTARY);
-    out.push_str("    mod interval {\n");
-    embed(&mut out, corners_interval::SOURCE, 2);
-    out.push_str("    }\n    pub use interval::*;\n}\n");
+    for (name, source) in [
+        ("interval", corners_interval::SOURCE),
+        ("truth", corners_interval::TRUTH_SOURCE),
+    ] {
+        let _ = writeln!(out, "    mod {name} {{");
+        embed(&mut out, source, 2);
+        let _ = writeln!(out, "    }}\n    pub use {name}::*;");
+    }
+    out.push_str("}\n");
     out
 }
 
@@ -470,6 +492,48 @@ mod tests {
         let cheap = src.find("yo <= 3e0").unwrap_or(usize::MAX);
         let bind = src.find("let t").unwrap_or(0);
         assert!(cheap < bind, "{src}");
+    }
+
+    #[test]
+    fn constants_are_enclosed_at_generation_time() {
+        let three = Expr::int(3);
+        let f = Formula::rel(x(), Rel::Le, three.sqrt() * y() + Expr::Pi * Expr::int(2));
+        let all = module(&f, &[], "is_unsafe");
+        let (plain, rest) = all.split_once("pub fn is_unsafe_conservative").unwrap();
+        let conservative = rest.split("mod corners_interval").next().unwrap();
+        assert!(plain.contains(".sqrt()"), "{plain}");
+        assert!(
+            conservative.starts_with("(xo: f64, yo: f64) -> bool {\n    if is_unsafe(xo, yo) {"),
+            "{conservative}"
+        );
+        assert!(
+            !conservative.contains(".sqrt()") && !conservative.contains("PI"),
+            "{conservative}"
+        );
+        // Two literals: one encloses sqrt(3) (lo^2 < 3 < hi^2 in exact arithmetic), the other
+        // 2 pi (its bounds either side of the nearest float, at most a few ulps apart).
+        let lits: Vec<(f64, f64)> = conservative
+            .split("Enclosure::new(")
+            .skip(1)
+            .map(|lit| {
+                let mut b = lit.split(", ").map(|t| t.parse::<f64>().unwrap());
+                (b.next().unwrap(), b.next().unwrap())
+            })
+            .collect();
+        let q = |v: f64| Rational::from_float(v).unwrap();
+        let three = Rational::from_integer(3.into());
+        let tau = std::f64::consts::TAU;
+        assert_eq!(lits.len(), 2, "{conservative}");
+        assert!(
+            lits.iter()
+                .any(|&(lo, hi)| q(lo) * q(lo) < three && three < q(hi) * q(hi)),
+            "{lits:?}"
+        );
+        assert!(
+            lits.iter()
+                .any(|&(lo, hi)| lo < tau && tau < hi && hi - lo < 1e-14),
+            "{lits:?}"
+        );
     }
 
     #[test]
