@@ -5,6 +5,7 @@
 mod call;
 mod certificate;
 mod certificate_scales;
+mod certify;
 mod checker;
 mod cli;
 mod clients;

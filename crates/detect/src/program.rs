@@ -22,7 +22,9 @@
 //! # Conservative evaluation
 //! [`Program::eval_conservative`] runs the same program on outward-rounded enclosures
 //! ([`conservative`]): rounding can only turn "safe" into "unsafe", so its "safe" is a proof
-//! over the reals. Away from the boundary its verdict is [`Program::eval`]'s.
+//! over the reals. Away from the boundary its verdict is [`Program::eval`]'s. It first certifies
+//! plain evaluation's path with running error bounds, and evaluates on enclosures only where
+//! those do not decide a branch.
 //!
 //! # Batches
 //! [`Program::eval_batch`] evaluates a slice of obstacles [`LANES`] at a time, with the verdicts
@@ -54,6 +56,7 @@
 
 use core::fmt;
 
+mod ball;
 mod batch;
 pub mod conservative;
 #[cfg(feature = "rayon")]

@@ -31,12 +31,24 @@
 //! its radicals, poles, and the transition points of a [`Op::Root`]) every atom is decided
 //! and the verdict is plain evaluation's.
 //!
+//! # Fast path: certifying plain evaluation
+//! Before any of this, [`Program::eval_conservative`] runs plain evaluation with a running
+//! error bound per register (the `ball` module: the value of [`Program::eval`] and a radius
+//! that bounds its distance to the exact value, from the operands' radii and the operation's
+//! rounding). Where every branch on plain evaluation's path is decided by those bounds, the
+//! exact evaluation takes the same path, and its verdict (plain evaluation's) is returned
+//! without intervals. At the first branch the bounds do not decide (within rounding distance of
+//! an atom's boundary, a NaN, or an operation without a bound: `tan`, `asin`, `acos`, `powf`,
+//! odd roots, `root_k`), the evaluation above starts over on enclosures. So the guarantee is
+//! the same, and the fast path changes only the cost.
+//!
 //! # Cost
 //! No allocation; the registers live in a caller's `&mut [Enclosure]`, the reach flags of the
-//! undecided case in a `&mut [bool]`. While every branch is decided, each instruction costs a
-//! few more floating-point operations than plain evaluation (a product takes four, a bound's
-//! widening three); an undecided branch adds two passes over the code. See `BENCHMARKS.md`
-//! for the measured ratio.
+//! undecided case in a `&mut [bool]`. Away from the boundary, the fast path costs about 1.7
+//! times plain evaluation (callgrind instruction counts on uav and dubins); a point where it
+//! does not decide adds the interval evaluation, a few more floating-point operations per
+//! instruction than plain evaluation (a product takes four, a bound's widening three), and an
+//! undecided branch there two more passes over the code. See `BENCHMARKS.md`.
 
 use super::{check_param_count, Cmp, Op, Program, ProgramError};
 
@@ -113,6 +125,16 @@ impl Program<'_> {
         let r = regs.get_mut(..n_regs).ok_or(too_small(n_regs, found))?;
         let found = reach.len();
         let reach = reach.get_mut(..n_code).ok_or(too_small(n_code, found))?;
+        // The fast path: plain evaluation with error bounds, decided at every branch.
+        let exact = |x: f64| Enclosure::new(x, 0.0, false);
+        r[0] = exact(xo);
+        r[1] = exact(yo);
+        for (ri, &p) in r[2..].iter_mut().zip(params) {
+            *ri = exact(p);
+        }
+        if let Some(verdict) = super::ball::run(self.code, self.consts, r) {
+            return verdict;
+        }
         r[0] = Enclosure::point(xo);
         r[1] = Enclosure::point(yo);
         for (ri, &p) in r[2..].iter_mut().zip(params) {
