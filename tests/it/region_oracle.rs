@@ -1301,3 +1301,29 @@ fn generated_regions_match_oracle_on_overlapping_pieces() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// A quartic trajectory under a hexagon: the transition equations are cubics with `sqrt(3)`
+/// in their coefficients. Their roots are exact `root_k` nodes (never bisected floats turned
+/// into rationals), and the formula matches the oracle, near the boundary too.
+#[test]
+fn irrational_cubic_transition_equations_have_exact_roots() {
+    let src = "trajectory\n  y = x^4/20 - x^2/2 + x/3 for -3 <= x <= 3\nvehicle regular(6, 1)\n";
+    let spec = corners::lang::parse(src, "quartic_hexagon").expect("parses");
+    let region = corners::region::generate(&spec).expect("generates");
+    let points: Vec<String> = region
+        .transition_points
+        .iter()
+        .map(|tp| tp.t.to_string())
+        .collect();
+    // Before, these two were bisected floats such as 1081679489759447/562949953421312.
+    let irrational_roots = points
+        .iter()
+        .filter(|t| t.contains("root_") && t.contains("sqrt(3)"))
+        .count();
+    assert_eq!(irrational_roots, 2, "{points:#?}");
+    let o = Oracle::new(&spec).expect("oracle");
+    let mut rng = Rng::new(4242);
+    let pts = test_points(&o, &mut rng, 4_000, 2_000);
+    let t = compare(&o, &region.formula, &pts);
+    assert!(t.ok(), "{}", report("quartic_hexagon", &spec, &o, &t));
+}

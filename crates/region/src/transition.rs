@@ -8,8 +8,10 @@
 //! and none may miss a sign change.
 //!
 //! Strategies, most exact first:
-//! 1. `phi` polynomial: closed form up to degree 2; beyond, exact isolation when numeric, and
-//!    the real algebraic roots `root_k(phi)` ([`corners_expr::root`]) when symbolic.
+//! 1. `phi` polynomial: closed form up to degree 2; beyond, exact isolation when its
+//!    coefficients are rational, and the real algebraic roots `root_k(phi)`
+//!    ([`corners_expr::root`]) when they are symbolic or irrational constants (a hexagon's
+//!    `sqrt(3)`); f64 isolation only beyond the root evaluators' degree.
 //! 2. `f = A(t) + k sqrt(q(t))`, `A` linear, `q` quadratic (circle arcs): isolate the radical,
 //!    square, solve the quadratic exactly, keep roots where `phi` vanishes.
 //! 3. Anything else: sign-change isolation on the domain, refined to adjacent floats.
@@ -168,6 +170,10 @@ fn polynomial_roots(
                 None => float_roots(piece, &c)?,
             }
         }
+        // Constant but irrational coefficients (a `sqrt(3)` of a hexagon side) up to the
+        // evaluators' degree: the exact real algebraic roots `root_k(phi)`, as for symbolic
+        // coefficients, never a rounded float.
+        _ if c.len() - 1 <= corners_expr::root::MAX_DEGREE => symbolic_roots(piece, c, d)?,
         _ => float_roots(piece, &c)?,
     })
 }
