@@ -438,9 +438,12 @@ pub(super) fn witness_query(
         };
         let within = if along == var { range(cell) } else { None };
         for c in local.certificates(region, within) {
-            // A certificate the encoding cannot express (a symbolic root) is left out.
+            // A certificate the encoding cannot express (a symbolic root) is left out, and one
+            // already listed (the polygon at an end two pieces share) is not repeated.
             if let Ok(s) = enc.formula(&c) {
-                certificates.push(s);
+                if !certificates.contains(&s) {
+                    certificates.push(s);
+                }
             }
         }
         // Somewhere in the domain where f is undefined (or not known continuous).
