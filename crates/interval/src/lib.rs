@@ -1,7 +1,8 @@
 //! Outward-rounded interval arithmetic for `no_std`: the enclosures of conservative region
 //! evaluation. A leaf crate (no dependency of ours), shared by the flight runtime
 //! (`corners-detect`'s `Program::eval_conservative`, which re-exports [`Enclosure`]) and the
-//! generated Rust modules' `is_unsafe_conservative`, which embed [`SOURCE`].
+//! generated Rust modules' `is_unsafe_conservative`, which embed [`SOURCE`]; and the balls of
+//! their fast path ([`ball`]: plain evaluation with a running error bound).
 //!
 //! ```
 //! use corners_interval::{le, Enclosure};
@@ -18,6 +19,7 @@ mod elementary {
     pub use libm::{acos, asin, atan, cos, exp, log as ln, pow as powf, sin, sqrt, tan};
 }
 
+pub mod ball;
 mod interval;
 mod truth;
 
@@ -32,3 +34,7 @@ pub const SOURCE: &str = include_str!("interval.rs");
 /// The source of the comparisons ([`Truth`], `core` only, the enclosures named
 /// `super::interval::Enclosure`), embedded beside [`SOURCE`].
 pub const TRUTH_SOURCE: &str = include_str!("truth.rs");
+
+/// The source of the midpoint-radius enclosures ([`ball`], `core` only, the elementary
+/// functions named `super::elementary::NAME`), embedded as `pub mod ball { BALL_SOURCE }`.
+pub const BALL_SOURCE: &str = include_str!("ball.rs");

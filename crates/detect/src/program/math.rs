@@ -49,27 +49,8 @@ mod imp {
         acos, asin, atan, cos, exp, fabs as abs, log as ln, pow as powf, sin, sqrt, tan,
     };
 
-    /// `x^n` by repeated squaring, the algorithm of compiler-rt's `__powidf2` (which std's
-    /// `f64::powi` calls), so the results agree with it.
-    pub fn powi(mut x: f64, n: i32) -> f64 {
-        let mut m = n.unsigned_abs();
-        let mut acc = 1.0;
-        loop {
-            if m & 1 == 1 {
-                acc *= x;
-            }
-            m >>= 1;
-            if m == 0 {
-                break;
-            }
-            x *= x;
-        }
-        if n < 0 {
-            1.0 / acc
-        } else {
-            acc
-        }
-    }
+    /// `x^n` by repeated squaring (compiler-rt's `__powidf2`, which std's `f64::powi` calls).
+    pub use corners_interval::ball::powi;
 }
 
 pub use imp::*;
