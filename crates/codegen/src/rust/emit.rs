@@ -1,7 +1,7 @@
 //! Emitting the Rust text: formulas as `&&`/`||` chains with their `let` blocks, expressions
 //! with the fewest parentheses Rust needs, `f64` literals that round-trip.
 
-use super::fold::{enclosure_lit, f64_of};
+use super::fold::{f64_of, lit_ball};
 use super::{EId, FId, Gen, SId};
 use crate::cost::half;
 use corners_expr::dag::{ENode, FNode};
@@ -41,16 +41,16 @@ impl Gen {
         )
     }
 
-    /// The shared expressions bound before child `index` of scope `s` (on enclosures, not the
-    /// constant ones, which are literals there).
+    /// The shared expressions bound before child `index` of scope `s` (on enclosures or balls,
+    /// not the constant ones, which are literals there).
     fn bindings(&self, s: Option<SId>, index: usize) -> Vec<EId> {
         let mut ids = s
             .and_then(|s| self.at.get(&s))
             .and_then(|g| g.get(&index))
             .cloned()
             .unwrap_or_default();
-        if self.interval() {
-            ids.retain(|&id| self.constant_enclosure(id).is_none());
+        if self.mode.get() != Mode::Plain {
+            ids.retain(|&id| self.folded(id).is_none());
         }
         ids
     }
@@ -71,6 +71,33 @@ impl Gen {
                         rel_op(*r),
                         self.emit_at(*b, inner, P::Cmp)
                     ),
+                    Mode::Ball => match (self.exact_f64(*a), self.exact_f64(*b)) {
+                        // Two exact values (inputs, exact numbers): the `f64` comparison is
+                        // the exact one (as is a NaN's, which the intervals would also give).
+                        (Some(x), Some(y)) => format!("{x} {} {y}", rel_op(*r)),
+                        (Some(x), None) if self.bounds(*b).is_some() => {
+                            self.exact_against(&x, *r, self.bounds(*b).unwrap_or_default())
+                        }
+                        (None, Some(y)) if self.bounds(*a).is_some() => {
+                            self.exact_against(&y, r.flip(), self.bounds(*a).unwrap_or_default())
+                        }
+                        (Some(x), None) => format!(
+                            "{IV}ball::{}({IV}ball::Ball::exact({x}), {})?",
+                            rel_name(*r),
+                            bare(self.emit_at(*b, inner, P::Lowest))
+                        ),
+                        (None, Some(y)) => format!(
+                            "{IV}ball::{}({}, {IV}ball::Ball::exact({y}))?",
+                            rel_name(*r),
+                            bare(self.emit_at(*a, inner, P::Lowest))
+                        ),
+                        _ => format!(
+                            "{IV}ball::{}({}, {})?",
+                            rel_name(*r),
+                            bare(self.emit_at(*a, inner, P::Lowest)),
+                            bare(self.emit_at(*b, inner, P::Lowest))
+                        ),
+                    },
                     mode => format!(
                         "{IV}{}({}, {}){}",
                         rel_name(*r),
@@ -150,7 +177,7 @@ impl Gen {
     }
 
     fn emit_at(&self, e: EId, indent: usize, min: P) -> String {
-        if self.shared[e] && !(self.interval() && self.constant_enclosure(e).is_some()) {
+        if self.shared[e] && self.folded(e).is_none() {
             return format!("{}{}", self.prefix, e);
         }
         self.emit_node(e, indent, min)
@@ -158,9 +185,10 @@ impl Gen {
 
     /// `e` as a Rust expression, parenthesised when it binds looser than `min`.
     fn emit_node(&self, e: EId, indent: usize, min: P) -> String {
-        if self.interval() && !matches!(self.dag.expr(e), ENode::Num(_)) {
-            if let Some(c) = self.constant_enclosure(e) {
-                return enclosure_lit(c);
+        // (On enclosures a number keeps its literal, which says whether it is exact.)
+        if !(self.interval() && matches!(self.dag.expr(e), ENode::Num(_))) {
+            if let Some(lit) = self.folded(e) {
+                return lit;
             }
         }
         let (text, prec) = match &self.dag.expr(e) {
@@ -176,12 +204,26 @@ impl Gen {
                 (t, p)
             }
             ENode::Pi => ("core::f64::consts::PI".to_string(), P::Atom),
+            ENode::Sym(s) if self.mode.get() == Mode::Ball => {
+                (format!("{IV}ball::Ball::exact({})", self.ident(s)), P::Atom)
+            }
             ENode::Sym(s) => (self.ident(s), P::Atom),
+            ENode::Add(ts) if self.mode.get() == Mode::Ball => (self.sum_ball(ts, indent), P::Sum),
+            ENode::Mul(fs) if self.mode.get() == Mode::Ball => {
+                match self.product_ball(fs, indent) {
+                    (neg, body, true) => {
+                        let sign = if neg { "-" } else { "" };
+                        (format!("{IV}ball::Ball::exact({sign}{body})"), P::Atom)
+                    }
+                    (true, body, false) => (format!("-{body}"), P::Product),
+                    (false, body, false) => (body, P::Product),
+                }
+            }
             ENode::Add(ts) => {
                 let mut out = String::new();
                 let first_is_nonzero_num =
                     matches!(&self.dag.expr(ts[0]), ENode::Num(q) if !q.is_zero());
-                if self.zero_sign[e] && !first_is_nonzero_num && !self.interval() {
+                if self.zero_sign[e] && !first_is_nonzero_num && self.mode.get() == Mode::Plain {
                     out.push_str("0.0");
                 }
                 for &t in ts {
@@ -220,6 +262,13 @@ impl Gen {
                 (self.piecewise_iv(e, bs, 0, indent), P::Atom)
             }
             ENode::Piecewise(bs) => (self.piecewise(e, bs, indent), P::Atom),
+            ENode::Root(cs, _) if self.mode.get() == Mode::Ball => {
+                let cs: Vec<String> = cs
+                    .iter()
+                    .map(|&c| bare(self.emit_at(c, indent, P::Lowest)))
+                    .collect();
+                (format!("{IV}ball::unknown(&[{}])", cs.join(", ")), P::Atom)
+            }
             ENode::Root(cs, _) if self.interval() => {
                 let cs: Vec<String> = cs
                     .iter()
@@ -250,10 +299,8 @@ impl Gen {
 
     /// A term of a sum as (negated?, magnitude): `-k * r` is printed `- k * r` (exact in IEEE).
     fn term(&self, t: EId, indent: usize) -> (bool, String) {
-        if self.interval() {
-            if let Some(c) = self.constant_enclosure(t) {
-                return (false, enclosure_lit(c));
-            }
+        if let Some(lit) = self.folded(t) {
+            return (false, lit);
         }
         if !self.shared[t] {
             if let ENode::Mul(fs) = &self.dag.expr(t) {
@@ -297,6 +344,19 @@ impl Gen {
 
     fn power(&self, b: EId, x: EId, indent: usize) -> String {
         let base = self.emit_at(b, indent, P::Method);
+        if self.mode.get() == Mode::Ball {
+            // The same cases on balls (`corners_interval::ball::Ball`); odd roots have no rule.
+            return match self.rational(x) {
+                Some(q) if q.is_integer() => match q.to_integer().to_i32() {
+                    Some(n) => format!("{base}.powi({n})"),
+                    None => format!("{base}.powf({})", lit_ball(q)),
+                },
+                Some(q) if *q == half() => format!("{base}.sqrt()"),
+                Some(q) if !q.denom().bit(0) => format!("{base}.powf({})", lit_ball(q)),
+                Some(_) => format!("{base}.unknown()"),
+                None => format!("{base}.powf({})", bare(self.emit_at(x, indent, P::Lowest))),
+            };
+        }
         if self.interval() {
             // The same cases on enclosures (the methods of `corners_interval::Enclosure`).
             return match self.rational(x) {
@@ -409,7 +469,11 @@ impl Gen {
             let _ = write!(out, "if {cond} {{ {} }}", bare(value));
         }
         if !total {
-            out.push_str(" else { f64::NAN }");
+            if self.mode.get() == Mode::Ball {
+                let _ = write!(out, " else {{ {IV}ball::Ball::UNKNOWN }}");
+            } else {
+                out.push_str(" else { f64::NAN }");
+            }
         }
         for k in (0..closes).rev() {
             let _ = write!(out, "\n{}}}", pad(indent + k));
@@ -421,7 +485,7 @@ impl Gen {
 impl Gen {
     /// Whether expressions are emitted on enclosures (`is_unsafe_conservative`).
     pub(super) fn interval(&self) -> bool {
-        self.mode.get() != Mode::Plain
+        matches!(self.mode.get(), Mode::May | Mode::Tri)
     }
 
     /// `f` with the formula mode set to `mode`.
@@ -432,12 +496,129 @@ impl Gen {
         out
     }
 
+    /// The `f64` of an exact value on balls (an argument or an exactly representable
+    /// number), as a Rust expression; `None` for any other expression.
+    fn exact_f64(&self, e: EId) -> Option<String> {
+        match self.dag.expr(e) {
+            ENode::Sym(s) if self.names.contains(s) => Some(self.ident(s)),
+            ENode::Num(q) => match f64_of(q) {
+                (v, true) => Some(f64_lit(v, false)),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+
+    /// A sum on balls: inputs and exact numbers as `f64` operands (`Ball + f64` drops the
+    /// exact operand's radius terms), the first term a ball where the second is also exact.
+    fn sum_ball(&self, ts: &[EId], indent: usize) -> String {
+        let terms: Vec<(bool, String, bool)> = ts
+            .iter()
+            .map(|&t| match self.dag.expr(t) {
+                ENode::Num(q) if q.is_negative() && f64_of(q).1 => {
+                    (true, f64_lit(f64_of(&-q).0, false), true)
+                }
+                ENode::Mul(_) | ENode::Pow(..) | ENode::Func(..) if self.folded(t).is_some() => {
+                    (false, self.emit_at(t, indent, P::Product), false)
+                }
+                ENode::Mul(fs) if !self.shared[t] => self.product_ball(fs, indent),
+                _ => match self.exact_f64(t) {
+                    Some(x) => (false, x, true),
+                    None => (false, self.emit_at(t, indent, P::Product), false),
+                },
+            })
+            .collect();
+        let mut out = String::new();
+        for (i, (neg, body, exact)) in terms.iter().enumerate() {
+            if i == 0 {
+                let sign = if *neg { "-" } else { "" };
+                if *exact && terms.get(1).is_some_and(|t| t.2) {
+                    let _ = write!(out, "{IV}ball::Ball::exact({sign}{body})");
+                } else {
+                    let _ = write!(out, "{sign}{body}");
+                }
+            } else {
+                let _ = write!(out, " {} {body}", if *neg { "-" } else { "+" });
+            }
+        }
+        out
+    }
+
+    /// A product on balls as (negated?, magnitude, an exact `f64`?): exact factors as `f64`
+    /// operands, the first factor a ball where the second is also exact.
+    fn product_ball(&self, fs: &[EId], indent: usize) -> (bool, String, bool) {
+        let mut parts: Vec<(String, bool)> = Vec::new();
+        let mut neg = false;
+        for (i, &f) in fs.iter().enumerate() {
+            if i == 0 {
+                if let ENode::Num(q) = &self.dag.expr(f) {
+                    if q.is_negative() {
+                        neg = true;
+                        let m = -q;
+                        if !m.is_one() {
+                            parts.push(match f64_of(&m) {
+                                (v, true) => (f64_lit(v, false), true),
+                                _ => (lit_ball(&m), false),
+                            });
+                        }
+                        continue;
+                    }
+                }
+            }
+            parts.push(match self.exact_f64(f) {
+                Some(x) => (x, true),
+                None => (
+                    self.emit_at(f, indent, if i == 0 { P::Product } else { P::Neg }),
+                    false,
+                ),
+            });
+        }
+        if parts.is_empty() {
+            parts.push(("1e0".to_string(), true));
+        }
+        if parts.len() == 1 {
+            let (body, exact) = parts.pop().unwrap_or_default();
+            return (neg, body, exact);
+        }
+        if parts[0].1 && parts[1].1 {
+            parts[0].0 = format!("{IV}ball::Ball::exact({})", parts[0].0);
+        }
+        let body: Vec<String> = parts.into_iter().map(|(p, _)| p).collect();
+        (neg, body.join(" * "), false)
+    }
+
+    /// The bounds of a constant subexpression's enclosure (finite, defined), for comparing an
+    /// exact value with it.
+    fn bounds(&self, e: EId) -> Option<(f64, f64)> {
+        let c = self.constant_enclosure(e)?;
+        (!c.nan && c.lo.is_finite() && c.hi.is_finite() && c.lo <= c.hi).then_some((c.lo, c.hi))
+    }
+
+    /// `x REL c` for an exact `x` and a constant `c` in `[lo, hi]` (`corners_interval::ball`'s
+    /// `below`, `at_most`, `equal`, negated for the complementary relations, which is exact
+    /// where they decide).
+    fn exact_against(&self, x: &str, r: Rel, (lo, hi): (f64, f64)) -> String {
+        let (not, f) = match r {
+            Rel::Lt => ("", "below"),
+            Rel::Ge => ("!", "below"),
+            Rel::Le => ("", "at_most"),
+            Rel::Gt => ("!", "at_most"),
+            Rel::Eq => ("", "equal"),
+            Rel::Ne => ("!", "equal"),
+        };
+        format!(
+            "{not}{IV}ball::{f}({x}, {}, {})?",
+            f64_lit(lo, false),
+            f64_lit(hi, false)
+        )
+    }
+
     /// A number in the current mode: an `f64` literal, or its enclosure.
     fn lit(&self, q: &Rational) -> String {
-        if self.interval() {
-            lit_iv(q)
-        } else {
-            f64_lit(q.to_f64().unwrap_or(f64::NAN), false)
+        match self.mode.get() {
+            Mode::Plain => f64_lit(q.to_f64().unwrap_or(f64::NAN), false),
+            Mode::Ball => lit_ball(q),
+            Mode::May | Mode::Tri => lit_iv(q),
         }
     }
 
@@ -490,12 +671,14 @@ impl Gen {
 pub(super) const IV: &str = "corners_interval::";
 
 /// How formulas are emitted: plain `bool`s, whether a formula on enclosures may hold (`bool`),
-/// or its three-valued truth (`corners_interval::Truth`: piecewise conditions, negations).
+/// its three-valued truth (`corners_interval::Truth`: piecewise conditions, negations), or
+/// plain `bool`s on balls, each atom decided or `None` (`?`, in `{name}_certified`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum Mode {
     Plain,
     May,
     Tri,
+    Ball,
 }
 
 /// The enclosure of a rational constant: the point where the `f64` is exact, else every real

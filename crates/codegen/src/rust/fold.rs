@@ -1,15 +1,34 @@
-//! Constant folding for the conservative body: a subexpression without symbols is enclosed at
-//! generation time and emitted as a literal enclosure.
+//! Constant folding for the conservative and certified bodies: a subexpression without
+//! symbols is enclosed at generation time and emitted as a literal enclosure, or ball.
 
-use super::emit::{f64_lit, IV};
+use super::emit::{f64_lit, Mode, IV};
 use super::{EId, Gen};
 use crate::cost::half;
 use corners_expr::dag::ENode;
 use corners_expr::{Func, Rational};
-use corners_interval::Enclosure;
+use corners_interval::{ball, Enclosure};
 use num_traits::ToPrimitive;
 
 impl Gen {
+    /// The literal of a constant subexpression in the current mode: its enclosure (on
+    /// enclosures) or the ball of that enclosure (on balls; a number's own ball, exact where
+    /// the `f64` is); `None` in plain mode, for a subexpression with a symbol, and where the
+    /// enclosure may be undefined or is unbounded.
+    pub(super) fn folded(&self, e: EId) -> Option<String> {
+        match self.mode.get() {
+            Mode::Plain => None,
+            Mode::May | Mode::Tri => self.constant_enclosure(e).map(enclosure_lit),
+            Mode::Ball => match self.dag.expr(e) {
+                ENode::Num(q) => Some(lit_ball(q)),
+                _ => {
+                    let c = self.constant_enclosure(e).filter(|c| !c.nan)?;
+                    let b = ball::enclosing(c.lo, c.hi);
+                    (b.e < f64::INFINITY).then(|| ball_lit(b))
+                }
+            },
+        }
+    }
+
     /// The enclosure of a subexpression without symbols (`sqrt(3)`, `2*pi`), computed now with
     /// the arithmetic the generated module would run (`corners_interval`, on `libm`, whose
     /// error the same widening covers), so the module starts from a literal; `None` for one
@@ -81,10 +100,33 @@ pub(super) fn f64_of(q: &Rational) -> (f64, bool) {
 
 /// An enclosure as a literal of the generated module (its bounds round-trip).
 pub(super) fn enclosure_lit(e: Enclosure) -> String {
+    if e.lo == e.hi && !e.nan {
+        return format!("{IV}Enclosure::point({})", f64_lit(e.lo, false));
+    }
     format!(
         "{IV}Enclosure::new({}, {}, {})",
         f64_lit(e.lo, false),
         f64_lit(e.hi, false),
         e.nan
     )
+}
+
+/// A ball as a literal of the generated module (value and radius round-trip).
+fn ball_lit(b: ball::Ball) -> String {
+    if b.e == 0.0 {
+        return format!("{IV}ball::Ball::exact({})", f64_lit(b.v, false));
+    }
+    format!(
+        "{IV}ball::Ball::new({}, {})",
+        f64_lit(b.v, false),
+        f64_lit(b.e, false)
+    )
+}
+
+/// The ball of a rational constant: exact where the `f64` is `q`, else every real that
+/// rounds to it.
+pub(super) fn lit_ball(q: &Rational) -> String {
+    let (v, exact) = f64_of(q);
+    let f = if exact { "exact" } else { "constant" };
+    format!("{IV}ball::Ball::{f}({})", f64_lit(v, false))
 }

@@ -1,5 +1,6 @@
 //! Rust source of a formula: a self-contained module with `pub fn is_unsafe(..) -> bool` and
-//! `pub fn is_unsafe_conservative(..) -> bool`.
+//! `pub fn is_unsafe_conservative(..) -> bool` (and its private fast path
+//! `fn is_unsafe_certified(..) -> Option<bool>`).
 //!
 //! The generated function has the parameters first (in the order given), then `xo: f64,
 //! yo: f64`. It needs no crate, allocates nothing and compiles with
@@ -22,21 +23,38 @@
 //! (the code is pure and a NaN only matters where it is compared), so placement only affects
 //! speed.
 //!
-//! **Conservative evaluation.** `is_unsafe_conservative` (same arguments) evaluates the same
-//! formula on outward-rounded intervals, with the arithmetic of
-//! `corners_detect::program::Program::eval_conservative`: the `corners-interval` crate's
-//! source, embedded as `mod corners_interval` (on std's elementary functions, assumed within
-//! the crate's 4-ulp widening of their result, as musl and glibc document), so the module still
-//! needs no crate. Every atom is three-valued (it may hold, it must hold), a piecewise value is
-//! the hull of the branches whose conditions may apply, and `and`/`or` short-circuit on "may
-//! hold". Its `false` ("safe") is therefore a proof over the reals that the formula is false at
-//! the exact point and parameters: rounding can only turn "safe" into "unsafe". Away from the
-//! boundary (and from domain edges, poles and transition points `root_k`, whose value is
-//! unknown on intervals) it equals `is_unsafe`. It calls `is_unsafe` first and returns its
-//! "unsafe" as is (conservative may always answer unsafe), so only points that plain evaluation
-//! finds safe pay for the intervals; constant subexpressions (`sqrt(3)`, multiples of `pi`) are
-//! enclosed at generation time, with the same arithmetic, and emitted as literals. Cost: see
-//! BENCHMARKS.md ("is_unsafe_conservative against is_unsafe").
+//! **Conservative evaluation.** `is_unsafe_conservative` (same arguments) answers `false`
+//! ("safe") only where the formula is false at the exact point and parameters over the reals:
+//! rounding can only turn "safe" into "unsafe". It runs, in order:
+//!
+//! 1. `{name}_certified` (private, `-> Option<bool>`): plain evaluation's `f64` operations, each
+//!    value with a bound of its distance to the exact real (the midpoint-radius balls of
+//!    `corners_interval::ball`, the rules of `Program::eval_conservative`'s fast path: one
+//!    copy). Each atom is decided (a comparison the bounds decide is the exact one) or `None`,
+//!    which `?` returns at once; `&&`/`||` short-circuit on decided values as plain evaluation
+//!    does, and a piecewise branch is chosen only on decided conditions, so `Some(v)` follows
+//!    the exact path of the formula and `v` is the exact verdict. Inputs and exact numbers are
+//!    passed as `f64` (their radius terms dropped at generation time: two inputs or exact
+//!    numbers compare as `f64`, exactly; an input against a constant compares with the
+//!    constant's enclosure); constant subexpressions are balls folded at generation time.
+//!    `tan`, odd roots and `root_k` have no rule (an unknown value, so a comparison reading
+//!    one is undecided).
+//! 2. Where it is `None` (within rounding of an atom's boundary, a domain edge, or an
+//!    operation without a rule): `is_unsafe`'s "unsafe" stands (conservative may always say
+//!    unsafe).
+//! 3. Else the formula on outward-rounded intervals, with the arithmetic of
+//!    `corners_detect::program::Program::eval_conservative`: the `corners-interval` crate's
+//!    source, embedded as `mod corners_interval` (on std's elementary functions, assumed within
+//!    the crate's 4-ulp widening of their result, as musl and glibc document), so the module
+//!    still needs no crate. Every atom is three-valued (it may hold, it must hold), a piecewise
+//!    value is the hull of the branches whose conditions may apply, and `and`/`or`
+//!    short-circuit on "may hold"; its "safe" is a proof over the reals. Constant
+//!    subexpressions (`sqrt(3)`, multiples of `pi`) are enclosed at generation time, with the
+//!    same arithmetic, and emitted as literals.
+//!
+//! Away from the boundary (and from domain edges, poles and transition points `root_k`) step
+//! 1 decides and the verdict is `is_unsafe`'s. Cost: see BENCHMARKS.md ("is_unsafe_conservative
+//! against is_unsafe").
 //!
 //! A symbol that is neither a parameter nor `xo`/`yo` makes the module fail to compile with a
 //! `compile_error!` naming it.
@@ -111,6 +129,7 @@ pub fn module_with(
     g.place_bindings();
     let body = bare(g.emit_formula(root, 1));
     let body_iv = g.with_mode(Mode::May, || bare(g.emit_formula(root, 1)));
+    let body_ball = g.with_mode(Mode::Ball, || bare(g.emit_formula(root, 1)));
 
     let mut out = String::new();
     out.push_str(
@@ -136,7 +155,7 @@ pub fn module_with(
             let _ = writeln!(out, "#[allow(non_snake_case)]");
         }
     };
-    let prologue = |out: &mut String, interval: bool| {
+    let prologue = |out: &mut String, mode: Mode| {
         for bad in &g.unknown {
             let _ = writeln!(
                 out,
@@ -147,7 +166,7 @@ pub fn module_with(
             let id = g.ident(n);
             if !g.used_syms.contains(n) {
                 let _ = writeln!(out, "    let _ = {id};");
-            } else if interval {
+            } else if mode == Mode::May {
                 let _ = writeln!(out, "    let {id} = {IV}Enclosure::point({id});");
             }
         }
@@ -163,18 +182,43 @@ pub fn module_with(
         rust_ident(fn_name),
         args.join(", ")
     );
-    prologue(&mut out, false);
+    prologue(&mut out, Mode::Plain);
     let _ = writeln!(out, "    {body}");
+    out.push_str("}\n\n");
+    let certified = rust_ident(&format!("{fn_name}_certified"));
+    let call_args = names
+        .iter()
+        .map(|n| g.ident(n))
+        .collect::<Vec<_>>()
+        .join(", ");
+    header(
+        &mut out,
+        &[
+            &format!("[`{}`]'s verdict where it is the exact one: the same `f64` operations, each value with", rust_ident(fn_name)),
+            "a bound of its distance to the exact real (`corners_interval::ball`), `None` at the first",
+            "comparison those bounds do not decide. A decided comparison is the exact one, so `Some(v)`",
+            "follows the exact path of the formula over the reals and `v` is the exact verdict.",
+        ],
+        true,
+    );
+    let _ = writeln!(
+        out,
+        "fn {certified}({}) -> Option<bool> {{",
+        args.join(", ")
+    );
+    prologue(&mut out, Mode::Ball);
+    let _ = writeln!(out, "    Some({body_ball})");
     out.push_str("}\n\n");
     header(
         &mut out,
         &[
-            &format!("[`{}`] with rounding resolved towards \"unsafe\": every operation on outward-rounded", rust_ident(fn_name)),
-            "intervals (`corners_interval`), so `false` (safe) is a proof over the reals that the exact",
-            "point is outside the region; `true` where some atom is undecided (within rounding of the",
-            "boundary, a domain edge, or a transition point `root_k`). Where `is_unsafe` is true, it is.",
+            &format!("[`{}`] with rounding resolved towards \"unsafe\": `false` (safe) is a proof over the reals", rust_ident(fn_name)),
+            "that the exact point is outside the region. The exact verdict where the error bounds of",
+            &format!("[`{certified}`] decide every comparison on the path; else `true` where `is_unsafe` is, else"),
+            "the formula on outward-rounded intervals (`corners_interval`), `true` where some atom is",
+            "undecided (within rounding of the boundary, a domain edge, or a transition point `root_k`).",
         ],
-        false,
+        true,
     );
     let _ = writeln!(
         out,
@@ -182,18 +226,18 @@ pub fn module_with(
         rust_ident(&format!("{fn_name}_conservative")),
         args.join(", ")
     );
-    // Plain evaluation first: its "unsafe" stands (conservative may always say unsafe).
+    // The certified verdict first (exact), then plain evaluation's "unsafe" (conservative may
+    // always say unsafe), then the intervals.
     let _ = writeln!(
         out,
-        "    if {}({}) {{\n        return true;\n    }}",
-        rust_ident(fn_name),
-        names
-            .iter()
-            .map(|n| g.ident(n))
-            .collect::<Vec<_>>()
-            .join(", ")
+        "    if let Some(verdict) = {certified}({call_args}) {{\n        return verdict;\n    }}"
     );
-    prologue(&mut out, true);
+    let _ = writeln!(
+        out,
+        "    if {}({call_args}) {{\n        return true;\n    }}",
+        rust_ident(fn_name),
+    );
+    prologue(&mut out, Mode::May);
     let _ = writeln!(out, "    {body_iv}");
     out.push_str("}\n");
     if formula.has_root() {
@@ -218,6 +262,9 @@ pub fn module_with(
         embed(&mut out, source, 2);
         let _ = writeln!(out, "    }}\n    pub use {name}::*;");
     }
+    out.push_str("    pub mod ball {\n");
+    embed(&mut out, corners_interval::BALL_SOURCE, 2);
+    out.push_str("    }\n");
     out.push_str("}\n");
     out
 }
@@ -467,6 +514,17 @@ mod tests {
     use super::*;
     use corners_expr::{Expr, Rel};
 
+    /// The plain, certified and conservative functions of a module `all`.
+    fn parts(all: &str) -> (&str, &str, &str) {
+        let (plain, rest) = all.split_once("fn is_unsafe_certified").unwrap();
+        let (certified, rest) = rest.split_once("pub fn is_unsafe_conservative").unwrap();
+        (
+            plain,
+            certified,
+            rest.split("mod corners_interval").next().unwrap(),
+        )
+    }
+
     fn x() -> Expr {
         Expr::sym("xo")
     }
@@ -483,10 +541,11 @@ mod tests {
             Formula::rel(s.clone() + y(), Rel::Ge, Expr::int(0)),
         ]);
         let all = module(&f, &[], "is_unsafe");
-        let (src, rest) = all.split_once("pub fn is_unsafe_conservative").unwrap();
-        let conservative = rest.split("mod corners_interval").next().unwrap();
+        let (src, certified, conservative) = parts(&all);
         assert_eq!(src.matches(".sqrt()").count(), 1, "{src}");
+        assert_eq!(certified.matches(".sqrt()").count(), 1, "{certified}");
         assert_eq!(conservative.matches(".sqrt()").count(), 1, "{conservative}");
+        assert!(certified.contains("let t"), "{certified}");
         assert!(src.contains("let t"), "{src}");
         // The cheap linear test comes first, the binding after it.
         let cheap = src.find("yo <= 3e0").unwrap_or(usize::MAX);
@@ -499,16 +558,45 @@ mod tests {
         let three = Expr::int(3);
         let f = Formula::rel(x(), Rel::Le, three.sqrt() * y() + Expr::Pi * Expr::int(2));
         let all = module(&f, &[], "is_unsafe");
-        let (plain, rest) = all.split_once("pub fn is_unsafe_conservative").unwrap();
-        let conservative = rest.split("mod corners_interval").next().unwrap();
+        let (plain, certified, conservative) = parts(&all);
         assert!(plain.contains(".sqrt()"), "{plain}");
         assert!(
-            conservative.starts_with("(xo: f64, yo: f64) -> bool {\n    if is_unsafe(xo, yo) {"),
+            conservative.starts_with(
+                "(xo: f64, yo: f64) -> bool {\n    if let Some(verdict) = is_unsafe_certified(xo, yo) {\n        return verdict;\n    }\n    if is_unsafe(xo, yo) {"
+            ),
             "{conservative}"
         );
+        for body in [certified, conservative] {
+            assert!(!body.contains(".sqrt()") && !body.contains("PI"), "{body}");
+        }
+        // On balls: sqrt(3) and 2 pi as literals `Ball::new(v, e)` with `[v - e, v + e]`
+        // holding them.
+        let balls: Vec<(f64, f64)> = certified
+            .split("Ball::new(")
+            .skip(1)
+            .map(|lit| {
+                let mut b = lit
+                    .split([',', ')'])
+                    .map(|t| t.trim().parse::<f64>().unwrap());
+                (b.next().unwrap(), b.next().unwrap())
+            })
+            .collect();
+        let q = |v: f64| Rational::from_float(v).unwrap();
+        let three = Rational::from_integer(3.into());
+        let tau = std::f64::consts::TAU;
+        assert_eq!(balls.len(), 2, "{certified}");
         assert!(
-            !conservative.contains(".sqrt()") && !conservative.contains("PI"),
-            "{conservative}"
+            balls.iter().any(|&(v, e)| {
+                let (lo, hi) = (q(v) - q(e), q(v) + q(e));
+                lo.clone() * lo < three && three < hi.clone() * hi && e < 1e-15
+            }),
+            "{balls:?}"
+        );
+        assert!(
+            balls
+                .iter()
+                .any(|&(v, e)| v - e < tau && tau < v + e && e < 1e-14),
+            "{balls:?}"
         );
         // Two literals: one encloses sqrt(3) (lo^2 < 3 < hi^2 in exact arithmetic), the other
         // 2 pi (its bounds either side of the nearest float, at most a few ulps apart).
@@ -520,9 +608,6 @@ mod tests {
                 (b.next().unwrap(), b.next().unwrap())
             })
             .collect();
-        let q = |v: f64| Rational::from_float(v).unwrap();
-        let three = Rational::from_integer(3.into());
-        let tau = std::f64::consts::TAU;
         assert_eq!(lits.len(), 2, "{conservative}");
         assert!(
             lits.iter()
