@@ -1,7 +1,8 @@
 //! Conservative evaluation (`Program::eval_conservative`, which certifies plain evaluation's
 //! "safe" on enclosures) against the exact rational verdict (`compare::decide`), on random
-//! and/or/not combinations of lines, discs, hyperbolas, distances (`sqrt`) and
-//! `exp(x) + sin(y)` curves at scales from 1e-3 to 1e7: within
+//! and/or/not combinations of lines, discs, hyperbolas, distances (`sqrt`), `exp(x) + sin(y)`
+//! curves, `asin`/`acos` of lines, non-integer powers of distances and inputs against
+//! irrational constants at scales from 1e-3 to 1e7: within
 //! 1e-12 to 1e-6 (relative) of each atom's boundary it is never "safe" where the exact verdict
 //! is "unsafe" (nor where plain evaluation is), and away from the boundaries it is plain
 //! evaluation's verdict.
@@ -25,7 +26,49 @@ fn atom(rng: &mut Rng, s: f64, cx: f64, cy: f64) -> (Formula, (f64, f64)) {
         cy + s * rng.uniform(-1.0, 1.0),
     );
     let (dx, dy) = (x.clone() - num(px), y.clone() - num(py));
-    match rng.below(5) {
+    match rng.below(8) {
+        7 => {
+            // An input against an irrational constant (`xo CMP p + q sqrt 2`), which generated
+            // code decides against the constant's enclosure.
+            let q = s * rng.uniform(-1.0, 1.0);
+            let c = num(px) + num(q) * Expr::int(2).sqrt();
+            let at = px + q * std::f64::consts::SQRT_2;
+            if rng.below(2) == 0 {
+                (Formula::rel(x, rel, c), (at, py))
+            } else {
+                (Formula::rel(c, rel, y), (px, at))
+            }
+        }
+        5 => {
+            // asin or acos of a scaled line, within its domain: `f(n . d / s) CMP f(u)`.
+            let t = rng.uniform(0.0, std::f64::consts::TAU);
+            let (nx, ny) = (t.cos(), t.sin());
+            let u = rng.uniform(-0.999, 0.999);
+            let func = if rng.below(2) == 0 {
+                Func::Asin
+            } else {
+                Func::Acos
+            };
+            let arg = (num(nx) * dx + num(ny) * dy) * num(1.0 / s);
+            let c = if func == Func::Asin {
+                u.asin()
+            } else {
+                u.acos()
+            };
+            let f = Formula::rel(arg.apply(func), rel, num(c));
+            let w = s * rng.uniform(-1.0, 1.0);
+            (f, (px + s * u * nx - w * ny, py + s * u * ny + w * nx))
+        }
+        6 => {
+            // A power with a constant non-integer exponent of a squared distance.
+            let r = s * rng.uniform(0.1, 1.0);
+            let t = rng.uniform(0.0, std::f64::consts::TAU);
+            let (p, q) = [(3, 4), (5, 2)][rng.below(2) as usize];
+            let d2 = (dx.powi(2) + dy.powi(2)) * num(1.0 / (s * s));
+            let c = (r * r / (s * s)).powf(p as f64 / q as f64);
+            let f = Formula::rel(Expr::pow(d2, Expr::rat(p, q)), rel, num(c));
+            (f, (px + r * t.cos(), py + r * t.sin()))
+        }
         3 => {
             // A distance through a square root.
             let r = s * rng.uniform(0.1, 1.0);
@@ -83,19 +126,107 @@ fn combine(rng: &mut Rng, mut atoms: Vec<Formula>) -> Formula {
     atoms.pop().unwrap_or(Formula::False)
 }
 
+/// A random case: a formula of 2 to 6 atoms at a scale from 1e-3 to 1e7, `per_atom` points
+/// around each atom's boundary point (itself, then within 1e-12 to 1e-6 of the scale) and 16
+/// points away.
+struct Case {
+    f: Formula,
+    near: Vec<(f64, f64)>,
+    away: Vec<(f64, f64)>,
+}
+
+fn case(rng: &mut Rng, per_atom: usize) -> Case {
+    let s = 10f64.powf(rng.uniform(-3.0, 7.0));
+    let (cx, cy) = (s * rng.uniform(-10.0, 10.0), s * rng.uniform(-10.0, 10.0));
+    let n = 2 + rng.below(5) as usize;
+    let (atoms, boundary): (Vec<Formula>, Vec<(f64, f64)>) =
+        (0..n).map(|_| atom(rng, s, cx, cy)).unzip();
+    let f = combine(rng, atoms);
+    let mut near = Vec::new();
+    for &(bx, by) in &boundary {
+        for k in 0..per_atom {
+            let d = if k == 0 {
+                0.0
+            } else {
+                s * 10f64.powf(rng.uniform(-12.0, -6.0))
+            };
+            let t = rng.uniform(0.0, std::f64::consts::TAU);
+            near.push((bx + d * t.cos(), by + d * t.sin()));
+        }
+    }
+    let away = (0..16)
+        .map(|_| {
+            (
+                cx + s * rng.uniform(-3.0, 3.0),
+                cy + s * rng.uniform(-3.0, 3.0),
+            )
+        })
+        .collect();
+    Case { f, near, away }
+}
+
+/// What the near and away points of the cases showed: the counts the tests bound.
+#[derive(Default)]
+struct Tally {
+    near: usize,
+    exact_unsafe: usize,
+    certified_safe: usize,
+    away: usize,
+    away_differ: usize,
+}
+
+impl Tally {
+    /// One near point: `cons` (conservative) is never safe where the exact verdict or plain
+    /// evaluation is unsafe.
+    fn near(&mut self, what: &str, c: &Case, (x, y): (f64, f64), plain: bool, cons: bool) {
+        let exact = super::program::exact_verdict(&c.f, &[], &[], x, y);
+        self.near += 1;
+        self.exact_unsafe += usize::from(exact == Some(true));
+        self.certified_safe += usize::from(!cons);
+        assert!(
+            !(!cons && exact == Some(true)),
+            "{what}: certified safe where the exact verdict is unsafe at ({x:?}, {y:?})\n\
+             formula: {}",
+            c.f
+        );
+        assert!(
+            !(!cons && plain),
+            "{what}: certified safe where plain evaluation is not at ({x:?}, {y:?})\n\
+             formula: {}",
+            c.f
+        );
+    }
+
+    fn finish(&self, what: &str) {
+        println!(
+            "{what}: near the boundary: {} points, {} exactly unsafe, {} certified safe; away: \
+             {} of {} differ from plain evaluation",
+            self.near, self.exact_unsafe, self.certified_safe, self.away_differ, self.away
+        );
+        assert!(
+            self.exact_unsafe * 5 >= self.near,
+            "too few exactly unsafe points"
+        );
+        assert!(
+            self.certified_safe * 5 >= self.near,
+            "too few certified safe points"
+        );
+        assert!(
+            self.away_differ * 200 <= self.away,
+            "{what}: {} of {} points away from the boundary differ from plain evaluation",
+            self.away_differ,
+            self.away
+        );
+    }
+}
+
 #[test]
 fn certified_safe_is_exactly_safe_at_extreme_scales() {
     let mut rng = Rng(0x00c0_ffee_5eed_0011);
-    let (mut near, mut exact_unsafe, mut certified_safe) = (0usize, 0usize, 0usize);
-    let (mut away, mut away_differ) = (0usize, 0usize);
-    for case in 0..400 {
-        let s = 10f64.powf(rng.uniform(-3.0, 7.0));
-        let (cx, cy) = (s * rng.uniform(-10.0, 10.0), s * rng.uniform(-10.0, 10.0));
-        let n = 2 + rng.below(5) as usize;
-        let (atoms, boundary): (Vec<Formula>, Vec<(f64, f64)>) =
-            (0..n).map(|_| atom(&mut rng, s, cx, cy)).unzip();
-        let f = combine(&mut rng, atoms);
-        let compiled = compile(&f, &[]).unwrap();
+    let mut tally = Tally::default();
+    for k in 0..400 {
+        let c = case(&mut rng, 8);
+        let compiled = compile(&c.f, &[]).unwrap();
         let program = compiled.program().unwrap();
         let mut scratch = vec![0.0; program.n_regs()];
         let mut regs = vec![Enclosure::UNWRITTEN; program.n_regs()];
@@ -106,49 +237,98 @@ fn certified_safe_is_exactly_safe_at_extreme_scales() {
                 program.eval_conservative(&[], x, y, &mut regs, &mut reach),
             )
         };
-        for &(bx, by) in &boundary {
-            for k in 0..8 {
-                let d = if k == 0 {
-                    0.0
-                } else {
-                    s * 10f64.powf(rng.uniform(-12.0, -6.0))
-                };
-                let t = rng.uniform(0.0, std::f64::consts::TAU);
-                let (x, y) = (bx + d * t.cos(), by + d * t.sin());
-                let (plain, cons) = both(x, y);
-                let exact = super::program::exact_verdict(&f, &[], &[], x, y);
-                near += 1;
-                exact_unsafe += usize::from(exact == Some(true));
-                certified_safe += usize::from(cons == Ok(false));
-                assert!(
-                    !(cons == Ok(false) && exact == Some(true)),
-                    "case {case}: certified safe where the exact verdict is unsafe at \
-                     ({x:?}, {y:?})\nformula: {f}"
-                );
-                assert!(
-                    !(cons == Ok(false) && plain != Ok(false)),
-                    "case {case}: certified safe where plain evaluation is not at ({x:?}, {y:?})"
-                );
-            }
-        }
-        for _ in 0..16 {
-            let (x, y) = (
-                cx + s * rng.uniform(-3.0, 3.0),
-                cy + s * rng.uniform(-3.0, 3.0),
-            );
+        for &(x, y) in &c.near {
             let (plain, cons) = both(x, y);
-            away += 1;
-            away_differ += usize::from(plain != cons);
+            let what = format!("program, case {k}");
+            tally.near(&what, &c, (x, y), plain != Ok(false), cons != Ok(false));
+        }
+        for &(x, y) in &c.away {
+            let (plain, cons) = both(x, y);
+            tally.away += 1;
+            tally.away_differ += usize::from(plain != cons);
         }
     }
-    println!(
-        "near the boundary: {near} points, {exact_unsafe} exactly unsafe, {certified_safe} \
-         certified safe; away: {away_differ} of {away} differ from plain evaluation"
-    );
-    assert!(exact_unsafe * 5 >= near, "too few exactly unsafe points");
-    assert!(certified_safe * 5 >= near, "too few certified safe points");
+    tally.finish("program");
+}
+
+/// The same for the Rust export (`corners_codegen::rust::module`): its
+/// `is_unsafe_conservative`, compiled by rustc, on 100 random cases (32 points near each
+/// atom's boundary: the modules' compilation is the cost, not the points).
+#[test]
+fn generated_conservative_safe_is_exactly_safe_at_extreme_scales() {
+    let mut rng = Rng(0x00c0_ffee_5eed_0022);
+    let cases: Vec<Case> = (0..100).map(|_| case(&mut rng, 32)).collect();
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("certify_rustc");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("a scratch directory");
+    let mut main = String::new();
+    let mut arms = String::new();
+    for (k, c) in cases.iter().enumerate() {
+        let module = corners::codegen::rust::module(&c.f, &[], "is_unsafe");
+        std::fs::write(dir.join(format!("f{k}.rs")), module).expect("write a module");
+        main.push_str(&format!("#[path = \"f{k}.rs\"]\nmod f{k};\n"));
+        arms.push_str(&format!(
+            "            {k} => (f{k}::is_unsafe(x, y), f{k}::is_unsafe_conservative(x, y)),\n"
+        ));
+    }
+    main.push_str(&format!(
+        "use std::io::{{BufRead, Write}};\nfn main() {{\n    let mut out = std::io::stdout().lock();\n    \
+         for line in std::io::stdin().lock().lines() {{\n        let line = line.unwrap();\n        \
+         let v: Vec<u64> = line.split(' ').map(|t| t.parse().unwrap()).collect();\n        \
+         let (x, y) = (f64::from_bits(v[1]), f64::from_bits(v[2]));\n        \
+         let (p, c) = match v[0] {{\n{arms}            _ => unreachable!(),\n        }};\n        \
+         writeln!(out, \"{{}} {{}}\", p, c).unwrap();\n    }}\n}}\n"
+    ));
+    std::fs::write(dir.join("main.rs"), &main).expect("write main.rs");
+    let bin = dir.join("verdicts");
+    let status = std::process::Command::new(std::env::var("RUSTC").unwrap_or("rustc".into()))
+        .args(["--edition", "2021", "-D", "warnings", "-o"])
+        .arg(&bin)
+        .arg(dir.join("main.rs"))
+        .status()
+        .expect("rustc runs");
     assert!(
-        away_differ * 200 <= away,
-        "{away_differ} of {away} points away from the boundary differ from plain evaluation"
+        status.success(),
+        "the modules do not compile: see {}",
+        dir.display()
     );
+    let mut input = String::new();
+    let mut points = Vec::new();
+    for (k, c) in cases.iter().enumerate() {
+        for (near, pts) in [(true, &c.near), (false, &c.away)] {
+            for &(x, y) in pts {
+                input.push_str(&format!("{k} {} {}\n", x.to_bits(), y.to_bits()));
+                points.push((k, near, x, y));
+            }
+        }
+    }
+    let mut child = std::process::Command::new(&bin)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let mut stdin = child.stdin.take().expect("piped stdin");
+    let writer = std::thread::spawn(move || {
+        use std::io::Write;
+        stdin.write_all(input.as_bytes())
+    });
+    let out = child.wait_with_output().expect("the binary finishes");
+    writer
+        .join()
+        .expect("the writer")
+        .expect("write the points");
+    let out = String::from_utf8(out.stdout).expect("UTF-8");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), points.len());
+    let mut tally = Tally::default();
+    for (&(k, near, x, y), line) in points.iter().zip(lines) {
+        let (plain, cons) = (line.starts_with("true"), line.ends_with("true"));
+        if near {
+            tally.near(&format!("export, case {k}"), &cases[k], (x, y), plain, cons);
+        } else {
+            tally.away += 1;
+            tally.away_differ += usize::from(plain != cons);
+        }
+    }
+    tally.finish("export");
 }
