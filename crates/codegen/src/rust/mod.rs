@@ -140,16 +140,14 @@ pub fn module_with(
         .iter()
         .map(|n| format!("{}: f64", g.ident(n)))
         .collect();
-    let header = |out: &mut String, doc: &[&str], inline: bool| {
+    let header = |out: &mut String, doc: &[&str], attrs: &str| {
         for line in doc {
             let _ = writeln!(out, "/// {line}");
         }
         for line in &options.doc {
             let _ = writeln!(out, "///{}{line}", if line.is_empty() { "" } else { " " });
         }
-        if inline {
-            let _ = writeln!(out, "#[inline]");
-        }
+        out.push_str(attrs);
         out.push_str(allow_clippy);
         if names.iter().any(|n| !is_snake_case(n)) {
             let _ = writeln!(out, "#[allow(non_snake_case)]");
@@ -174,7 +172,7 @@ pub fn module_with(
     header(
         &mut out,
         &["Whether an obstacle at `(xo, yo)` is in the unsafe region (touching counts as unsafe)."],
-        true,
+        "#[inline]\n",
     );
     let _ = writeln!(
         out,
@@ -199,7 +197,7 @@ pub fn module_with(
             "comparison those bounds do not decide. A decided comparison is the exact one, so `Some(v)`",
             "follows the exact path of the formula over the reals and `v` is the exact verdict.",
         ],
-        true,
+        "#[inline(always)]\n",
     );
     let _ = writeln!(
         out,
@@ -209,6 +207,8 @@ pub fn module_with(
     prologue(&mut out, Mode::Ball);
     let _ = writeln!(out, "    Some({body_ball})");
     out.push_str("}\n\n");
+    let conservative = rust_ident(&format!("{fn_name}_conservative"));
+    let intervals = rust_ident(&format!("{fn_name}_intervals"));
     header(
         &mut out,
         &[
@@ -218,20 +218,24 @@ pub fn module_with(
             "the formula on outward-rounded intervals (`corners_interval`), `true` where some atom is",
             "undecided (within rounding of the boundary, a domain edge, or a transition point `root_k`).",
         ],
-        true,
+        "#[inline]\n",
     );
+    let _ = writeln!(out, "pub fn {conservative}({}) -> bool {{", args.join(", "));
+    // The certified verdict first (exact); the rest out of line (near the boundary only).
     let _ = writeln!(
         out,
-        "pub fn {}({}) -> bool {{",
-        rust_ident(&format!("{fn_name}_conservative")),
-        args.join(", ")
+        "    if let Some(verdict) = {certified}({call_args}) {{\n        return verdict;\n    }}\n    {intervals}({call_args})\n}}\n"
     );
-    // The certified verdict first (exact), then plain evaluation's "unsafe" (conservative may
-    // always say unsafe), then the intervals.
-    let _ = writeln!(
-        out,
-        "    if let Some(verdict) = {certified}({call_args}) {{\n        return verdict;\n    }}"
+    header(
+        &mut out,
+        &[
+            &format!("[`{conservative}`] where [`{certified}`] does not decide: `true` where"),
+            &format!("[`{}`] is (conservative may always say unsafe), else the formula on outward-rounded", rust_ident(fn_name)),
+            "intervals.",
+        ],
+        "#[cold]\n#[inline(never)]\n",
     );
+    let _ = writeln!(out, "fn {intervals}({}) -> bool {{", args.join(", "));
     let _ = writeln!(
         out,
         "    if {}({call_args}) {{\n        return true;\n    }}",
@@ -562,7 +566,9 @@ mod tests {
         assert!(plain.contains(".sqrt()"), "{plain}");
         assert!(
             conservative.starts_with(
-                "(xo: f64, yo: f64) -> bool {\n    if let Some(verdict) = is_unsafe_certified(xo, yo) {\n        return verdict;\n    }\n    if is_unsafe(xo, yo) {"
+                "(xo: f64, yo: f64) -> bool {\n    if let Some(verdict) = is_unsafe_certified(xo, yo) {\n        return verdict;\n    }\n    is_unsafe_intervals(xo, yo)\n}"
+            ) && conservative.contains(
+                "fn is_unsafe_intervals(xo: f64, yo: f64) -> bool {\n    if is_unsafe(xo, yo) {\n        return true;\n    }"
             ),
             "{conservative}"
         );
