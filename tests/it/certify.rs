@@ -184,13 +184,13 @@ impl Tally {
         self.exact_unsafe += usize::from(exact == Some(true));
         self.certified_safe += usize::from(!cons);
         assert!(
-            !(!cons && exact == Some(true)),
+            cons || exact != Some(true),
             "{what}: certified safe where the exact verdict is unsafe at ({x:?}, {y:?})\n\
              formula: {}",
             c.f
         );
         assert!(
-            !(!cons && plain),
+            cons || !plain,
             "{what}: certified safe where plain evaluation is not at ({x:?}, {y:?})\n\
              formula: {}",
             c.f

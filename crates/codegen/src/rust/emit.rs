@@ -318,28 +318,32 @@ impl Gen {
 
     /// A product as (negated?, magnitude), factors left to right as `eval` multiplies them.
     fn product(&self, fs: &[EId], indent: usize) -> (bool, String) {
-        let mut parts = Vec::new();
-        let mut neg = false;
-        for (i, &f) in fs.iter().enumerate() {
-            if i == 0 {
-                if let ENode::Num(q) = &self.dag.expr(f) {
-                    if q.is_negative() {
-                        neg = true;
-                        let m = -q;
-                        if !m.is_one() {
-                            parts.push(self.lit(&m));
-                        }
-                        continue;
-                    }
-                }
-            }
+        let (neg, m, rest) = self.leading_sign(fs);
+        let mut parts: Vec<String> = m.iter().map(|m| self.lit(m)).collect();
+        let skipped = fs.len() - rest.len();
+        for (i, &f) in rest.iter().enumerate() {
             // Left-associative `*`: a later factor that is itself a product needs parentheses.
-            parts.push(self.emit_at(f, indent, if i == 0 { P::Product } else { P::Neg }));
+            let min = if i + skipped == 0 { P::Product } else { P::Neg };
+            parts.push(self.emit_at(f, indent, min));
         }
         if parts.is_empty() {
             parts.push(self.lit(&Rational::one()));
         }
         (neg, parts.join(" * "))
+    }
+
+    /// A product's leading negative number as its sign: (negated?, the magnitude unless 1,
+    /// the other factors).
+    fn leading_sign<'a>(&self, fs: &'a [EId]) -> (bool, Option<Rational>, &'a [EId]) {
+        if let Some((&f, rest)) = fs.split_first() {
+            if let ENode::Num(q) = self.dag.expr(f) {
+                if q.is_negative() {
+                    let m = -q;
+                    return (true, (!m.is_one()).then_some(m), rest);
+                }
+            }
+        }
+        (false, None, fs)
     }
 
     fn power(&self, b: EId, x: EId, indent: usize) -> String {
@@ -547,30 +551,20 @@ impl Gen {
     /// A product on balls as (negated?, magnitude, an exact `f64`?): exact factors as `f64`
     /// operands, the first factor a ball where the second is also exact.
     fn product_ball(&self, fs: &[EId], indent: usize) -> (bool, String, bool) {
-        let mut parts: Vec<(String, bool)> = Vec::new();
-        let mut neg = false;
-        for (i, &f) in fs.iter().enumerate() {
-            if i == 0 {
-                if let ENode::Num(q) = &self.dag.expr(f) {
-                    if q.is_negative() {
-                        neg = true;
-                        let m = -q;
-                        if !m.is_one() {
-                            parts.push(match f64_of(&m) {
-                                (v, true) => (f64_lit(v, false), true),
-                                _ => (lit_ball(&m), false),
-                            });
-                        }
-                        continue;
-                    }
-                }
-            }
+        let (neg, m, rest) = self.leading_sign(fs);
+        let mut parts: Vec<(String, bool)> = m
+            .iter()
+            .map(|m| match f64_of(m) {
+                (v, true) => (f64_lit(v, false), true),
+                _ => (lit_ball(m), false),
+            })
+            .collect();
+        let skipped = fs.len() - rest.len();
+        for (i, &f) in rest.iter().enumerate() {
+            let min = if i + skipped == 0 { P::Product } else { P::Neg };
             parts.push(match self.exact_f64(f) {
                 Some(x) => (x, true),
-                None => (
-                    self.emit_at(f, indent, if i == 0 { P::Product } else { P::Neg }),
-                    false,
-                ),
+                None => (self.emit_at(f, indent, min), false),
             });
         }
         if parts.is_empty() {

@@ -33,22 +33,23 @@
 //!
 //! # Fast path: certifying plain evaluation
 //! Before any of this, [`Program::eval_conservative`] runs plain evaluation with a running
-//! error bound per register (the `ball` module: the value of [`Program::eval`] and a radius
-//! that bounds its distance to the exact value, from the operands' radii and the operation's
-//! rounding). Where every branch on plain evaluation's path is decided by those bounds, the
-//! exact evaluation takes the same path, and its verdict (plain evaluation's) is returned
-//! without intervals. At the first branch the bounds do not decide (within rounding distance of
-//! an atom's boundary, a NaN, or an operation without a bound: `tan`, `asin`, `acos`, `powf`,
-//! odd roots, `root_k`), the evaluation above starts over on enclosures. So the guarantee is
-//! the same, and the fast path changes only the cost.
+//! error bound per register (the `ball` module, the instruction loop over
+//! `corners_interval::ball`'s rules, which the generated Rust modules share: the value of
+//! [`Program::eval`] and a radius that bounds its distance to the exact value, from the
+//! operands' radii and the operation's rounding). Where every branch on plain evaluation's
+//! path is decided by those bounds, the exact evaluation takes the same path, and its verdict
+//! (plain evaluation's) is returned without intervals. At the first branch the bounds do not
+//! decide (within rounding distance of an atom's boundary, a NaN, or an operation without a
+//! bound: `tan`, odd roots, `root_k`), the evaluation above starts over on enclosures. So the
+//! guarantee is the same, and the fast path changes only the cost.
 //!
 //! # Cost
 //! No allocation; the registers live in a caller's `&mut [Enclosure]`, the reach flags of the
-//! undecided case in a `&mut [bool]`. Away from the boundary, the fast path costs about 1.7
-//! times plain evaluation (callgrind instruction counts on uav and dubins); a point where it
-//! does not decide adds the interval evaluation, a few more floating-point operations per
-//! instruction than plain evaluation (a product takes four, a bound's widening three), and an
-//! undecided branch there two more passes over the code. See `BENCHMARKS.md`.
+//! undecided case in a `&mut [bool]`. Away from the boundary, the fast path costs about 1.5-1.7
+//! times plain evaluation (callgrind instruction counts on uav, dubins, figure1, acasx); a
+//! point where it does not decide adds the interval evaluation, a few more floating-point
+//! operations per instruction than plain evaluation (a product takes four, a bound's widening
+//! three), and an undecided branch there two more passes over the code. See `BENCHMARKS.md`.
 
 use super::{check_param_count, Cmp, Op, Program, ProgramError};
 
