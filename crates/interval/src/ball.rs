@@ -5,7 +5,7 @@
 //!
 //! This file is also emitted into the generated modules (as `corners_interval::ball`), so it
 //! stays self-contained: no `use`, no allocation, `core` only; the elementary functions are
-//! `super::elementary::{sin, cos, atan, asin, acos, exp, ln, powf, sqrt}` (`libm`'s in the
+//! `super::elementary::{sin, cos, tan, atan, asin, acos, exp, ln, powf, sqrt}` (`libm`'s in the
 //! crate, std's in a generated module).
 //!
 //! # Balls
@@ -39,8 +39,12 @@
 //!   and `d = (|b| + eb) l + eb |ln a| < 1/2`, with `l = ea / (a - ea)` the bound of `|ln x
 //!   - ln a|` and `|ln a|` from `fl(ln a)` plus its 4 ulps: `d` bounds `|y ln x - b ln a|`, so
 //!   `|x^y - a^b| <= a^b (e^d - 1) <= (|v| (1 + 8U) + 4T) 2d`, plus `4U |v| + 4T`;
-//! - everything else (`tan`, odd roots, `root_k`, and every case excluded above) has an
-//!   unknown error (`e = inf`).
+//! - `tan`, only where `ea <= 1/2` and `A 9/8 ea <= 1/4` with `A = |v| (1 + 8U) + 4T >= |tan
+//!   a|`: `tan x - tan a = tan h (1 + tan^2 a) / (1 - tan a tan h)` for `h = x - a`, `|tan h|
+//!   <= 9/8 |h|` for `|h| <= 1/2`, and the denominator stays above `3/4` (so no pole is in the
+//!   ball): `2 (9/8 ea) (1 + A^2) + 4U |v| + 4T`;
+//! - everything else (odd roots, `root_k`, and every case excluded above) has an unknown
+//!   error (`e = inf`).
 //!
 //! Each bound is computed in `f64` from nonnegative terms in at most eight roundings, then
 //! widened by `16U` relative and `8T` absolute ([`widen`]), which covers those roundings, so
@@ -204,6 +208,19 @@ pub fn lipschitz(a: Ball, v: f64) -> f64 {
 pub fn exponential(a: Ball, v: f64) -> f64 {
     if a.e < 0.5 {
         widen((v * (1.0 + 8.0 * U) + 4.0 * T) * (2.0 * a.e) + elementary(v))
+    } else {
+        UNKNOWN
+    }
+}
+
+/// The radius of `v = tan a`; unknown unless the ball is well inside a branch (see the
+/// module docs).
+#[inline(always)]
+pub fn tangent(a: Ball, v: f64) -> f64 {
+    let big = v.abs() * (1.0 + 8.0 * U) + 4.0 * T;
+    let h = 1.125 * a.e;
+    if a.e <= 0.5 && big * h <= 0.25 {
+        widen(2.0 * h * (1.0 + big * big) + elementary(v))
     } else {
         UNKNOWN
     }
@@ -469,10 +486,11 @@ impl Ball {
         Ball::new(v, lipschitz(self, v))
     }
 
-    /// `tan self`: no rule (unknown).
+    /// `tan self`.
     #[inline(always)]
     pub fn tan(self) -> Ball {
-        Ball::UNKNOWN
+        let v = super::elementary::tan(self.v);
+        Ball::new(v, tangent(self, v))
     }
 
     /// `asin self`.

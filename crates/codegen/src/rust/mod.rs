@@ -37,8 +37,8 @@
 //!    passed as `f64` (their radius terms dropped at generation time: two inputs or exact
 //!    numbers compare as `f64`, exactly; an input against a constant compares with the
 //!    constant's enclosure); constant subexpressions are balls folded at generation time.
-//!    `tan`, odd roots and `root_k` have no rule (an unknown value, so a comparison reading
-//!    one is undecided).
+//!    Odd roots and `root_k` have no rule (an unknown value, so a comparison reading one is
+//!    undecided).
 //! 2. Where it is `None` (within rounding of an atom's boundary, a domain edge, or an
 //!    operation without a rule): `is_unsafe`'s "unsafe" stands (conservative may always say
 //!    unsafe).

@@ -7,8 +7,8 @@
 //! `|x - v| <= e` for the exact real value `x` the register stands for. The per-operation
 //! rules, their rounding argument and the decision of a comparison are
 //! [`corners_interval::ball`]'s (one copy, which the generated Rust modules embed for their
-//! `{name}_certified`): this module is the instruction loop that applies them. `tan`, odd
-//! roots and `root_k` have no rule (an unknown radius).
+//! `{name}_certified`): this module is the instruction loop that applies them. Odd roots and
+//! `root_k` have no rule (an unknown radius).
 //!
 //! # Branches
 //! A branch is decided where [`corners_interval::ball`] decides its comparison. A decided
@@ -95,7 +95,8 @@ pub(super) fn run(
                 let v = math::powf(a.v, b.v);
                 (dst, v, ball::powf(a, b, v))
             }
-            Op::Tan { dst, .. } | Op::OddRoot { dst, .. } | Op::Root { dst, .. } => {
+            Op::Tan { dst, a } => unary(dst, x(a), math::tan, ball::tangent),
+            Op::OddRoot { dst, .. } | Op::Root { dst, .. } => {
                 // No bound here: the first branch that reads it is undecided.
                 (dst, Ball::UNKNOWN.v, Ball::UNKNOWN.e)
             }

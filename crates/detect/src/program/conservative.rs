@@ -40,7 +40,7 @@
 //! path is decided by those bounds, the exact evaluation takes the same path, and its verdict
 //! (plain evaluation's) is returned without intervals. At the first branch the bounds do not
 //! decide (within rounding distance of an atom's boundary, a NaN, or an operation without a
-//! bound: `tan`, odd roots, `root_k`), the evaluation above starts over on enclosures. So the
+//! bound: odd roots, `root_k`), the evaluation above starts over on enclosures. So the
 //! guarantee is the same, and the fast path changes only the cost.
 //!
 //! # Cost
