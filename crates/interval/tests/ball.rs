@@ -200,7 +200,10 @@ fn elementary_functions_and_roots_hold() {
     // tan: balls across a pole have no rule; the others hold.
     let n = check("tan", &mut rng, any, Ball::tan, libm::tan);
     assert!(n > 10_000, "tan: only {n}");
-    assert_eq!(Ball::new(std::f64::consts::FRAC_PI_2, 0.01).tan().e, f64::INFINITY);
+    assert_eq!(
+        Ball::new(std::f64::consts::FRAC_PI_2, 0.01).tan().e,
+        f64::INFINITY
+    );
     assert_eq!(Ball::new(0.0, 0.6).tan().e, f64::INFINITY);
     let moderate = |rng: &mut Rng| {
         let v = rng.uniform(-700.0, 700.0);
