@@ -19,16 +19,23 @@ mod elementary {
 }
 
 mod interval;
+mod root;
 mod truth;
 
 pub use interval::*;
+pub use root::*;
 pub use truth::*;
 
 /// The source of the arithmetic (`core` only; the elementary functions are named
 /// `super::elementary::NAME`), which generated Rust modules embed as
-/// `mod corners_interval { mod elementary { .. } mod interval { SOURCE } mod truth { TRUTH_SOURCE } }`.
+/// `mod corners_interval { mod elementary { .. } mod interval { SOURCE } mod truth { TRUTH_SOURCE }
+/// mod root { ROOT_SOURCE } }`.
 pub const SOURCE: &str = include_str!("interval.rs");
 
 /// The source of the comparisons ([`Truth`], `core` only, the enclosures named
 /// `super::interval::Enclosure`), embedded beside [`SOURCE`].
 pub const TRUTH_SOURCE: &str = include_str!("truth.rs");
+
+/// The source of the enclosure of `root_k` ([`root_enclosure`], `core` only, the enclosures
+/// named `super::interval::Enclosure`), embedded beside [`SOURCE`].
+pub const ROOT_SOURCE: &str = include_str!("root.rs");
