@@ -327,7 +327,8 @@ fn a_lying_isolation_is_caught() {
     fn moved(c: &[f64], out: &mut [f64; ROOT_MAX_DEGREE]) -> Option<usize> {
         let n = corners_roots::sign_change_roots(c, out)?;
         if n > 0 {
-            out[0] -= 0.25 * (1.0 + out[0].abs());
+            // Off by 1e-7 relative: still certifiable, by the Newton estimate of the width.
+            out[0] -= 1e-7 * (1.0 + out[0].abs());
         }
         Some(n)
     }
@@ -335,15 +336,42 @@ fn a_lying_isolation_is_caught() {
         let n = corners_roots::sign_change_roots(c, out)?;
         Some(n.saturating_sub(1))
     }
+    /// An extra candidate in `[-2, 2]` (from the coefficients' bits), where `p` need not vanish.
+    fn invented(c: &[f64], out: &mut [f64; ROOT_MAX_DEGREE]) -> Option<usize> {
+        let n = corners_roots::sign_change_roots(c, out)?;
+        if n == ROOT_MAX_DEGREE {
+            return Some(n);
+        }
+        out[n] = (c[0].to_bits() % 1001) as f64 / 250.0 - 2.0;
+        out[..=n].sort_by(f64::total_cmp);
+        Some(n + 1)
+    }
     let mut rng = Rng(0x0bad_5eed_0bad_5eed);
-    let liars: [RootIsolation; 3] = [extra, moved, dropped];
+    let liars: [RootIsolation; 4] = [extra, moved, dropped, invented];
     let mut tally = Tally::default();
     for _ in 0..2 * cases() {
         let deg = 1 + rng.below(6) as usize;
         let roots: Vec<(f64, usize)> = (0..deg)
             .map(|i| (i as f64 * 3.0 - 4.0 + rng.unit(), 1))
             .collect();
-        let c = to_f64(&from_roots(1.0 + rng.unit(), &roots));
+        let mut p = from_roots(1.0 + rng.unit(), &roots);
+        // Times a factor (t - u)^2 + v^2 without real roots, half of the time.
+        if rng.next() & 1 == 0 {
+            let (u, v) = (rat(4.0 * rng.unit() - 2.0), rat(0.5 + rng.unit()));
+            let q = [
+                &u * &u + &v * &v,
+                -(&u + &u),
+                Rational::from_integer(1.into()),
+            ];
+            let mut pq = vec![Rational::zero(); p.len() + 2];
+            for (i, a) in p.iter().enumerate() {
+                for (j, b) in q.iter().enumerate() {
+                    pq[i + j] += a * b;
+                }
+            }
+            p = pq;
+        }
+        let c = to_f64(&p);
         for liar in liars {
             for eps in [0.0, 1e-12] {
                 check_box(&widen(&c, eps), liar, &mut rng, 1, 1, &mut tally);
