@@ -19,6 +19,7 @@ mod readme;
 mod region_oracle;
 mod region_snapshots;
 mod rng;
+mod root_enclosure;
 mod symbolic;
 mod tools;
 mod verify;

@@ -276,16 +276,8 @@ fn parameters_are_registers() {
 /// (one or three real roots), on uniform points and near the boundary.
 #[test]
 fn symbolic_roots_agree_with_the_tree_walk() {
-    let path = format!(
-        "{}/examples/quartic_symbolic.corners",
-        env!("CARGO_MANIFEST_DIR")
-    );
-    let src = std::fs::read_to_string(&path).unwrap();
-    let spec = corners::lang::parse(&src, &path).unwrap();
-    let region = corners::region::generate(&spec).unwrap();
+    let (region, compiled) = crate::root_enclosure::quartic();
     assert!(region.formula.has_root());
-    let compiled = compile(&region.formula, &region.params).unwrap();
-    assert!(compiled.code.iter().any(|op| matches!(op, Op::Root { .. })));
     let mut rng = Rng(11);
     let mut checked = 0;
     for _ in 0..8 {
@@ -615,13 +607,11 @@ fn conservative_evaluation_never_misses_near_the_boundary() {
                 "{name}: conservative safe where plain is unsafe at ({x:?}, {y:?})"
             );
         }
-        // The Root example's transition points are unknown to conservative evaluation.
-        if !compiled.code.iter().any(|op| matches!(op, Op::Root { .. })) {
-            assert!(
-                differ * 200 <= total,
-                "{name}: {differ} of {total} uniform points differ from plain evaluation"
-            );
-        }
+        // Also the Root example's: its transition points are enclosed (`root_enclosure`).
+        assert!(
+            differ * 200 <= total,
+            "{name}: {differ} of {total} uniform points differ from plain evaluation"
+        );
         println!("{name}: {differ} of {total} uniform points differ");
         away += total;
         away_differ += differ;

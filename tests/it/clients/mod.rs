@@ -118,7 +118,27 @@ fn pipe(cmd: &str, args: &[&str], input: &str) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-fn scratch(name: &str) -> PathBuf {
+/// `dir/main.rs` compiled by rustc (warnings denied, and `flags`) into `dir/verdicts`.
+pub(crate) fn rustc_main(dir: &Path, flags: &[&str]) -> PathBuf {
+    let bin = dir.join("verdicts");
+    let status = Command::new("rustc")
+        .args(["--edition", "2021", "-D", "warnings"])
+        .args(flags)
+        .arg("-o")
+        .arg(&bin)
+        .arg(dir.join("main.rs"))
+        .status()
+        .expect("rustc runs");
+    assert!(
+        status.success(),
+        "the combined binary does not compile: see {}",
+        dir.display()
+    );
+    bin
+}
+
+/// An empty directory `name` under the test target's scratch directory.
+pub(crate) fn scratch(name: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("a scratch directory");
@@ -616,18 +636,7 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
     }
     main.push_str("            _ => unreachable!(),\n        };\n        writeln!(out, \"{}\", u8::from(v.0) + 2 * u8::from(v.1)).unwrap();\n    }\n}\n");
     std::fs::write(dir.join("main.rs"), &main).expect("write main.rs");
-    let bin = dir.join("verdicts");
-    let status = Command::new("rustc")
-        .args(["--edition", "2021", "-D", "warnings", "-o"])
-        .arg(&bin)
-        .arg(dir.join("main.rs"))
-        .status()
-        .expect("rustc runs");
-    assert!(
-        status.success(),
-        "the combined binary does not compile: see {}",
-        dir.display()
-    );
+    let bin = rustc_main(&dir, &[]);
     for (k, lib) in libs.into_iter().enumerate() {
         let out = lib.wait_with_output().expect("rustc finishes");
         assert!(

@@ -220,12 +220,18 @@ impl Gen {
                 (self.piecewise_iv(e, bs, 0, indent), P::Atom)
             }
             ENode::Piecewise(bs) => (self.piecewise(e, bs, indent), P::Atom),
-            ENode::Root(cs, _) if self.interval() => {
+            ENode::Root(cs, index) if self.interval() => {
                 let cs: Vec<String> = cs
                     .iter()
                     .map(|&c| bare(self.emit_at(c, indent, P::Lowest)))
                     .collect();
-                (format!("{IV}unknown(&[{}])", cs.join(", ")), P::Atom)
+                (
+                    format!(
+                        "{IV}root_enclosure(&[{}], {index}, corners_roots::sign_change_roots)",
+                        cs.join(", ")
+                    ),
+                    P::Atom,
+                )
             }
             ENode::Root(cs, index) => {
                 let cs: Vec<String> = cs

@@ -12,14 +12,20 @@ use num_traits::ToPrimitive;
 impl Gen {
     /// The enclosure of a subexpression without symbols (`sqrt(3)`, `2*pi`), computed now with
     /// the arithmetic the generated module would run (`corners_interval`, on `libm`, whose
-    /// error the same widening covers), so the module starts from a literal; `None` for one
-    /// with a symbol, a piecewise expression or a root.
+    /// error the same widening covers; a root by `corners_interval::root_enclosure`, the
+    /// module's own certificate), so the module starts from a literal; `None` for one with a
+    /// symbol or a piecewise expression.
     pub(super) fn constant_enclosure(&self, e: EId) -> Option<Enclosure> {
         let c = |e: EId| self.constant_enclosure(e);
         Some(match self.dag.expr(e) {
             ENode::Num(q) => num_enclosure(q),
             ENode::Pi => Enclosure::constant(core::f64::consts::PI),
-            ENode::Sym(_) | ENode::Piecewise(_) | ENode::Root(..) => return None,
+            ENode::Sym(_) | ENode::Piecewise(_) => return None,
+            ENode::Root(cs, index) => {
+                let cs: Vec<Enclosure> = cs.iter().map(|&k| c(k)).collect::<Option<_>>()?;
+                let roots: corners_interval::RootIsolation = corners_roots::sign_change_roots;
+                corners_interval::root_enclosure(&cs, *index, roots)
+            }
             ENode::Add(ts) => {
                 let mut acc = c(ts[0])?;
                 for &t in &ts[1..] {

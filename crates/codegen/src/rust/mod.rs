@@ -31,8 +31,9 @@
 //! the hull of the branches whose conditions may apply, and `and`/`or` short-circuit on "may
 //! hold". Its `false` ("safe") is therefore a proof over the reals that the formula is false at
 //! the exact point and parameters: rounding can only turn "safe" into "unsafe". Away from the
-//! boundary (and from domain edges, poles and transition points `root_k`, whose value is
-//! unknown on intervals) it equals `is_unsafe`. It calls `is_unsafe` first and returns its
+//! boundary (and from domain edges, poles, and double roots or near-tangencies of a `root_k`'s
+//! polynomial, where `corners_interval::root_enclosure` cannot certify the transition point
+//! and it is unknown) it equals `is_unsafe`. It calls `is_unsafe` first and returns its
 //! "unsafe" as is (conservative may always answer unsafe), so only points that plain evaluation
 //! finds safe pay for the intervals; constant subexpressions (`sqrt(3)`, multiples of `pi`) are
 //! enclosed at generation time, with the same arithmetic, and emitted as literals. Cost: see
@@ -210,10 +211,17 @@ pub fn module_with(
     out.push_str(allow_clippy);
     out.push_str("#[allow(dead_code)]\nmod corners_interval {\n");
     out.push_str(ELEMENTARY);
+    // The enclosure of `root_k` only where the formula has one.
+    let root = formula
+        .has_root()
+        .then_some(("root", corners_interval::ROOT_SOURCE));
     for (name, source) in [
         ("interval", corners_interval::SOURCE),
         ("truth", corners_interval::TRUTH_SOURCE),
-    ] {
+    ]
+    .into_iter()
+    .chain(root)
+    {
         let _ = writeln!(out, "    mod {name} {{");
         embed(&mut out, source, 2);
         let _ = writeln!(out, "    }}\n    pub use {name}::*;");

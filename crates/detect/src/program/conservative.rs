@@ -9,8 +9,12 @@
 //! `[c⁻, c⁺]` (its neighbouring floats), which holds every real that rounds to `c`: the
 //! formula's rational constants and `pi`. Each operation maps enclosures of its operands to an
 //! enclosure of every real result (see `corners_interval` for the rounding and the error
-//! bounds of the elementary functions); [`Op::Root`] (the transition points `root_k`, whose
-//! isolation is not done on intervals) gives the unknown value `[-inf, inf]`, maybe undefined.
+//! bounds of the elementary functions). [`Op::Root`] (the transition points `root_k`) is
+//! [`corners_interval::root_enclosure`]: `f64` isolation of the midpoint polynomial's sign
+//! changes, then a certificate over the whole coefficient box (around each root an interval
+//! where every member changes sign and is monotone, the rest of a root bound proven root-free);
+//! where it fails (a leading coefficient that may vanish, a double root or near-tangency in the
+//! box) the value is unknown, `[-inf, inf]`, maybe undefined.
 //!
 //! # Comparisons and control
 //! `a CMP b` is decided only when it holds, or fails, for every pair of values in the
@@ -279,7 +283,7 @@ fn step(op: Op, consts: &[f64], r: &[Enclosure]) -> (u32, Enclosure) {
             (dst, x(a).odd_root(q, odd))
         }
         Op::Powf { dst, a, b } => (dst, iv::bin(x(a), x(b), iv::pow_positive_base)),
-        Op::Root { dst, .. } => (dst, Enclosure::UNKNOWN),
+        Op::Root { dst, a, n, index } => (dst, root(r, a, n, index)),
         Op::Sin { dst, a } => (dst, x(a).sin()),
         Op::Cos { dst, a } => (dst, x(a).cos()),
         Op::Tan { dst, a } => (dst, iv::un(x(a), iv::tan)),
@@ -291,4 +295,18 @@ fn step(op: Op, consts: &[f64], r: &[Enclosure]) -> (u32, Enclosure) {
         // Control instructions are handled by the callers.
         Op::Branch { .. } | Op::Jump { .. } | Op::Ret { .. } | Op::Fail => (0, r[0]),
     }
+}
+
+/// The enclosure of `root_index` of the coefficients in registers `a..a + n` (out of line: the
+/// coefficient array stays off the interpreter loop's frame).
+#[inline(never)]
+fn root(r: &[Enclosure], a: u32, n: u32, index: u32) -> Enclosure {
+    let mut c = [Enclosure::UNKNOWN; iv::ROOT_MAX_DEGREE + 1];
+    // `Program::new` checks `n <= MAX_DEGREE + 1`; a longer list would be unknown anyway.
+    let n = (n as usize).min(c.len());
+    for (i, k) in c[..n].iter_mut().enumerate() {
+        *k = get(r, a + i as u32);
+    }
+    let roots: iv::RootIsolation = crate::roots::sign_change_roots;
+    iv::root_enclosure(&c[..n], index, roots)
 }
