@@ -224,7 +224,13 @@ pub fn module_with(
     {
         let _ = writeln!(out, "    mod {name} {{");
         embed(&mut out, source, 2);
-        let _ = writeln!(out, "    }}\n    pub use {name}::*;");
+        // `root` may be unused: a formula whose roots all fold to literals.
+        let allow = if name == "root" {
+            "#[allow(unused_imports)]\n    "
+        } else {
+            ""
+        };
+        let _ = writeln!(out, "    }}\n    {allow}pub use {name}::*;");
     }
     out.push_str("}\n");
     out
