@@ -1,9 +1,9 @@
 //! Conservative evaluation of regions whose transition points are `root_k` nodes
-//! (`examples/quartic_symbolic.corners`: roots of the cubic `8 a t^3 - 4 b t`; a quartic under a
-//! hexagon: cubics with `sqrt(3)` in their constant coefficients, folded at generation time in
-//! the export), through `corners_interval::root_enclosure`: `Program::eval_conservative` and the Rust export's
-//! `is_unsafe_conservative` equal plain evaluation away from the boundary, and are never "safe"
-//! where the exact verdict or plain evaluation is "unsafe" near it.
+//! (`examples/quartic_symbolic.corners`: roots of the cubic `8 a t^3 - 4 b t`; a quartic under
+//! a hexagon: cubics with `sqrt(3)` in their constant coefficients, folded at generation time
+//! in the export), through `corners_interval::root_enclosure`: `Program::eval_conservative` and
+//! the Rust export's `is_unsafe_conservative` equal plain evaluation away from the boundary,
+//! and are never "safe" where the exact verdict or plain evaluation is "unsafe" near it.
 
 use crate::clients::rustc_main;
 use crate::program::exact_verdict;

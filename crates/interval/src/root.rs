@@ -31,10 +31,11 @@
 //!    and ordered (each inside the midpoints to its neighbours' candidates).
 //! 4. **Gaps.** The rest of `[-B, B]` is cut into pieces (bisection, a bounded number of
 //!    pieces in all), each proven root-free for every member: Horner's rule over the piece
-//!    excludes 0, or, from the Taylor expansion at its middle `m` (coefficients `b_k = p^(k)(m) / k!` enclosed by synthetic division on
-//!    enclosures): over `|u| <= w`, `p(m + u)` lies in `b_0 ± sum |b_k| w^k`, which excludes 0;
-//!    or `p'` lies in `b_1 ± sum k |b_k| w^(k-1)`, which excludes 0 (each member is monotone on
-//!    the piece), and the ends' values `P(lo)`, `P(hi)` are of the same strict sign.
+//!    excludes 0; or, from the Taylor expansion at its middle `m` (coefficients
+//!    `b_k = p^(k)(m) / k!` enclosed by synthetic division on enclosures), over `|u| <= w`,
+//!    `p(m + u)` lies in `b_0 ± sum |b_k| w^k`, which excludes 0; or `p'` lies in
+//!    `b_1 ± sum k |b_k| w^(k-1)`, which excludes 0 (each member is monotone on the piece), and
+//!    the ends' values `P(lo)`, `P(hi)` are of the same strict sign.
 //!
 //! Then every member's real roots are exactly one simple root in each `I_j`, so its `k`-th sign
 //! change lies in `I_k`, and it has none when `k > s` (the value is `-inf`: [`NO_ROOT`]). The
@@ -304,9 +305,9 @@ fn root_free(c: &[Enclosure], lo: f64, hi: f64, budget: &mut usize) -> bool {
 }
 
 /// Whether no member has a root in `[l, h]`, by the tests of step 4: Horner's rule on the
-/// piece, then the Taylor expansion at the middle `m`: with `p(m + u) = sum b_k u^k` (each `b_k` enclosed over the box) and
-/// `|u| <= w`, `p` lies in `b_0 ± sum_{k>=1} |b_k| w^k` and `p'` in
-/// `b_1 ± sum_{k>=2} k |b_k| w^(k-1)`.
+/// piece, then the Taylor expansion at the middle `m`: with `p(m + u) = sum b_k u^k` (each
+/// `b_k` enclosed over the box) and `|u| <= w`, `p` lies in `b_0 ± sum_{k>=1} |b_k| w^k` and
+/// `p'` in `b_1 ± sum_{k>=2} k |b_k| w^(k-1)`.
 fn piece_root_free(c: &[Enclosure], l: f64, h: f64) -> bool {
     // First the cheap test: Horner's rule over the piece.
     if strict_sign(horner(c, Enclosure::new(l, h, false))) != 0 {
