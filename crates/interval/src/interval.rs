@@ -155,13 +155,6 @@ pub fn up4(x: f64) -> f64 {
     x + (x.abs() * (4.0 * U)).max(4.0 * TINY)
 }
 
-/// The enclosure of a value not computed on intervals (corners' `root_k` of the given
-/// coefficients): unknown.
-#[inline(always)]
-pub fn unknown(_coefficients: &[Enclosure]) -> Enclosure {
-    Enclosure::UNKNOWN
-}
-
 /// `f` of `x`; surely undefined in, surely undefined out.
 #[inline(always)]
 pub fn un(x: Enclosure, f: impl Fn(Enclosure) -> Enclosure) -> Enclosure {
@@ -503,9 +496,14 @@ pub fn pow_positive_base(x: Enclosure, y: Enclosure) -> Enclosure {
 /// `sin` or `cos` (`f`, with derivative `df`) over `x`. On an interval narrower than 1 (< pi),
 /// `df` surely of one sign at both ends has no zero inside, so `f` is monotone; otherwise an
 /// extremum may lie inside, a maximum only if `f > 0` at both ends (a minimum, where `f = -1`,
-/// is more than pi/2 from any point where `f > 0`), a minimum only if `f < 0` at both.
+/// is more than pi/2 from any point where `f > 0`), a minimum only if `f < 0` at both. An
+/// infinite end may stand for an infinite value (an infinite input, or an overflow in plain
+/// evaluation), whose `sin` and `cos` are NaN: the result may then be undefined.
 #[inline]
 pub fn periodic(x: Enclosure, f: fn(f64) -> f64, df: fn(f64) -> f64) -> Enclosure {
+    if !(x.lo > -INF && x.hi < INF) {
+        return Enclosure::new(-1.0, 1.0, true);
+    }
     let all = Enclosure::new(-1.0, 1.0, false);
     let width = x.hi - x.lo;
     if width.is_nan() || width >= 1.0 {

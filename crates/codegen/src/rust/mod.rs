@@ -37,8 +37,8 @@
 //!    passed as `f64` (their radius terms dropped at generation time: two inputs or exact
 //!    numbers compare as `f64`, exactly; an input against a constant compares with the
 //!    constant's enclosure); constant subexpressions are balls folded at generation time.
-//!    Odd roots and `root_k` have no rule (an unknown value, so a comparison reading one is
-//!    undecided).
+//!    Odd roots and `root_k` have no rule here (an unknown value, so a comparison reading one
+//!    is undecided and step 3 decides it).
 //! 2. Where it is `None` (within rounding of an atom's boundary, a domain edge, or an
 //!    operation without a rule): `is_unsafe`'s "unsafe" stands (conservative may always say
 //!    unsafe).
@@ -48,12 +48,15 @@
 //!    the crate's 4-ulp widening of their result, as musl and glibc document), so the module
 //!    still needs no crate. Every atom is three-valued (it may hold, it must hold), a piecewise
 //!    value is the hull of the branches whose conditions may apply, and `and`/`or`
-//!    short-circuit on "may hold"; its "safe" is a proof over the reals. Constant
+//!    short-circuit on "may hold"; its "safe" is a proof over the reals. A transition point
+//!    `root_k` is enclosed by `corners_interval::root_enclosure` (a certified isolation over
+//!    the coefficients' enclosures; unknown only at a double root or a near-tangency of its
+//!    polynomial). Constant
 //!    subexpressions (`sqrt(3)`, multiples of `pi`) are enclosed at generation time, with the
 //!    same arithmetic, and emitted as literals.
 //!
-//! Away from the boundary (and from domain edges, poles and transition points `root_k`) step
-//! 1 decides and the verdict is `is_unsafe`'s. Cost: see BENCHMARKS.md ("is_unsafe_conservative
+//! Away from the boundary (and from domain edges, poles and transition points `root_k`, which
+//! step 3 encloses) step 1 decides and the verdict is `is_unsafe`'s. Cost: see BENCHMARKS.md ("is_unsafe_conservative
 //! against is_unsafe").
 //!
 //! A symbol that is neither a parameter nor `xo`/`yo` makes the module fail to compile with a
@@ -258,13 +261,26 @@ pub fn module_with(
     out.push_str(allow_clippy);
     out.push_str("#[allow(dead_code)]\nmod corners_interval {\n");
     out.push_str(ELEMENTARY);
+    // The enclosure of `root_k` only where the formula has one.
+    let root = formula
+        .has_root()
+        .then_some(("root", corners_interval::ROOT_SOURCE));
     for (name, source) in [
         ("interval", corners_interval::SOURCE),
         ("truth", corners_interval::TRUTH_SOURCE),
-    ] {
+    ]
+    .into_iter()
+    .chain(root)
+    {
         let _ = writeln!(out, "    mod {name} {{");
         embed(&mut out, source, 2);
-        let _ = writeln!(out, "    }}\n    pub use {name}::*;");
+        // `root` may be unused: a formula whose roots all fold to literals.
+        let allow = if name == "root" {
+            "#[allow(unused_imports)]\n    "
+        } else {
+            ""
+        };
+        let _ = writeln!(out, "    }}\n    {allow}pub use {name}::*;");
     }
     out.push_str("    pub mod ball {\n");
     embed(&mut out, corners_interval::BALL_SOURCE, 2);

@@ -337,6 +337,42 @@ mod conservative_ops {
         }
     }
 
+    /// `sin` and `cos` of an infinite input are NaN in plain evaluation, so a comparison with
+    /// them is false there; their enclosure must allow it (found by the random programs
+    /// below: `inf > cos(inf)` was decided true, and conservative said safe where plain said
+    /// unsafe).
+    #[test]
+    fn periodic_functions_of_infinity_may_be_undefined() {
+        for op in [Op::Cos { dst: 2, a: 1 }, Op::Sin { dst: 2, a: 1 }] {
+            for cmp in [Cmp::Gt, Cmp::Le, Cmp::Ne] {
+                let code = [
+                    op,
+                    Op::Branch {
+                        a: 0,
+                        cmp,
+                        b: 2,
+                        then: 2,
+                        other: 3,
+                    },
+                    Op::Ret { value: false },
+                    Op::Ret { value: true },
+                ];
+                let p = prog(&code, &[], 3);
+                for (x, y) in [(5.0, f64::INFINITY), (-5.0, f64::NEG_INFINITY)] {
+                    let (plain, cons) = both(&p, x, y);
+                    assert!(
+                        !(plain == Ok(true) && cons == Ok(false)),
+                        "{op:?} {cmp:?} ({x}, {y}): plain {plain:?}, conservative {cons:?}"
+                    );
+                }
+            }
+        }
+        for y in [f64::INFINITY, f64::NEG_INFINITY] {
+            assert!(Enclosure::point(y).cos().nan && Enclosure::point(y).sin().nan);
+        }
+        assert!(!Enclosure::new(-1e300, 1e300, false).sin().nan);
+    }
+
     /// A `piecewise` whose condition is undecided: both branches run and the joined register
     /// holds their hull; `Fail` reachable gives `NoBranch` unless a path says unsafe.
     #[test]
@@ -478,7 +514,12 @@ mod conservative_ops {
             yo in prop_oneof![-1e3f64..1e3, Just(-1.0), Just(f64::INFINITY)],
         ) {
             let consts = [0.5, -1.0, 1.0 / 3.0, 2.0];
-            let code = with_targets(code);
+            // Every register written first: the guarantee is for programs whose paths write
+            // each register before reading it (every program `corners::compile` emits); a
+            // read of an unwritten one sees the caller's stale scratch, which plain and ball
+            // evaluation read differently.
+            let prelude = (2..12).map(|dst| Op::Copy { dst, a: dst % 2 });
+            let code = with_targets(prelude.chain(code).collect());
             if let Ok(p) = Program::new(&code, &consts, 12, 0) {
                 let (plain, cons) = both(&p, xo, yo);
                 prop_assert!(!(plain == Ok(true) && cons == Ok(false)), "{:?} {:?}", plain, cons);
