@@ -18,8 +18,15 @@ pip=("$venv/bin/python" -m pip --disable-pip-version-check --quiet)
 "${pip[@]}" install --upgrade pip >/dev/null
 "${pip[@]}" install "maturin>=1.9.4,<2" pytest sympy numpy matplotlib pandas pyarrow "dask[dataframe,distributed]"
 
+# The extension in the dev profile (MATURIN_PEP517_ARGS: maturin's arguments under pip), not
+# pip's default release build: the release build compiled the whole dependency tree a second
+# time with full optimisation (minutes on CI's 2 cores); the dev profile reuses the registry
+# crates `cargo test` built and recompiles only ours and pyo3/numpy. Same semantics (no
+# fast-math in Rust), with debug assertions and overflow checks on: the tests see at least as
+# much. Users' `pip install` (no MATURIN_PEP517_ARGS) stays release.
 start=$(date +%s)
-"${pip[@]}" install --force-reinstall --no-deps ./crates/python
+MATURIN_PEP517_ARGS="${MATURIN_PEP517_ARGS:---profile dev}" \
+    "${pip[@]}" install --force-reinstall --no-deps ./crates/python
 echo "python.sh: pip install ./crates/python took $(( $(date +%s) - start )) s" >&2
 
 # The reference the tests compare with, bit for bit: the CLI in the test profile, which
