@@ -10,7 +10,7 @@
 //! - programs read back from JSON, and corrupted ones rejected with an error.
 
 use corners::compile::{compile, CompiledRegion};
-use corners::detect::program::{Op, ProgramError};
+use corners::detect::program::{Op, Program, ProgramError};
 use corners::expr::{Expr, Formula, Func, Rational, Rel};
 use proptest::prelude::*;
 
@@ -78,12 +78,33 @@ struct Checker<'a> {
     name: &'a str,
     formula: &'a Formula,
     region: &'a CompiledRegion,
+    /// The region's program, validated once (validation is O(program) and was most of the
+    /// cost of a point of a large program).
+    program: Program<'a>,
     params: &'a [f64],
     scratch: Vec<f64>,
     checked: usize,
 }
 
-impl Checker<'_> {
+impl<'a> Checker<'a> {
+    fn new(
+        name: &'a str,
+        formula: &'a Formula,
+        region: &'a CompiledRegion,
+        params: &'a [f64],
+    ) -> Self {
+        let program = region.program().expect("compiled programs validate");
+        Checker {
+            name,
+            formula,
+            region,
+            scratch: vec![0.0; program.n_regs()],
+            program,
+            params,
+            checked: 0,
+        }
+    }
+
     fn tree(&self, xo: f64, yo: f64) -> Result<bool, ()> {
         let mut env: Vec<(&str, f64)> = vec![("xo", xo), ("yo", yo)];
         env.extend(
@@ -99,8 +120,7 @@ impl Checker<'_> {
     /// The agreed verdict at `(xo, yo)`.
     fn check(&mut self, xo: f64, yo: f64) -> Result<bool, ()> {
         let want = self.tree(xo, yo);
-        let program = self.region.program().expect("compiled programs validate");
-        let got = program.eval(self.params, xo, yo, &mut self.scratch);
+        let got = self.program.eval(self.params, xo, yo, &mut self.scratch);
         let got = got.map_err(|e| assert_eq!(e, ProgramError::NoBranch, "{}", self.name));
         assert_eq!(
             got, want,
@@ -220,16 +240,8 @@ fn examples_agree_with_the_tree_walk() {
         let spec = example(name);
         let region = corners::region::generate(&spec).unwrap_or_else(|e| panic!("{name}: {e}"));
         let compiled = compile(&region.formula, &region.params).unwrap();
-        let program = compiled.program().unwrap();
         let params = vec![1.0; region.params.len()];
-        let mut ck = Checker {
-            name,
-            formula: &region.formula,
-            region: &compiled,
-            params: &params,
-            scratch: vec![0.0; program.n_regs()],
-            checked: 0,
-        };
+        let mut ck = Checker::new(name, &region.formula, &compiled, &params);
         check_region(&mut ck, &mut rng);
         assert!(ck.checked >= 10_000, "{name}: only {} points", ck.checked);
         // JSON round trip: the same program.
@@ -256,14 +268,7 @@ fn parameters_are_registers() {
     let mut rng = Rng(7);
     for value in [0.5, 1.0, 3.0] {
         let p = [value];
-        let mut ck = Checker {
-            name: "disc",
-            formula: &f,
-            region: &compiled,
-            params: &p,
-            scratch: vec![0.0; compiled.n_regs],
-            checked: 0,
-        };
+        let mut ck = Checker::new("disc", &f, &compiled, &p);
         for _ in 0..2000 {
             ck.check(rng.uniform(-4.0, 4.0), rng.uniform(-4.0, 4.0))
                 .ok();
@@ -290,14 +295,7 @@ fn symbolic_roots_agree_with_the_tree_walk() {
     let mut checked = 0;
     for _ in 0..8 {
         let p = [rng.uniform(0.05, 4.0), rng.uniform(-3.0, 6.0)];
-        let mut ck = Checker {
-            name: "quartic_symbolic",
-            formula: &region.formula,
-            region: &compiled,
-            params: &p,
-            scratch: vec![0.0; compiled.n_regs],
-            checked: 0,
-        };
+        let mut ck = Checker::new("quartic_symbolic", &region.formula, &compiled, &p);
         check_region(&mut ck, &mut rng);
         checked += ck.checked;
     }
