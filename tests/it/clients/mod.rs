@@ -555,7 +555,8 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
     let dir = scratch("clients_rustc");
     let cases = cases();
     // Each module compiles alone as a library with warnings denied ...
-    // (one module per distinct formula: a symbolic example's parameter points share one)
+    // (one module per distinct formula: a symbolic example's parameter points share one;
+    // compiled once, as that library, which the binary below links)
     let mut libs = Vec::new();
     let mut main = String::from("use std::io::{BufRead, Write};\n");
     let mut module_of: Vec<usize> = Vec::new();
@@ -593,7 +594,6 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
                 .spawn()
                 .expect("rustc runs"),
         );
-        main.push_str(&format!("#[path = \"f{k}.rs\"]\nmod f{k};\n"));
     }
     // ... and all of them in one binary that reads `case x y` lines and prints verdicts.
     main.push_str(
@@ -616,18 +616,6 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
     }
     main.push_str("            _ => unreachable!(),\n        };\n        writeln!(out, \"{}\", u8::from(v.0) + 2 * u8::from(v.1)).unwrap();\n    }\n}\n");
     std::fs::write(dir.join("main.rs"), &main).expect("write main.rs");
-    let bin = dir.join("verdicts");
-    let status = Command::new("rustc")
-        .args(["--edition", "2021", "-D", "warnings", "-o"])
-        .arg(&bin)
-        .arg(dir.join("main.rs"))
-        .status()
-        .expect("rustc runs");
-    assert!(
-        status.success(),
-        "the combined binary does not compile: see {}",
-        dir.display()
-    );
     for (k, lib) in libs.into_iter().enumerate() {
         let out = lib.wait_with_output().expect("rustc finishes");
         assert!(
@@ -638,6 +626,28 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
             std::fs::read_to_string(dir.join(format!("f{k}.rs"))).unwrap_or_default()
         );
     }
+    let bin = dir.join("verdicts");
+    let mut rustc = Command::new("rustc");
+    rustc
+        .args(["--edition", "2021", "-D", "warnings", "-L"])
+        .arg(&dir);
+    for k in 0..distinct.len() {
+        rustc.arg("--extern").arg(format!(
+            "f{k}={}",
+            dir.join(format!("libf{k}.rlib")).display()
+        ));
+    }
+    let status = rustc
+        .arg("-o")
+        .arg(&bin)
+        .arg(dir.join("main.rs"))
+        .status()
+        .expect("rustc runs");
+    assert!(
+        status.success(),
+        "the combined binary does not compile: see {}",
+        dir.display()
+    );
     // Points: grid, random, exactly at and near the boundary, signed zeros.
     // (10,000 points per example, shared by its parameter points)
     let mut input = String::new();
