@@ -59,6 +59,25 @@
 //! A decided comparison is the exact one, so an evaluation in which every comparison on its
 //! path is decided follows the exact path of the formula over the reals and returns its
 //! verdict; its caller stops at the first undecided comparison and evaluates on intervals.
+//!
+//! # Affine forms
+//! An expression that is affine in exact inputs, `c0 + c1 x1 + ... + cN xN` with constant
+//! real coefficients, is one ball ([`affine`]) whose midpoints `m_i` and radii `R_i` the code
+//! generator computes in exact rational arithmetic: with `|c_i - m_i| <= r_i` (the
+//! coefficient's own enclosure), `u = U/2` and `g = N u / (1 - N u)` (Higham's `gamma_N`),
+//! `d = fl(m0 + fl(m1 x1) + ... + fl(mN xN))` (left to right) has
+//! `|exact - d| <= r0 + g |m0| + N (1 + g) T/2 + sum |x_i| (r_i + (u + g (1 + u)) |m_i|)`:
+//! the coefficients' error `r0 + sum r_i |x_i|`, each product's rounding `u |m_i x_i| + T/2`,
+//! and recursive summation's `g sum |p_i|` over the rounded products `|p_i| <= (1 + u) |m_i
+//! x_i| + T/2` (sums round without an absolute term: a subnormal sum is exact). That bound is
+//! `B = R0' + sum R_i' |x_i|`. The run time computes `t = fl(R0 + fl(R1 |x1|) + ...)` from
+//! nonnegative terms: each product at least `(1 - u) R_i |x_i| - T/2`, each sum at least `(1 -
+//! u)` times the exact one, so `t >= (1 - u)^(N+1) (R0 + sum R_i |x_i|) - N T/2`, which is at
+//! least `B` for `R_i >= R_i' / (1 - u)^(N+1)` and `R0 >= (R0' + N T/2) / (1 - u)^(N+1)`, the
+//! radii the generator rounds up to `f64`. A finite `d` had no overflow (an infinite partial
+//! sum or product stays infinite or NaN); an infinite or NaN `d` or `t` is unknown. An affine
+//! atom `L CMP R` is the sign of such a ball of `R - L` (or `L - R`): [`positive`],
+//! [`nonnegative`], [`zero`], decided as the comparisons above.
 
 /// `2^-52`.
 const U: f64 = f64::EPSILON;
@@ -300,10 +319,9 @@ fn gap(x: Ball, y: Ball) -> Option<(f64, f64)> {
     }
 }
 
-/// `x < y` where the balls decide it.
+/// `exact > 0` for `|exact - d| <= t`, where the bound decides it.
 #[inline(always)]
-pub fn lt(x: Ball, y: Ball) -> Option<bool> {
-    let (d, t) = gap(x, y)?;
+fn above((d, t): (f64, f64)) -> Option<bool> {
     if d > t {
         Some(true)
     } else if d <= -t {
@@ -313,10 +331,9 @@ pub fn lt(x: Ball, y: Ball) -> Option<bool> {
     }
 }
 
-/// `x <= y` where the balls decide it.
+/// `exact >= 0` for `|exact - d| <= t`, where the bound decides it.
 #[inline(always)]
-pub fn le(x: Ball, y: Ball) -> Option<bool> {
-    let (d, t) = gap(x, y)?;
+fn at_least((d, t): (f64, f64)) -> Option<bool> {
     if d >= t {
         Some(true)
     } else if d < -t {
@@ -324,6 +341,87 @@ pub fn le(x: Ball, y: Ball) -> Option<bool> {
     } else {
         None
     }
+}
+
+/// `exact == 0` for `|exact - d| <= t`, where the bound decides it (only ever false).
+#[inline(always)]
+fn nil((d, t): (f64, f64)) -> Option<bool> {
+    if d.abs() > t {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// The value and radius of a ball, or `None` where it is unknown.
+#[inline(always)]
+fn known(b: Ball) -> Option<(f64, f64)> {
+    // False for an unknown (infinite or NaN) radius; an affine ball's value is finite.
+    if b.e < UNKNOWN {
+        Some((b.v, b.e))
+    } else {
+        None
+    }
+}
+
+/// The ball of the affine form `c0 + c1 x1 + ... + cN xN` in exact inputs `x_i`, from the
+/// generator's midpoints and radii: `(m0, R0)` and `[(m_i, R_i, x_i)]` (see the module docs,
+/// "Affine forms", for the bound and the radii it needs); unknown where the value or the
+/// radius is infinite or NaN.
+///
+/// ```
+/// use corners_interval::ball;
+/// // y - x sqrt 3 at x = 1: undecided at y = 1.7320508075688772 (the nearest f64 to sqrt 3),
+/// // decided at 1.75 (radii above the generator's, which are below 1e-15 here).
+/// let b = ball::affine(0.0, 0.0, [(-1.7320508075688772, 8.9e-16, 1.0), (1.0, 6.7e-16, 1.7320508075688772)]);
+/// assert_eq!(ball::positive(b), None);
+/// let b = ball::affine(0.0, 0.0, [(-1.7320508075688772, 8.9e-16, 1.0), (1.0, 6.7e-16, 1.75)]);
+/// assert_eq!(ball::positive(b), Some(true));
+/// ```
+#[inline(always)]
+pub fn affine<const N: usize>(m0: f64, r0: f64, terms: [(f64, f64, f64); N]) -> Ball {
+    let mut d = m0;
+    let mut t = r0;
+    for (m, r, x) in terms {
+        d += m * x;
+        t += r * x.abs();
+    }
+    // False for an infinite or NaN `d` or `t`.
+    if d.abs() < UNKNOWN && t < UNKNOWN {
+        Ball { v: d, e: t }
+    } else {
+        Ball::UNKNOWN
+    }
+}
+
+/// `b > 0` where the ball decides it (an affine atom: see [`affine`]).
+#[inline(always)]
+pub fn positive(b: Ball) -> Option<bool> {
+    above(known(b)?)
+}
+
+/// `b >= 0` where the ball decides it.
+#[inline(always)]
+pub fn nonnegative(b: Ball) -> Option<bool> {
+    at_least(known(b)?)
+}
+
+/// `b == 0` where the ball decides it (only ever false).
+#[inline(always)]
+pub fn zero(b: Ball) -> Option<bool> {
+    nil(known(b)?)
+}
+
+/// `x < y` where the balls decide it.
+#[inline(always)]
+pub fn lt(x: Ball, y: Ball) -> Option<bool> {
+    above(gap(x, y)?)
+}
+
+/// `x <= y` where the balls decide it.
+#[inline(always)]
+pub fn le(x: Ball, y: Ball) -> Option<bool> {
+    at_least(gap(x, y)?)
 }
 
 /// `x > y` where the balls decide it.
@@ -341,12 +439,7 @@ pub fn ge(x: Ball, y: Ball) -> Option<bool> {
 /// `x == y` where the balls decide it (only ever false).
 #[inline(always)]
 pub fn eq(x: Ball, y: Ball) -> Option<bool> {
-    let (d, t) = gap(x, y)?;
-    if d.abs() > t {
-        Some(false)
-    } else {
-        None
-    }
+    nil(gap(x, y)?)
 }
 
 /// `x != y` where the balls decide it (only ever true).
