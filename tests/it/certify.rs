@@ -1,8 +1,9 @@
 //! Conservative evaluation (`Program::eval_conservative`, which certifies plain evaluation's
 //! "safe" on enclosures) against the exact rational verdict (`compare::decide`), on random
 //! and/or/not combinations of lines, discs, hyperbolas, distances (`sqrt`), `exp(x) + sin(y)`
-//! curves, `asin`/`acos` of lines, non-integer powers of distances and inputs against
-//! irrational constants at scales from 1e-3 to 1e7: within
+//! curves, `asin`/`acos` of lines, non-integer powers of distances, inputs against
+//! irrational constants and lines with irrational coefficients (affine atoms) at scales from
+//! 1e-3 to 1e7: within
 //! 1e-12 to 1e-6 (relative) of each atom's boundary it is never "safe" where the exact verdict
 //! is "unsafe" (nor where plain evaluation is), and away from the boundaries it is plain
 //! evaluation's verdict.
@@ -26,7 +27,26 @@ fn atom(rng: &mut Rng, s: f64, cx: f64, cy: f64) -> (Formula, (f64, f64)) {
         cy + s * rng.uniform(-1.0, 1.0),
     );
     let (dx, dy) = (x.clone() - num(px), y.clone() - num(py));
-    match rng.below(8) {
+    match rng.below(9) {
+        8 => {
+            // A line with an irrational slope (`yo CMP py + q sqrt 3 (xo - px)`, or the slope
+            // on `yo` and the constant `sqrt 2`), affine in the inputs: the generated code
+            // decides it as one `ball::affine` ball.
+            let q = rng.uniform(-4.0, 4.0);
+            let w = s * rng.uniform(-1.0, 1.0);
+            if rng.below(2) == 0 {
+                let line = num(py) + num(q) * Expr::int(3).sqrt() * dx;
+                (
+                    Formula::rel(y, rel, line),
+                    (px + w, py + q * 3f64.sqrt() * w),
+                )
+            } else {
+                let lhs = num(q) * Expr::int(2).sqrt() * dy + dx;
+                let c = num(s) * Expr::int(2).sqrt();
+                let at = py + (s * std::f64::consts::SQRT_2 - w) / (q * std::f64::consts::SQRT_2);
+                (Formula::rel(lhs, rel, c), (px + w, at))
+            }
+        }
         7 => {
             // An input against an irrational constant (`xo CMP p + q sqrt 2`), which generated
             // code decides against the constant's enclosure.

@@ -50,7 +50,7 @@ impl Gen {
             .cloned()
             .unwrap_or_default();
         if self.mode.get() != Mode::Plain {
-            ids.retain(|&id| self.folded(id).is_none());
+            ids.retain(|&id| self.folded(id).is_none() && !self.affine_inline(id));
         }
         ids
     }
@@ -81,22 +81,28 @@ impl Gen {
                         (None, Some(y)) if self.bounds(*a).is_some() => {
                             self.exact_against(&y, r.flip(), self.bounds(*a).unwrap_or_default())
                         }
-                        (Some(x), None) => format!(
-                            "{IV}ball::{}({IV}ball::Ball::exact({x}), {})?",
-                            rel_name(*r),
-                            bare(self.emit_at(*b, inner, P::Lowest))
-                        ),
-                        (None, Some(y)) => format!(
-                            "{IV}ball::{}({}, {IV}ball::Ball::exact({y}))?",
-                            rel_name(*r),
-                            bare(self.emit_at(*a, inner, P::Lowest))
-                        ),
-                        _ => format!(
-                            "{IV}ball::{}({}, {})?",
-                            rel_name(*r),
-                            bare(self.emit_at(*a, inner, P::Lowest)),
-                            bare(self.emit_at(*b, inner, P::Lowest))
-                        ),
+                        (x, y) => match self.affine_rel(*a, *r, *b) {
+                            // A difference affine in the inputs: the sign of one ball.
+                            Some(atom) => atom,
+                            None => match (x, y) {
+                                (Some(x), None) => format!(
+                                    "{IV}ball::{}({IV}ball::Ball::exact({x}), {})?",
+                                    rel_name(*r),
+                                    bare(self.emit_at(*b, inner, P::Lowest))
+                                ),
+                                (None, Some(y)) => format!(
+                                    "{IV}ball::{}({}, {IV}ball::Ball::exact({y}))?",
+                                    rel_name(*r),
+                                    bare(self.emit_at(*a, inner, P::Lowest))
+                                ),
+                                _ => format!(
+                                    "{IV}ball::{}({}, {})?",
+                                    rel_name(*r),
+                                    bare(self.emit_at(*a, inner, P::Lowest)),
+                                    bare(self.emit_at(*b, inner, P::Lowest))
+                                ),
+                            },
+                        },
                     },
                     mode => format!(
                         "{IV}{}({}, {}){}",
@@ -177,7 +183,7 @@ impl Gen {
     }
 
     fn emit_at(&self, e: EId, indent: usize, min: P) -> String {
-        if self.shared[e] && self.folded(e).is_none() {
+        if self.shared[e] && self.folded(e).is_none() && !self.affine_inline(e) {
             return format!("{}{}", self.prefix, e);
         }
         self.emit_node(e, indent, min)
@@ -189,6 +195,11 @@ impl Gen {
         if !(self.interval() && matches!(self.dag.expr(e), ENode::Num(_))) {
             if let Some(lit) = self.folded(e) {
                 return lit;
+            }
+        }
+        if self.affine_inline(e) {
+            if let Some(b) = self.affine_ball(e) {
+                return b;
             }
         }
         let (text, prec) = match &self.dag.expr(e) {
@@ -516,6 +527,11 @@ impl Gen {
     /// A sum on balls: inputs and exact numbers as `f64` operands (`Ball + f64` drops the
     /// exact operand's radius terms), the first term a ball where the second is also exact.
     fn sum_ball(&self, ts: &[EId], indent: usize) -> String {
+        // The affine terms (constants, inputs and their multiples) as one ball, first.
+        let (lead, ts) = match self.affine_terms(ts) {
+            Some((b, rest)) => (Some(b), rest),
+            None => (None, ts.to_vec()),
+        };
         let terms: Vec<(bool, String, bool)> = ts
             .iter()
             .map(|&t| match self.dag.expr(t) {
@@ -532,9 +548,9 @@ impl Gen {
                 },
             })
             .collect();
-        let mut out = String::new();
+        let mut out = lead.unwrap_or_default();
         for (i, (neg, body, exact)) in terms.iter().enumerate() {
-            if i == 0 {
+            if i == 0 && out.is_empty() {
                 let sign = if *neg { "-" } else { "" };
                 if *exact && terms.get(1).is_some_and(|t| t.2) {
                     let _ = write!(out, "{IV}ball::Ball::exact({sign}{body})");

@@ -112,7 +112,7 @@ pub(super) fn enclosure_lit(e: Enclosure) -> String {
 }
 
 /// A ball as a literal of the generated module (value and radius round-trip).
-fn ball_lit(b: ball::Ball) -> String {
+pub(super) fn ball_lit(b: ball::Ball) -> String {
     if b.e == 0.0 {
         return format!("{IV}ball::Ball::exact({})", f64_lit(b.v, false));
     }

@@ -66,12 +66,13 @@ use num_traits::Signed;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::fmt::Write;
 
+mod affine;
 mod emit;
 mod fold;
 mod scope;
 
 use emit::{bare, is_snake_case, rust_ident, Mode, IV};
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 /// The obstacle's coordinates, the trailing arguments of the generated function.
 const COORDS: [&str; 2] = ["xo", "yo"];
@@ -363,6 +364,8 @@ struct Gen {
     unknown: BTreeSet<String>,
     /// How formulas and expressions are being emitted.
     mode: Cell<Mode>,
+    /// The affine form of each expression asked about (`affine`), or `None`.
+    forms: RefCell<HashMap<EId, Option<affine::Form>>>,
 }
 
 impl Gen {
@@ -388,6 +391,7 @@ impl Gen {
             used_syms: BTreeSet::new(),
             unknown: BTreeSet::new(),
             mode: Cell::new(Mode::Plain),
+            forms: RefCell::new(HashMap::new()),
         }
     }
 
@@ -575,26 +579,23 @@ mod tests {
         for body in [certified, conservative] {
             assert!(!body.contains(".sqrt()") && !body.contains("PI"), "{body}");
         }
-        // On balls: sqrt(3) and 2 pi as literals `Ball::new(v, e)` with `[v - e, v + e]`
-        // holding them.
-        let balls: Vec<(f64, f64)> = certified
-            .split("Ball::new(")
-            .skip(1)
-            .map(|lit| {
-                let mut b = lit
-                    .split([',', ')'])
-                    .map(|t| t.trim().parse::<f64>().unwrap());
-                (b.next().unwrap(), b.next().unwrap())
-            })
+        // On balls the atom is affine: `ball::affine(m0, R0, [(m, R, input), ..])`, with
+        // `[m - R, m + R]` holding 2 pi (the constant) and sqrt(3) (yo's coefficient).
+        let (_, call) = certified.split_once("ball::affine(").unwrap();
+        let numbers: Vec<f64> = call
+            .split([',', '(', ')', '[', ']'])
+            .map_while(|t| (!t.contains('?')).then_some(t))
+            .filter_map(|t| t.trim().parse::<f64>().ok())
             .collect();
+        let balls: Vec<(f64, f64)> = numbers.chunks(2).map(|c| (c[0], c[1])).collect();
         let q = |v: f64| Rational::from_float(v).unwrap();
         let three = Rational::from_integer(3.into());
         let tau = std::f64::consts::TAU;
-        assert_eq!(balls.len(), 2, "{certified}");
+        assert_eq!(balls.len(), 3, "{certified}");
         assert!(
             balls.iter().any(|&(v, e)| {
                 let (lo, hi) = (q(v) - q(e), q(v) + q(e));
-                lo.clone() * lo < three && three < hi.clone() * hi && e < 1e-15
+                lo.clone() * lo < three && three < hi.clone() * hi && e < 2e-15
             }),
             "{balls:?}"
         );
