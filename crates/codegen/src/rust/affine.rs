@@ -116,7 +116,11 @@ fn up(q: &Rational) -> Option<f64> {
     }
     let below = !exact && Rational::from_float(v).is_some_and(|r| r < *q);
     // The next `f64` up (`v >= 0` here, so the next bit pattern).
-    let v = if below { f64::from_bits(v.to_bits() + 1) } else { v };
+    let v = if below {
+        f64::from_bits(v.to_bits() + 1)
+    } else {
+        v
+    };
     v.is_finite().then_some(v)
 }
 
