@@ -379,7 +379,6 @@ fn known(b: Ball) -> Option<(f64, f64)> {
 /// assert_eq!(ball::positive(b), Some(true));
 /// ```
 #[inline(always)]
-#[allow(clippy::eq_op)]
 pub fn affine<const N: usize>(m0: f64, r0: f64, terms: [(f64, f64, f64); N]) -> Ball {
     let mut d = m0;
     let mut t = r0;
@@ -387,9 +386,9 @@ pub fn affine<const N: usize>(m0: f64, r0: f64, terms: [(f64, f64, f64); N]) -> 
         d += m * x;
         t += r * x.abs();
     }
-    // `d - d` is 0 for a finite `d` and NaN otherwise, so this is false for an infinite or
-    // NaN `d` or `t` (`t >= 0`), in two operations and one test.
-    if (d - d) + t < UNKNOWN {
+    // `0 d` is 0 for a finite `d` and NaN otherwise, so this is false for an infinite or NaN
+    // `d` or `t` (`t >= 0`), in two operations and one test.
+    if 0.0 * d + t < UNKNOWN {
         Ball { v: d, e: t }
     } else {
         Ball::UNKNOWN
