@@ -218,9 +218,10 @@ pub fn module_with(
         &[
             &format!("[`{}`] with rounding resolved towards \"unsafe\": `false` (safe) is a proof over the reals", rust_ident(fn_name)),
             "that the exact point is outside the region. The exact verdict where the error bounds of",
-            &format!("[`{certified}`] decide every comparison on the path; else `true` where `is_unsafe` is, else"),
-            "the formula on outward-rounded intervals (`corners_interval`), `true` where some atom is",
-            "undecided (within rounding of the boundary, a domain edge, or a transition point `root_k`).",
+            &format!("`{certified}` (private) decide every comparison on the path; else `true` where `is_unsafe` is,"),
+            "else the formula on outward-rounded intervals (`corners_interval`), `true` where some atom is",
+            "undecided (within rounding of the boundary or of a domain edge, or at a transition point",
+            "`root_k` whose polynomial has a double root or a near-tangency there).",
         ],
         "#[inline]\n",
     );
