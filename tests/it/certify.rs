@@ -300,18 +300,7 @@ fn generated_conservative_safe_is_exactly_safe_at_extreme_scales() {
          writeln!(out, \"{{}} {{}}\", p, c).unwrap();\n    }}\n}}\n"
     ));
     std::fs::write(dir.join("main.rs"), &main).expect("write main.rs");
-    let bin = dir.join("verdicts");
-    let status = std::process::Command::new(std::env::var("RUSTC").unwrap_or("rustc".into()))
-        .args(["--edition", "2021", "-D", "warnings", "-o"])
-        .arg(&bin)
-        .arg(dir.join("main.rs"))
-        .status()
-        .expect("rustc runs");
-    assert!(
-        status.success(),
-        "the modules do not compile: see {}",
-        dir.display()
-    );
+    let bin = crate::clients::rustc_main(&dir, &[]);
     let mut input = String::new();
     let mut points = Vec::new();
     for (k, c) in cases.iter().enumerate() {

@@ -229,7 +229,7 @@ fn rust_export_encloses_the_roots() {
     );
     main.push_str(&format!("fn main() {{\n    let mut out = std::io::BufWriter::new(std::io::stdout());\n    for line in std::io::stdin().lock().lines() {{\n        let v: Vec<f64> = line.unwrap().split(' ').map(|s| f64::from_bits(s.parse().unwrap())).collect();\n        let (plain, cons) = match v[0].to_bits() {{\n{arms}            _ => unreachable!(),\n        }};\n        writeln!(out, \"{{}}\", u8::from(plain) + 2 * u8::from(cons)).unwrap();\n    }}\n}}\n"));
     std::fs::write(dir.join("main.rs"), main).unwrap();
-    let bin = rustc_main(&dir, &["-O"]);
+    let bin = rustc_main(&dir, &["-O".to_string()]);
     for (k, subject) in subjects.iter().enumerate() {
         let program = subject.compiled.program().unwrap();
         let mut scratch = vec![0.0; program.n_regs()];

@@ -119,7 +119,7 @@ fn pipe(cmd: &str, args: &[&str], input: &str) -> String {
 }
 
 /// `dir/main.rs` compiled by rustc (warnings denied, and `flags`) into `dir/verdicts`.
-pub(crate) fn rustc_main(dir: &Path, flags: &[&str]) -> PathBuf {
+pub(crate) fn rustc_main(dir: &Path, flags: &[String]) -> PathBuf {
     let bin = dir.join("verdicts");
     let status = Command::new("rustc")
         .args(["--edition", "2021", "-D", "warnings"])
@@ -646,28 +646,16 @@ fn rustc_compiled_export_agrees_with_eval_bit_for_bit() {
             std::fs::read_to_string(dir.join(format!("f{k}.rs"))).unwrap_or_default()
         );
     }
-    let bin = dir.join("verdicts");
-    let mut rustc = Command::new("rustc");
-    rustc
-        .args(["--edition", "2021", "-D", "warnings", "-L"])
-        .arg(&dir);
+    // The binary links the rlibs compiled above.
+    let mut flags = vec!["-L".to_string(), dir.display().to_string()];
     for k in 0..distinct.len() {
-        rustc.arg("--extern").arg(format!(
+        flags.push("--extern".into());
+        flags.push(format!(
             "f{k}={}",
             dir.join(format!("libf{k}.rlib")).display()
         ));
     }
-    let status = rustc
-        .arg("-o")
-        .arg(&bin)
-        .arg(dir.join("main.rs"))
-        .status()
-        .expect("rustc runs");
-    assert!(
-        status.success(),
-        "the combined binary does not compile: see {}",
-        dir.display()
-    );
+    let bin = rustc_main(&dir, &flags);
     // Points: grid, random, exactly at and near the boundary, signed zeros.
     // (10,000 points per example, shared by its parameter points)
     let mut input = String::new();
