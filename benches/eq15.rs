@@ -101,6 +101,15 @@ fn bench(c: &mut Criterion) {
         |x, y| transcendental::is_unsafe(2.0, x, y),
         |x, y| transcendental::is_unsafe_conservative(2.0, x, y),
     );
+    // The parameter unknown to the compiler (read at run time, as from a mission file): neither
+    // function can fold its parameter-only subexpressions (`acos`, `ln` of `a`) at the call.
+    plain_vs_conservative(
+        c,
+        "transcendental_runtime_parameter_export_modes",
+        &points_in(-2.0, 14.0, -4.0, 8.0),
+        |x, y| transcendental::is_unsafe(black_box(2.0), x, y),
+        |x, y| transcendental::is_unsafe_conservative(black_box(2.0), x, y),
+    );
 }
 
 criterion_group!(benches, bench);

@@ -27,7 +27,42 @@ fn atom(rng: &mut Rng, s: f64, cx: f64, cy: f64) -> (Formula, (f64, f64)) {
         cy + s * rng.uniform(-1.0, 1.0),
     );
     let (dx, dy) = (x.clone() - num(px), y.clone() - num(py));
-    match rng.below(9) {
+    match rng.below(10) {
+        9 => {
+            // Eq. 6's notch: `(yo - g1(xo)) (yo - g2(xo)) CMP 0`, each `g` piecewise linear
+            // (a break at `px`, slopes through sqrt 3), which generated code decides by its
+            // factors' signs, each `yo - g` one affine ball per branch; sometimes times a
+            // negative number and a third factor, `xo - px` (decided unless at the break).
+            let r3 = Expr::int(3).sqrt();
+            let q = [
+                rng.uniform(-2.0, 2.0),
+                rng.uniform(-2.0, 2.0),
+                rng.uniform(-2.0, 2.0),
+            ];
+            let h = s * rng.uniform(0.1, 1.0);
+            let g = |c: f64, k1: f64, k2: f64| {
+                Expr::Piecewise(vec![
+                    (
+                        num(py + c) + num(k1) * r3.clone() * dx.clone(),
+                        Formula::rel(x.clone(), Rel::Le, num(px)),
+                    ),
+                    (
+                        num(py + c) + num(k2) * r3.clone() * dx.clone(),
+                        Formula::True,
+                    ),
+                ])
+            };
+            let mut notch = (y.clone() - g(0.0, q[0], q[1])) * (y.clone() - g(h, q[1], q[2]));
+            if rng.below(3) == 0 {
+                notch = num(-rng.uniform(0.5, 2.0)) * notch * dx.clone();
+            }
+            let w = s * rng.uniform(-1.0, 1.0);
+            let k = if w <= 0.0 { q[0] } else { q[1] };
+            (
+                Formula::rel(notch, rel, Expr::zero()),
+                (px + w, py + k * 3f64.sqrt() * w),
+            )
+        }
         8 => {
             // A line with an irrational slope (`yo CMP py + q sqrt 3 (xo - px)`, or the slope
             // on `yo` and the constant `sqrt 2`), affine in the inputs: the generated code
@@ -146,9 +181,19 @@ fn combine(rng: &mut Rng, mut atoms: Vec<Formula>) -> Formula {
     atoms.pop().unwrap_or(Formula::False)
 }
 
+/// The `f64` next to `v` upwards (`up`) or downwards (`f64::next_up` is newer than the MSRV).
+fn ulp_step(v: f64, up: bool) -> f64 {
+    if v == 0.0 {
+        let tiny = f64::from_bits(1);
+        return if up { tiny } else { -tiny };
+    }
+    let b = v.to_bits();
+    f64::from_bits(if (v > 0.0) == up { b + 1 } else { b - 1 })
+}
+
 /// A random case: a formula of 2 to 6 atoms at a scale from 1e-3 to 1e7, `per_atom` points
-/// around each atom's boundary point (itself, then within 1e-12 to 1e-6 of the scale) and 16
-/// points away.
+/// around each atom's boundary point (itself, 1 to 4 ulps off it, then within 1e-12 to 1e-6
+/// of the scale) and 16 points away.
 struct Case {
     f: Formula,
     near: Vec<(f64, f64)>,
@@ -165,6 +210,16 @@ fn case(rng: &mut Rng, per_atom: usize) -> Case {
     let mut near = Vec::new();
     for &(bx, by) in &boundary {
         for k in 0..per_atom {
+            if (1..=4).contains(&k) {
+                // Within rounding: 1 to 4 ulps off the boundary point in `yo` (where plain
+                // evaluation's verdict is often wrong), alternately above and below.
+                let mut v = by;
+                for _ in 0..k.div_ceil(2) {
+                    v = ulp_step(v, k % 2 == 0);
+                }
+                near.push((bx, v));
+                continue;
+            }
             let d = if k == 0 {
                 0.0
             } else {

@@ -78,6 +78,13 @@
 //! sum or product stays infinite or NaN); an infinite or NaN `d` or `t` is unknown. An affine
 //! atom `L CMP R` is the sign of such a ball of `R - L` (or `L - R`): [`positive`],
 //! [`nonnegative`], [`zero`], decided as the comparisons above.
+//!
+//! # Products against zero
+//! `f1 f2 ... fN CMP 0` (Eq. 6's notches `(yo - g1)(yo - g2) <= 0`) is decided by the exact
+//! signs of the factors: [`sign`] of each factor's ball is `1` or `-1` where the ball lies
+//! strictly on one side of 0, `0` for an exact zero, and their product (exact in `f64`) is the
+//! exact sign of the product, compared with 0 exactly. A factor whose ball contains 0 (and is
+//! not exactly 0) leaves the atom undecided, as the product's ball would.
 
 /// `2^-52`.
 const U: f64 = f64::EPSILON;
@@ -411,6 +418,31 @@ pub fn nonnegative(b: Ball) -> Option<bool> {
 #[inline(always)]
 pub fn zero(b: Ball) -> Option<bool> {
     nil(known(b)?)
+}
+
+/// The sign of the exact value (`1`, `-1`, or `0` for an exact zero) where the ball decides
+/// it: a product's factors' signs multiply to the product's exact sign, so `f g CMP 0` is
+/// decided by the factors alone (no rounding of the product, no bound of its error).
+///
+/// ```
+/// use corners_interval::ball::{self, Ball};
+/// assert_eq!(ball::sign(Ball::new(-2.0, 1.0)), Some(-1.0));
+/// assert_eq!(ball::sign(Ball::exact(0.0)), Some(0.0));
+/// assert_eq!(ball::sign(Ball::new(0.5, 1.0)), None);
+/// assert_eq!(ball::sign(Ball::new(1.0, 1.0)), None); // the exact value may be 0
+/// ```
+#[inline(always)]
+pub fn sign(b: Ball) -> Option<f64> {
+    let (v, e) = known(b)?;
+    if v > e {
+        Some(1.0)
+    } else if v < -e {
+        Some(-1.0)
+    } else if v == 0.0 && e == 0.0 {
+        Some(0.0)
+    } else {
+        None
+    }
 }
 
 /// `x < y` where the balls decide it.

@@ -27,7 +27,7 @@ pub(super) struct Range {
 }
 
 impl Range {
-    fn point(q: Rational) -> Range {
+    pub(super) fn point(q: Rational) -> Range {
         Range {
             lo: q.clone(),
             hi: q,
@@ -74,7 +74,7 @@ impl Form {
         }
     }
 
-    fn add(&self, o: &Form) -> Form {
+    pub(super) fn add(&self, o: &Form) -> Form {
         let mut cs = self.cs.clone();
         for (&i, c) in &o.cs {
             let sum = cs.get(&i).map_or_else(|| c.clone(), |d| d.add(c));
@@ -87,7 +87,7 @@ impl Form {
         }
     }
 
-    fn scale(&self, k: &Range) -> Form {
+    pub(super) fn scale(&self, k: &Range) -> Form {
         let mut cs: BTreeMap<usize, Range> = self.cs.iter().map(|(&i, c)| (i, c.mul(k))).collect();
         cs.retain(|_, c| !c.is_zero());
         Form {

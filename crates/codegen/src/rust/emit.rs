@@ -1,6 +1,7 @@
 //! Emitting the Rust text: formulas as `&&`/`||` chains with their `let` blocks, expressions
 //! with the fewest parentheses Rust needs, `f64` literals that round-trip.
 
+use super::affine::Range;
 use super::fold::{f64_of, lit_ball};
 use super::{EId, FId, Gen, SId};
 use crate::cost::half;
@@ -81,8 +82,12 @@ impl Gen {
                         (None, Some(y)) if self.bounds(*a).is_some() => {
                             self.exact_against(&y, r.flip(), self.bounds(*a).unwrap_or_default())
                         }
-                        (x, y) => match self.affine_rel(*a, *r, *b) {
-                            // A difference affine in the inputs: the sign of one ball.
+                        (x, y) => match self
+                            .affine_rel(*a, *r, *b)
+                            .or_else(|| self.sign_rel(*a, *r, *b, inner))
+                        {
+                            // A difference affine in the inputs: the sign of one ball; a
+                            // product against 0: the signs of its factors.
                             Some(atom) => atom,
                             None => match (x, y) {
                                 (Some(x), None) => format!(
@@ -272,7 +277,10 @@ impl Gen {
             ENode::Piecewise(bs) if self.interval() => {
                 (self.piecewise_iv(e, bs, 0, indent), P::Atom)
             }
-            ENode::Piecewise(bs) => (self.piecewise(e, bs, indent), P::Atom),
+            ENode::Piecewise(bs) => (
+                self.piecewise(e, bs, indent, &|v, ind| self.emit_at(v, ind, P::Lowest)),
+                P::Atom,
+            ),
             ENode::Root(cs, _) if self.mode.get() == Mode::Ball => {
                 let cs: Vec<String> = cs
                     .iter()
@@ -428,7 +436,15 @@ impl Gen {
         }
     }
 
-    fn piecewise(&self, e: EId, bs: &[(EId, FId)], indent: usize) -> String {
+    /// A piecewise expression as `if .. else if ..`, each branch's value `v` emitted by
+    /// `value(v, indent)`.
+    fn piecewise(
+        &self,
+        e: EId,
+        bs: &[(EId, FId)],
+        indent: usize,
+        value: &dyn Fn(EId, usize) -> String,
+    ) -> String {
         // Bindings placed at this piecewise's scope go before the `if` of their first branch.
         let p = self.p_scope.get(&e).copied();
         let mut out = String::new();
@@ -461,9 +477,9 @@ impl Gen {
                 Some(&vs) => {
                     let ids = self.bindings(Some(vs), 0);
                     if ids.is_empty() {
-                        self.emit_at(*v, ind + 1, P::Lowest)
+                        value(*v, ind + 1)
                     } else {
-                        let inner = self.emit_at(*v, ind + 2, P::Lowest);
+                        let inner = value(*v, ind + 2);
                         format!(
                             "{{\n{}{}{}\n{}}}",
                             pad(ind + 2),
@@ -473,7 +489,7 @@ impl Gen {
                         )
                     }
                 }
-                None => self.emit_at(*v, ind + 1, P::Lowest),
+                None => value(*v, ind + 1),
             };
             if matches!(self.dag.formula(*c), FNode::True) {
                 // A catch-all branch: no test, and no NaN fallback after it.
@@ -533,6 +549,9 @@ impl Gen {
     /// A sum on balls: inputs and exact numbers as `f64` operands (`Ball + f64` drops the
     /// exact operand's radius terms), the first term a ball where the second is also exact.
     fn sum_ball(&self, ts: &[EId], indent: usize) -> String {
+        if let Some(pushed) = self.sum_into_piecewise(ts, indent) {
+            return pushed;
+        }
         // The affine terms (constants, inputs and their multiples) as one ball, first.
         let (lead, ts) = match self.affine_terms(ts) {
             Some((b, rest)) => (Some(b), rest),
@@ -570,6 +589,64 @@ impl Gen {
         out
     }
 
+    /// `A ± piecewise(v_i if c_i)` on balls, with `A` affine in the inputs (as `yo` in Eq. 6's
+    /// `yo - g`), as `piecewise(A ± v_i if c_i)`: each branch whose `v_i` is affine becomes one
+    /// affine ball (one error bound instead of the branch's, the difference's and its
+    /// rounding), the others `A ± (v_i)`. `None` unless exactly one term is an unshared
+    /// piecewise (or its unshared negation) and every other term is affine.
+    fn sum_into_piecewise(&self, ts: &[EId], indent: usize) -> Option<String> {
+        let mut found: Option<(usize, EId, bool)> = None;
+        for (i, &t) in ts.iter().enumerate() {
+            let (pw, neg) = match self.dag.expr(t) {
+                ENode::Piecewise(_) => (t, false),
+                ENode::Mul(fs) if fs.len() == 2 && !self.shared[t] => match self.dag.expr(fs[0]) {
+                    ENode::Num(q) if q == &-Rational::one() => (fs[1], true),
+                    _ => continue,
+                },
+                _ => continue,
+            };
+            if !matches!(self.dag.expr(pw), ENode::Piecewise(_))
+                || self.shared[pw]
+                || self.folded(pw).is_some()
+                || found.replace((i, pw, neg)).is_some()
+            {
+                return None;
+            }
+        }
+        let (i, pw, neg) = found?;
+        let ENode::Piecewise(bs) = self.dag.expr(pw) else {
+            return None;
+        };
+        let others: Vec<EId> = ts
+            .iter()
+            .enumerate()
+            .filter_map(|(k, &t)| (k != i).then_some(t))
+            .collect();
+        let mut rest = self.affine_form(*others.first()?)?;
+        for &t in &others[1..] {
+            rest = rest.add(&self.affine_form(t)?);
+        }
+        let k = Range::point(if neg {
+            -Rational::one()
+        } else {
+            Rational::one()
+        });
+        let op = if neg { "-" } else { "+" };
+        let value = |v: EId, ind: usize| -> String {
+            let pushed = self
+                .affine_form(v)
+                .and_then(|f| self.form_ball(&rest.add(&f.scale(&k))));
+            pushed.unwrap_or_else(|| {
+                format!(
+                    "{} {op} ({})",
+                    self.sum_ball(&others, ind),
+                    bare(self.emit_at(v, ind, P::Lowest))
+                )
+            })
+        };
+        Some(self.piecewise(pw, bs, indent, &value))
+    }
+
     /// A product on balls as (negated?, magnitude, an exact `f64`?): exact factors as `f64`
     /// operands, the first factor a ball where the second is also exact.
     fn product_ball(&self, fs: &[EId], indent: usize) -> (bool, String, bool) {
@@ -601,6 +678,44 @@ impl Gen {
         }
         let body: Vec<String> = parts.into_iter().map(|(p, _)| p).collect();
         (neg, body.join(" * "), false)
+    }
+
+    /// `f1 ... fN REL 0` (or `0 REL f1 ... fN`) on balls as the product of the factors'
+    /// exact signs (`corners_interval::ball::sign`, "Products against zero"), compared with 0:
+    /// no rounding of the product and no bound of its error. `None` unless one side is the
+    /// number 0 and the other an unshared product of at least two factors that are not numbers.
+    fn sign_rel(&self, a: EId, r: Rel, b: EId, indent: usize) -> Option<String> {
+        let is_zero = |e: EId| matches!(self.dag.expr(e), ENode::Num(q) if q.is_zero());
+        let (p, r) = if is_zero(b) {
+            (a, r)
+        } else if is_zero(a) {
+            (b, r.flip())
+        } else {
+            return None;
+        };
+        let ENode::Mul(fs) = self.dag.expr(p) else {
+            return None;
+        };
+        let numbers = fs
+            .iter()
+            .filter(|&&f| matches!(self.dag.expr(f), ENode::Num(_)))
+            .count();
+        if self.shared[p] || self.folded(p).is_some() || fs.len() - numbers < 2 {
+            return None;
+        }
+        let mut parts = Vec::new();
+        for &f in fs {
+            match self.dag.expr(f) {
+                ENode::Num(q) if q.is_negative() => parts.push("-1e0".to_string()),
+                ENode::Num(q) if q.is_zero() => parts.push("0e0".to_string()),
+                ENode::Num(_) => {}
+                _ => parts.push(format!(
+                    "{IV}ball::sign({})?",
+                    bare(self.emit_at(f, indent, P::Lowest))
+                )),
+            }
+        }
+        Some(format!("{} {} 0e0", parts.join(" * "), rel_op(r)))
     }
 
     /// The bounds of a constant subexpression's enclosure (finite, defined), for comparing an
