@@ -1,5 +1,6 @@
-//! Exact real roots of polynomials with rational coefficients: Sturm sequences in rational
-//! arithmetic isolate each real root in an open interval with rational ends; rational roots
+//! Exact real roots of polynomials with rational coefficients: Sturm sequences (each member
+//! scaled to coprime integer coefficients, evaluated on integers) isolate each real root in an
+//! open interval with rational ends; rational roots
 //! are found exactly (rational root theorem), the others stay exact as real algebraic roots.
 //!
 //! Sturm's theorem: for a square-free `p` with Sturm chain `p0 = p, p1 = p', p_{k+1} =
@@ -34,9 +35,62 @@ fn trim(mut p: Poly) -> Poly {
     p
 }
 
-/// `p(x)`, exactly (Horner).
+/// `p(x)`, exactly (Horner; for integer coefficients on the integers of [`homogeneous`], one
+/// reduction at the end instead of one per step).
 pub fn eval(p: &[Rational], x: &Rational) -> Rational {
-    p.iter().rev().fold(Rational::zero(), |acc, c| acc * x + c)
+    match homogeneous(p, x) {
+        Some((n, d)) => Rational::new(n, d),
+        None => p.iter().rev().fold(Rational::zero(), |acc, c| acc * x + c),
+    }
+}
+
+/// For integer coefficients `c_k` and `x = a/b` (`b > 0`, lowest terms, as `Rational` keeps
+/// it): `(sum c_k a^k b^(n-k), b^n)`, so `p(x)` is their quotient and has the sign of the first
+/// (Horner on integers: no greatest common divisor on the way).
+fn homogeneous(p: &[Rational], x: &Rational) -> Option<(BigInt, BigInt)> {
+    if !p.iter().all(Rational::is_integer) {
+        return None;
+    }
+    let (a, b) = (x.numer(), x.denom());
+    let mut acc = BigInt::zero();
+    let mut pow = BigInt::one();
+    for (i, c) in p.iter().rev().enumerate() {
+        if i > 0 {
+            pow *= b;
+        }
+        acc = acc * a + c.numer() * &pow;
+    }
+    Some((acc, pow))
+}
+
+/// The sign of `p(x)` (`-1`, `0`, `1`), exactly.
+fn sign_at(p: &[Rational], x: &Rational) -> i8 {
+    let v = match homogeneous(p, x) {
+        Some((n, _)) => n.signum(),
+        None => eval(p, x).numer().signum(),
+    };
+    if v.is_positive() {
+        1
+    } else if v.is_negative() {
+        -1
+    } else {
+        0
+    }
+}
+
+/// `p` times a positive rational: integer coefficients without a common factor (a Sturm chain
+/// keeps its sign variations, a remainder sequence its greatest common divisor up to a
+/// constant, and the coefficients stop growing as rational remainders do).
+fn content_free(p: Poly) -> Poly {
+    let lcm = p.iter().fold(BigInt::one(), |l, c| l.lcm(c.denom()));
+    let ints: Vec<BigInt> = p.iter().map(|c| (c * &lcm).to_integer()).collect();
+    let g = ints.iter().fold(BigInt::zero(), |g, c| g.gcd(c)).abs();
+    if g.is_zero() {
+        return p;
+    }
+    ints.into_iter()
+        .map(|c| Rational::from_integer(c / &g))
+        .collect()
 }
 
 fn derivative(p: &[Rational]) -> Poly {
@@ -73,7 +127,7 @@ fn gcd(a: &[Rational], b: &[Rational]) -> Poly {
     while !b.is_empty() {
         let (_, r) = div_rem(&a, &b);
         a = b;
-        b = r;
+        b = content_free(r);
     }
     a
 }
@@ -90,26 +144,24 @@ pub fn square_free(p: &[Rational]) -> Poly {
 
 /// `p` scaled to integer coefficients with no common factor and a positive leading one.
 pub fn primitive(p: &[Rational]) -> Poly {
-    let p = trim(p.to_vec());
-    let Some(lead) = p.last() else { return p };
-    let lcm = p.iter().fold(BigInt::one(), |l, c| l.lcm(c.denom()));
-    let ints: Vec<BigInt> = p.iter().map(|c| (c * &lcm).to_integer()).collect();
-    let g = ints.iter().fold(BigInt::zero(), |g, c| g.gcd(c));
-    let g = if lead.is_negative() { -g } else { g };
-    ints.into_iter()
-        .map(|c| Rational::from_integer(c / &g))
-        .collect()
+    let p = content_free(trim(p.to_vec()));
+    if p.last().is_some_and(Signed::is_negative) {
+        p.into_iter().map(|c| -c).collect()
+    } else {
+        p
+    }
 }
 
 fn sturm_chain(p: &[Rational]) -> Vec<Poly> {
-    let mut chain = vec![p.to_vec(), derivative(p)];
+    // Each member scaled by a positive number ([`content_free`]): the same sign variations.
+    let mut chain = vec![p.to_vec(), content_free(derivative(p))];
     while chain.last().is_some_and(|q| q.len() > 1) {
         let n = chain.len();
         let (_, r) = div_rem(&chain[n - 2], &chain[n - 1]);
         if r.is_empty() {
             break;
         }
-        chain.push(r.into_iter().map(|c| -c).collect());
+        chain.push(content_free(r.into_iter().map(|c| -c).collect()));
     }
     chain
 }
@@ -117,9 +169,9 @@ fn sturm_chain(p: &[Rational]) -> Vec<Poly> {
 fn variations(chain: &[Poly], x: &Rational) -> usize {
     let signs: Vec<bool> = chain
         .iter()
-        .map(|q| eval(q, x))
-        .filter(|v| !v.is_zero())
-        .map(|v| v.is_positive())
+        .map(|q| sign_at(q, x))
+        .filter(|&v| v != 0)
+        .map(|v| v > 0)
         .collect();
     signs.windows(2).filter(|w| w[0] != w[1]).count()
 }
@@ -139,7 +191,7 @@ fn split_point(p: &[Rational], lo: &Rational, hi: &Rational) -> Rational {
     let two = Rational::from_integer(BigInt::from(2));
     let mut k = BigInt::from(3);
     let mut m = (lo + hi) / &two;
-    while eval(p, &m).is_zero() {
+    while sign_at(p, &m) == 0 {
         // (lo + hi)/2 + (hi - lo)/k for k = 3, 5, 9, ...: finitely many roots, so this ends.
         m = (lo + hi) / &two + (hi - lo) / Rational::from_integer(k.clone());
         k = k * 2 - 1;
@@ -180,7 +232,7 @@ pub fn real_roots(p: &[Rational]) -> Vec<RootInterval> {
 pub fn odd_roots(p: &[Rational]) -> Vec<RootInterval> {
     real_roots(p)
         .into_iter()
-        .filter(|r| eval(p, &r.lo).is_positive() != eval(p, &r.hi).is_positive())
+        .filter(|r| (sign_at(p, &r.lo) > 0) != (sign_at(p, &r.hi) > 0))
         .collect()
 }
 
@@ -195,10 +247,10 @@ pub fn narrow(p: &[Rational], r: &RootInterval, bits: u32) -> (Rational, Rationa
     let (mut lo, mut hi) = (r.lo.clone(), r.hi.clone());
     let scale = Rational::one() + lo.abs().max(hi.abs());
     let width = scale / Rational::from_integer(BigInt::one() << bits);
-    let lo_positive = eval(&sqf, &lo).is_positive();
+    let lo_positive = sign_at(&sqf, &lo) > 0;
     while &hi - &lo > width {
         let m = split_point(&sqf, &lo, &hi);
-        if eval(&sqf, &m).is_positive() == lo_positive {
+        if (sign_at(&sqf, &m) > 0) == lo_positive {
             lo = m;
         } else {
             hi = m;
@@ -242,10 +294,10 @@ fn refine_rational(p: &[Rational], mut lo: Rational, mut hi: Rational) -> RootIn
     let lead = p[p.len() - 1].numer().abs();
     if let Some(ds) = divisors(&lead) {
         let width = Rational::new(BigInt::one(), lead.clone() * 2);
-        let lo_positive = eval(p, &lo).is_positive();
+        let lo_positive = sign_at(p, &lo) > 0;
         while &hi - &lo >= width {
             let m = split_point(p, &lo, &hi);
-            if eval(p, &m).is_positive() == lo_positive {
+            if (sign_at(p, &m) > 0) == lo_positive {
                 lo = m;
             } else {
                 hi = m;
@@ -255,7 +307,7 @@ fn refine_rational(p: &[Rational], mut lo: Rational, mut hi: Rational) -> RootIn
             let b = Rational::from_integer(b);
             let a = (&lo * &b).ceil();
             let q = a / &b;
-            if q > lo && q < hi && eval(p, &q).is_zero() {
+            if q > lo && q < hi && sign_at(p, &q) == 0 {
                 return RootInterval {
                     lo,
                     hi,
