@@ -35,7 +35,7 @@ fn trim(mut p: Poly) -> Poly {
     p
 }
 
-/// `p(x)`, exactly (Horner; for integer coefficients on the integers of [`homogeneous`], one
+/// `p(x)`, exactly (Horner; for integer coefficients on integers, `homogeneous`, with one
 /// reduction at the end instead of one per step).
 pub fn eval(p: &[Rational], x: &Rational) -> Rational {
     match homogeneous(p, x) {
