@@ -5,8 +5,9 @@
 //! irrational constants and lines with irrational coefficients (affine atoms) at scales from
 //! 1e-3 to 1e7: within
 //! 1e-12 to 1e-6 (relative) of each atom's boundary it is never "safe" where the exact verdict
-//! is "unsafe" (nor where plain evaluation is), and away from the boundaries it is plain
-//! evaluation's verdict.
+//! is "unsafe" (nor where plain evaluation is), away from the boundaries it is plain
+//! evaluation's verdict, and at points with an infinite or NaN coordinate (no exact verdict)
+//! it is never "safe" where plain evaluation is "unsafe".
 
 use super::rng::Rng;
 use corners::compile::compile;
@@ -31,7 +32,7 @@ fn atom(rng: &mut Rng, s: f64, cx: f64, cy: f64) -> (Formula, (f64, f64)) {
         9 => {
             // Eq. 6's notch: `(yo - g1(xo)) (yo - g2(xo)) CMP 0`, each `g` piecewise linear
             // (a break at `px`, slopes through sqrt 3), which generated code decides by its
-            // factors' signs, each `yo - g` one affine ball per branch; sometimes times a
+            // factors' signs, each `yo - g` (or `g - yo`) one affine ball per branch; sometimes times a
             // negative number and a third factor, `xo - px` (decided unless at the break).
             let r3 = Expr::int(3).sqrt();
             let q = [
@@ -52,7 +53,13 @@ fn atom(rng: &mut Rng, s: f64, cx: f64, cy: f64) -> (Formula, (f64, f64)) {
                     ),
                 ])
             };
-            let mut notch = (y.clone() - g(0.0, q[0], q[1])) * (y.clone() - g(h, q[1], q[2]));
+            // The first factor sometimes as `g - yo` (the piecewise first, `yo` negated).
+            let first = if rng.below(2) == 0 {
+                y.clone() - g(0.0, q[0], q[1])
+            } else {
+                g(0.0, q[0], q[1]) - y.clone()
+            };
+            let mut notch = first * (y.clone() - g(h, q[1], q[2]));
             if rng.below(3) == 0 {
                 notch = num(-rng.uniform(0.5, 2.0)) * notch * dx.clone();
             }
@@ -240,6 +247,39 @@ fn case(rng: &mut Rng, per_atom: usize) -> Case {
     Case { f, near, away }
 }
 
+/// Points with an infinite or NaN coordinate (beside a coordinate 0, ±1 or the case's first
+/// near point), which have no exact verdict: there conservative evaluation is never "safe"
+/// where plain evaluation is "unsafe".
+fn non_finite(c: &Case) -> Vec<(f64, f64)> {
+    let (bx, by) = c.near.first().copied().unwrap_or((0.0, 0.0));
+    let mut pts = Vec::new();
+    for odd in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+        for other in [0.0, -0.0, 1.0, -1.0, bx, by] {
+            pts.push((odd, other));
+            pts.push((other, odd));
+        }
+    }
+    pts
+}
+
+/// Products of bare inputs (each factor an exact ball of radius 0) against 0, one atom per
+/// formula (a product two atoms share is bound once and compared as a ball):
+/// `!(xo yo <= 0)` and `xo yo != 0`, which `inf * 0 = NaN` makes plain evaluation call unsafe.
+fn products_of_inputs() -> Vec<Case> {
+    let p = Expr::sym("xo") * Expr::sym("yo");
+    [
+        Formula::not(Formula::rel(p.clone(), Rel::Le, Expr::int(0))),
+        Formula::rel(p, Rel::Ne, Expr::int(0)),
+    ]
+    .into_iter()
+    .map(|f| Case {
+        f,
+        near: vec![(0.0, 0.0), (1.0, 0.0), (0.0, -1.0), (2.0, 3.0)],
+        away: Vec::new(),
+    })
+    .collect()
+}
+
 /// What the near and away points of the cases showed: the counts the tests bound.
 #[derive(Default)]
 struct Tally {
@@ -248,6 +288,7 @@ struct Tally {
     certified_safe: usize,
     away: usize,
     away_differ: usize,
+    non_finite: usize,
 }
 
 impl Tally {
@@ -272,11 +313,27 @@ impl Tally {
         );
     }
 
+    /// One point with a non-finite coordinate: `cons` is never safe where `plain` is unsafe.
+    fn non_finite(&mut self, what: &str, c: &Case, (x, y): (f64, f64), plain: bool, cons: bool) {
+        self.non_finite += 1;
+        assert!(
+            cons || !plain,
+            "{what}: conservative safe where plain evaluation is unsafe at ({x:?}, {y:?})\n\
+             formula: {}",
+            c.f
+        );
+    }
+
     fn finish(&self, what: &str) {
         println!(
             "{what}: near the boundary: {} points, {} exactly unsafe, {} certified safe; away: \
-             {} of {} differ from plain evaluation",
-            self.near, self.exact_unsafe, self.certified_safe, self.away_differ, self.away
+             {} of {} differ from plain evaluation; {} non-finite points",
+            self.near,
+            self.exact_unsafe,
+            self.certified_safe,
+            self.away_differ,
+            self.away,
+            self.non_finite
         );
         assert!(
             self.exact_unsafe * 5 >= self.near,
@@ -299,8 +356,13 @@ impl Tally {
 fn certified_safe_is_exactly_safe_at_extreme_scales() {
     let mut rng = Rng(0x00c0_ffee_5eed_0011);
     let mut tally = Tally::default();
-    for k in 0..400 {
-        let c = case(&mut rng, 8);
+    let mut products = products_of_inputs().into_iter();
+    for k in 0..402 {
+        let c = if k < 400 {
+            case(&mut rng, 8)
+        } else {
+            products.next().expect("two product cases")
+        };
         let compiled = compile(&c.f, &[]).unwrap();
         let program = compiled.program().unwrap();
         let mut scratch = vec![0.0; program.n_regs()];
@@ -322,6 +384,11 @@ fn certified_safe_is_exactly_safe_at_extreme_scales() {
             tally.away += 1;
             tally.away_differ += usize::from(plain != cons);
         }
+        for (x, y) in non_finite(&c) {
+            let (plain, cons) = both(x, y);
+            let what = format!("program, case {k}");
+            tally.non_finite(&what, &c, (x, y), plain != Ok(false), cons != Ok(false));
+        }
     }
     tally.finish("program");
 }
@@ -332,7 +399,8 @@ fn certified_safe_is_exactly_safe_at_extreme_scales() {
 #[test]
 fn generated_conservative_safe_is_exactly_safe_at_extreme_scales() {
     let mut rng = Rng(0x00c0_ffee_5eed_0022);
-    let cases: Vec<Case> = (0..100).map(|_| case(&mut rng, 32)).collect();
+    let mut cases: Vec<Case> = (0..100).map(|_| case(&mut rng, 32)).collect();
+    cases.extend(products_of_inputs());
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("certify_rustc");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("a scratch directory");
@@ -359,10 +427,10 @@ fn generated_conservative_safe_is_exactly_safe_at_extreme_scales() {
     let mut input = String::new();
     let mut points = Vec::new();
     for (k, c) in cases.iter().enumerate() {
-        for (near, pts) in [(true, &c.near), (false, &c.away)] {
-            for &(x, y) in pts {
+        for (kind, pts) in [(0, c.near.clone()), (1, c.away.clone()), (2, non_finite(c))] {
+            for (x, y) in pts {
                 input.push_str(&format!("{k} {} {}\n", x.to_bits(), y.to_bits()));
-                points.push((k, near, x, y));
+                points.push((k, kind, x, y));
             }
         }
     }
@@ -385,13 +453,16 @@ fn generated_conservative_safe_is_exactly_safe_at_extreme_scales() {
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines.len(), points.len());
     let mut tally = Tally::default();
-    for (&(k, near, x, y), line) in points.iter().zip(lines) {
+    for (&(k, kind, x, y), line) in points.iter().zip(lines) {
         let (plain, cons) = (line.starts_with("true"), line.ends_with("true"));
-        if near {
-            tally.near(&format!("export, case {k}"), &cases[k], (x, y), plain, cons);
-        } else {
-            tally.away += 1;
-            tally.away_differ += usize::from(plain != cons);
+        let what = format!("export, case {k}");
+        match kind {
+            0 => tally.near(&what, &cases[k], (x, y), plain, cons),
+            1 => {
+                tally.away += 1;
+                tally.away_differ += usize::from(plain != cons);
+            }
+            _ => tally.non_finite(&what, &cases[k], (x, y), plain, cons),
         }
     }
     tally.finish("export");

@@ -430,10 +430,16 @@ pub fn zero(b: Ball) -> Option<bool> {
 /// assert_eq!(ball::sign(Ball::exact(0.0)), Some(0.0));
 /// assert_eq!(ball::sign(Ball::new(0.5, 1.0)), None);
 /// assert_eq!(ball::sign(Ball::new(1.0, 1.0)), None); // the exact value may be 0
+/// assert_eq!(ball::sign(Ball::exact(f64::INFINITY)), None); // no real sign
 /// ```
 #[inline(always)]
 pub fn sign(b: Ball) -> Option<f64> {
     let (v, e) = known(b)?;
+    // An exact input's ball (`Ball::exact(x)`, radius 0) may hold an infinite value, whose
+    // sign is no real number's: `inf * 0` is NaN, not 0, so it stays undecided.
+    if !v.is_finite() {
+        return None;
+    }
     if v > e {
         Some(1.0)
     } else if v < -e {

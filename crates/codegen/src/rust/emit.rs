@@ -605,10 +605,11 @@ impl Gen {
                 },
                 _ => continue,
             };
-            if !matches!(self.dag.expr(pw), ENode::Piecewise(_))
-                || self.shared[pw]
-                || self.folded(pw).is_some()
-                || found.replace((i, pw, neg)).is_some()
+            // `-1 * yo` (as in `g - yo`) is an affine term, not the piecewise one.
+            if !matches!(self.dag.expr(pw), ENode::Piecewise(_)) {
+                continue;
+            }
+            if self.shared[pw] || self.folded(pw).is_some() || found.replace((i, pw, neg)).is_some()
             {
                 return None;
             }

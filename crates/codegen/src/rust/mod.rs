@@ -56,7 +56,9 @@
 //!    same arithmetic, and emitted as literals.
 //!
 //! Away from the boundary (and from domain edges, poles and transition points `root_k`, which
-//! step 3 encloses) step 1 decides and the verdict is `is_unsafe`'s. Cost: see BENCHMARKS.md ("is_unsafe_conservative
+//! step 3 encloses) step 1 decides and the verdict is `is_unsafe`'s. At an infinite or NaN
+//! argument (no real point, so no exact verdict) step 1 decides an atom reading it only as
+//! `is_unsafe` does (inputs compared as `f64`) and otherwise leaves it undecided. Cost: see BENCHMARKS.md ("is_unsafe_conservative
 //! against is_unsafe").
 //!
 //! A symbol that is neither a parameter nor `xo`/`yo` makes the module fail to compile with a
