@@ -436,13 +436,10 @@ pub fn zero(b: Ball) -> Option<bool> {
 pub fn sign(b: Ball) -> Option<f64> {
     let (v, e) = known(b)?;
     // An exact input's ball (`Ball::exact(x)`, radius 0) may hold an infinite value, whose
-    // sign is no real number's: `inf * 0` is NaN, not 0, so it stays undecided.
-    if !v.is_finite() {
-        return None;
-    }
-    if v > e {
+    // sign is no real number's (`inf * 0` is NaN, not 0): it stays undecided.
+    if v > e && v < UNKNOWN {
         Some(1.0)
-    } else if v < -e {
+    } else if v < -e && v > -UNKNOWN {
         Some(-1.0)
     } else if v == 0.0 && e == 0.0 {
         Some(0.0)

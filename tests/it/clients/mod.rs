@@ -431,14 +431,15 @@ fn mathics_agrees_with_eval() {
     // interpreter: a point costs about 0.1 s plus 0.03 s per kB of module (measured: 85 kB
     // trig_symbolic 2.3 s a point), so a small module gets SMALL_POINTS points and an example's
     // points shrink with its module past SMALL_MODULE (SMALL_POINTS * SMALL_MODULE / size, at
-    // least MIN_POINTS), which keeps the suite in proportion (about 3 minutes on CI's 2 cores);
+    // least MIN_POINTS), which keeps the suite in proportion (4 minutes, 400 CPU-s, on CI's 2
+    // cores; 100 and 24 points took 5 1/2 minutes, 527 CPU-s, a quarter of CI's time);
     // SymPy (>= 1000) and rustc (>= 10,000) carry the volume.
     // A module past HUGE_MODULE gets one point per parameter point, one evaluation each
     // (batches of such modules pass Mathics3's $IterationLimit). The symbolic quartic's corpus
     // cases are left to the other clients: its example runs here (root helpers included).
     const SMALL_MODULE: usize = 8_000;
-    const SMALL_POINTS: usize = 100;
-    const MIN_POINTS: usize = 24;
+    const SMALL_POINTS: usize = 60;
+    const MIN_POINTS: usize = 15;
     const HUGE_MODULE: usize = 100_000;
     const HUGE_POINTS: usize = corpus::PARAMETER_POINTS;
     let chosen: Vec<&Case> = cases()
