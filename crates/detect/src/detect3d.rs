@@ -279,11 +279,8 @@ impl<'a> Polygon3d<'a> {
         }
         let (a, b) = (w.lo, w.hi);
         Ok(match self.same {
-            Some(vel) => same_2d_core(self.poly, s, v - vel, a, b, self.buff, true),
-            None => {
-                let p = self.frame().at(a);
-                diff_2d_core(&p, s.linear(v, a), v, b - a, self.f, self.buff, true)
-            }
+            Some(vel) => same_2d_core(self.poly, s, v, vel, a, b, self.buff, true),
+            None => diff_2d_core(&self.frame().at(a), s, v, b, self.f, self.buff, true),
         })
     }
 
@@ -301,7 +298,7 @@ impl<'a> Polygon3d<'a> {
             return Ok(true);
         }
         Ok(match self.same {
-            Some(vel) => same_2d_core(self.poly, s, v - vel, 0.0, t, self.buff, false),
+            Some(vel) => same_2d_core(self.poly, s, v, vel, 0.0, t, self.buff, false),
             None => diff_2d_core(&self.frame(), s, v, t, self.f, self.buff, false),
         })
     }
@@ -318,7 +315,7 @@ pub(crate) fn sweep_defect(poly: &[Vect2], vels: &[Vect2], horizon: f64, f: f64)
                 continue;
             }
             if edge_detect_raw(
-                horizon, poly[i], vels[i], poly[e], poly[j], vels[e], vels[j], f,
+                0.0, horizon, poly[i], vels[i], poly[e], poly[j], vels[e], vels[j], f,
             ) {
                 return Some(Defect::SweepsEdge { vertex: i, edge: e });
             }
@@ -363,10 +360,13 @@ pub fn warping_defect(
 ///
 /// Step 1 computes the altitude window `[a, b]` ([`altitude_window`]); step 2 runs
 /// `detect_same_2D` on `[a, b]` when every vertex has the same velocity (compared exactly),
-/// and `detect_diff_2D` re-based at `a` with horizon `b − a` otherwise.
+/// and `detect_diff_2D` over `[a, b]` otherwise: the state at `a` classified on the rounded
+/// positions at `a` with a buffer at least their rounding bound, every edge swept by
+/// `edge_detect` from the exact data at time 0 over `[a, b]` (never from rounded re-based
+/// positions).
 ///
-/// **Conservative** (no missed detection), as the 2D detector it picks; the vertical part is
-/// exact up to an outward rounding bound. Before detecting, the polygon is checked as
+/// **Conservative** (no missed detection), in floating point too, as the 2D detector it picks;
+/// the vertical part is exact up to an outward rounding bound. Before detecting, the polygon is checked as
 /// [`Polygon3d::new`] does, with horizon `T`: a polygon that is clockwise or not well formed
 /// at time 0 is an error, never a silent answer. A warping polygon that may stop being simple
 /// later gets a sound answer all the same (its defect: [`warping_defect`], or

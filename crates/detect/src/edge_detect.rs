@@ -34,8 +34,9 @@ fn four_sets_meet(s: &[[Interval; 2]; 4]) -> bool {
 /// The core of `edge_detect_simp` on tracked inputs (see [`Tr`]): the four sets of Sec. II.I,
 /// each the nonnegative set of a quadratic whose coefficients are widened upward by their
 /// rounding bound, then taken as a superset (see [`nonneg_superset`]). Every set contains its
-/// exact counterpart, so their meeting is never missed.
-fn simp_core(t: f64, ww: TrV, vv: TrV, aa: TrV, bb: TrV, f: f64) -> bool {
+/// exact counterpart, so their meeting is never missed; only meetings in `[from, t]` count
+/// (each set clipped to it: a superset of the exact set's part there).
+fn simp_core(from: f64, t: f64, ww: TrV, vv: TrV, aa: TrV, bb: TrV, f: f64) -> bool {
     // |aa + t·bb|² = an·t² + bn·t + cn (bn = 2·aa·bb: doubling is exact).
     let ab = aa.dot(bb);
     let n = [
@@ -57,7 +58,9 @@ fn simp_core(t: f64, ww: TrV, vv: TrV, aa: TrV, bb: TrV, f: f64) -> bool {
             let z = if sign > 0.0 { x + y } else { x - y };
             z.upper(g)
         };
-        nonneg_superset(c(0), c(1), c(2), t)
+        let [i1, i2] = nonneg_superset(c(0), c(1), c(2), t);
+        let win = Interval::new(from, t);
+        [i1.intersect(win), i2.intersect(win)]
     };
     // The four dot_nn sets of Sec. II.I, each the union of its two dot_nn_lin intervals:
     // F|a|² ± perpendicular ≥ 0 (the selective ones, first) and (1+F)|a|² ± along ≥ 0.
@@ -84,7 +87,7 @@ pub(crate) fn edge_detect_simp_raw(
     f: f64,
 ) -> bool {
     let l = TrV::leaf;
-    simp_core(t, l(ww), l(vv), l(aa), l(bb), f)
+    simp_core(0.0, t, l(ww), l(vv), l(aa), l(bb), f)
 }
 
 /// `edge_detect_simp(T, ww, vv, aa, bb, F)` (Sec. II.I, Eq. 1): is there `t ∈ [0, T]` with
@@ -129,10 +132,14 @@ fn disjoint(lo1: f64, hi1: f64, lo2: f64, hi2: f64, m: f64) -> bool {
     hi1 < lo2 - m || lo1 > hi2 + m
 }
 
-/// `edge_detect` without input checks; see [`edge_detect`].
+/// `edge_detect` over the window `[from, t]` (`0 <= from <= t`) of the same motions, given at
+/// time 0: the point and the edge are never re-based at `from` (which would round their
+/// positions), and only contacts in the window count; `from = 0` is [`edge_detect`] without
+/// its input checks.
 #[allow(clippy::too_many_arguments)]
 #[inline]
 pub(crate) fn edge_detect_raw(
+    from: f64,
     t: f64,
     s: Vect2,
     v: Vect2,
@@ -174,7 +181,7 @@ pub(crate) fn edge_detect_raw(
     let (tpi, tpj, tvi, tvj) = (l(pi), l(pj), l(vi), l(vj));
     let ww = ts.sub(tpi).add(ts.sub(tpj));
     let vv = tv.sub(tvi).add(tv.sub(tvj));
-    simp_core(t, ww, vv, tpj.sub(tpi), tvj.sub(tvi), f)
+    simp_core(from, t, ww, vv, tpj.sub(tpi), tvj.sub(tvi), f)
 }
 
 /// `edge_detect(T, s, v, p_i, p_j, v_i, v_j, F)` (Sec. II.I, Eq. 2): may the point `s + t·v`
@@ -218,5 +225,5 @@ pub fn edge_detect(
         (vj, "vj"),
     ])?;
     check_fraction(f)?;
-    Ok(edge_detect_raw(t, s, v, pi, pj, vi, vj, f))
+    Ok(edge_detect_raw(0.0, t, s, v, pi, pj, vi, vj, f))
 }

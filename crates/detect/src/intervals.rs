@@ -11,16 +11,13 @@
 use crate::dot_nn::{dot_coefficients_tr, nonneg_superset, Tr, TrV};
 use crate::edge_detect::edge_detect_raw;
 use crate::error::{check_time, DetectError};
-use crate::exact::U;
 use crate::polygon::{classify, Containment, Frame};
+use crate::position::{max_coord, position_error};
 use crate::{Interval, IntervalList, Polygon3d, Vect2};
 
 /// At most this many disjoint intervals hold the contact times of one edge (the intersection
 /// of four sets of at most two intervals each has at most five).
 const CONTACT_CAP: usize = 8;
-
-/// `2^-1000`: an absolute allowance for underflow in the position bound below.
-const TINY: f64 = 9.332636185032189e-302;
 
 /// `a − b` as a tracked value: `fl(a − b) = (a − b)(1 + δ)`, `|δ| ≤ u`, with no underflow
 /// (a difference that small is exact), so its magnitude is that of the rounded difference and
@@ -179,21 +176,6 @@ impl Uncertain {
     }
 }
 
-/// A bound on how far the rounded positions `fl(p + fl(t·v))` of the point and of any vertex
-/// at time `t` may be from the exact ones, added together: each coordinate is off by at most
-/// `u·(|p| + 2.01·t·|v|)` (two roundings), a vector by `√2` times that; `4u` covers both
-/// `√2` and the rounding of this bound itself. Underflow adds at most `TINY` per product.
-#[inline]
-fn position_error(m: f64, sv: f64, t: f64) -> f64 {
-    4.0 * U * (m + 2.01 * t * sv) + 4.0 * TINY
-}
-
-/// The largest coordinate, in magnitude, of the points of `it`.
-#[inline]
-fn max_coord(it: impl Iterator<Item = Vect2>) -> f64 {
-    it.fold(0.0, |m: f64, p| m.max(p.x.abs()).max(p.y.abs()))
-}
-
 impl Polygon3d<'_> {
     /// The conflict intervals on this polygon; see [`conflict_intervals`].
     pub fn conflict_intervals<const N: usize>(
@@ -222,7 +204,7 @@ impl Polygon3d<'_> {
         for e in 0..n {
             let j = if e + 1 == n { 0 } else { e + 1 };
             let (pe, pj) = (p.poly[e], p.poly[j]);
-            if !edge_detect_raw(b, s, v, pe, pj, p.vel(e), p.vel(j), f) {
+            if !edge_detect_raw(0.0, b, s, v, pe, pj, p.vel(e), p.vel(j), f) {
                 continue;
             }
             let (c, len) = contacts(&p, e, s, v, a, b);

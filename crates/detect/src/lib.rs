@@ -35,6 +35,7 @@ mod error;
 mod exact;
 mod intervals;
 mod polygon;
+mod position;
 pub mod program;
 mod quad;
 mod time_interval;

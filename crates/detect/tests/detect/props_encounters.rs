@@ -113,3 +113,72 @@ proptest! {
         prop_assert_eq!(p.detect_3d(x.t, x.s, x.v, 0.0, 0.0), Ok(true));
     }
 }
+
+prop_compose! {
+    /// An encounter whose exact relative path touches vertex `i` at `t* = 1` and nothing else
+    /// near it (a supporting line there: the direction between its two edges), far from the
+    /// origin (coordinates 4e6..1e7) with BUFF = 1e-9, where the rounding of every position a
+    /// detector computes (`s + t·(v − vel)`, a vertex at the window's start) is as large as
+    /// BUFF. Vertex `i` at `t = 1` and the point at `t = 1` are one `f64` (each velocity a
+    /// difference that Sterbenz's lemma makes exact; `witnessed` checks it in integers). The
+    /// aircraft may enter the altitude slab at `a` in `[0, 0.9]`, so the warping polygon is
+    /// classified at `a > 0`.
+    fn vertex_graze()(
+        n in 3usize..=8, cx in 4e6f64..1e7, cy in 4e6f64..1e7, neg in (any::<bool>(), any::<bool>()),
+        r in mag(0.0, 3.0), rot in 0.0..std::f64::consts::TAU,
+        rad in proptest::collection::vec(0.97f64..1.0, 8),
+        warp in any::<bool>(), w in proptest::collection::vec((dir(), 0.0f64..1.0), 8),
+        vc in (dir(), mag(-2.0, 3.0)), i in 0usize..8, k in mag(-1.0, 3.0),
+        tail in mag(-6.0, 0.0), a in 0.0f64..0.9,
+    ) -> (Encounter, f64, f64) {
+        let c = Vect2::new(if neg.0 { -cx } else { cx }, if neg.1 { -cy } else { cy });
+        let poly: Vec<Vect2> = (0..n)
+            .map(|j| {
+                let t = rot + std::f64::consts::TAU * j as f64 / n as f64;
+                c + (r * rad[j]) * Vect2::new(t.cos(), t.sin())
+            })
+            .collect();
+        let i = i % n;
+        let vc = vc.1 * vc.0;
+        let mut vels: Vec<Vect2> = (0..n)
+            .map(|j| if warp { vc + (0.01 * r * w[j].1) * w[j].0 } else { vc })
+            .collect();
+        // Vertex i's velocity made so that its position at t = 1 is exactly an f64 (for one
+        // velocity, every vertex gets it: the polygon stays rigid).
+        let exact_vel = (poly[i] + vels[i]) - poly[i];
+        if warp {
+            vels[i] = exact_vel;
+        } else {
+            vels = vec![exact_vel; n];
+        }
+        let at: Vec<Vect2> = poly.iter().zip(&vels).map(|(p, v)| p.linear(*v, 1.0)).collect();
+        let v1 = at[i];
+        let unit = |d: Vect2| (1.0 / d.sqv().sqrt()) * d;
+        let d = unit(v1 - at[(i + n - 1) % n]) + unit(at[(i + 1) % n] - v1);
+        let v = vels[i] + k * d;
+        let s = v1 - v;
+        let v = v1 - s;
+        let t = 1.0 + tail;
+        let vz = 2.0 / (t + 1.0);
+        let sz = -1.0 - a * vz;
+        (Encounter { poly, vels, s, v, t, ts: 1.0, buff: 1e-9, f: 1e-3 }, sz, vz)
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { max_global_rejects: 4 * cases(20_000), ..ProptestConfig::with_cases(cases(20_000)) })]
+
+    /// 20,000 vertex-touching encounters at 1e7 with BUFF = 1e-9 (see `vertex_graze`):
+    /// `detect_3d` and `conflict_intervals` see every one (regression: the same-velocity path
+    /// compared the rounded relative path with the bare BUFF, and a warping polygon was
+    /// re-based at the altitude window's start in rounded arithmetic).
+    #[test]
+    fn vertex_touching_paths_far_out_are_detected((x, sz, vz) in vertex_graze()) {
+        prop_assume!(x.witnessed());
+        let got = detect_3d(x.t, x.s, x.v, sz, vz, &x.poly, &x.vels, -1.0, 1.0, 0.0, x.buff, x.f);
+        prop_assert_eq!(got, Ok(true), "missed: the point touches a vertex at t* = 1");
+        let p = Polygon3d::new(&x.poly, &x.vels, -1.0, 1.0, 0.0, x.buff, x.f, x.t).unwrap();
+        let l: IntervalList<64> = p.conflict_intervals(x.t, x.s, x.v, sz, vz).unwrap();
+        prop_assert!(l.contains(1.0), "t* = 1 not in {:?}", l.as_slice());
+    }
+}

@@ -91,3 +91,43 @@ fn issue_11_nearly_parallel_far_segments_are_not_close() {
     );
     assert_eq!(hit, Ok(true));
 }
+
+/// A rigid square at 9.3e6 m and a path that touches its vertex 1 exactly at t = 1 (the
+/// shrunk case of `vertex_touching_paths_far_out_are_detected`): the rounded relative path
+/// `s + t·(v − vel)` was tested against the bare BUFF = 1e-9, below its rounding (ulp(9.3e6)
+/// = 1.9e-9), and missed the touch.
+#[test]
+fn issue_11_vertex_touch_far_out_with_a_tiny_buffer_is_detected() {
+    let poly = [
+        [9266323.35921687, 9647307.048086645],
+        [9266324.744213194, 9647306.906416545],
+        [9266324.877609802, 9647308.294902354],
+        [9266323.501388652, 9647308.419948965],
+    ]
+    .map(v);
+    let vels = [v([1.0, 0.0]); 4];
+    let (s, sv) = (
+        v([9266324.30905377, 9647306.549787022]),
+        v([1.4351594243198633, 0.3566295225173235]),
+    );
+    // At t = 1 the point is vertex 1 (the property test checked it in integers).
+    assert_eq!(s + sv, poly[1] + vels[1]);
+    let t = 1.0004027985127824;
+    let got = detect_3d(
+        t,
+        s,
+        sv,
+        -1.0,
+        0.9997986412971018,
+        &poly,
+        &vels,
+        -1.0,
+        1.0,
+        0.0,
+        1e-9,
+        1e-3,
+    );
+    assert_eq!(got, Ok(true));
+    let same = detect_same_2d(t, s, sv, &poly, vels[0], 1e-9);
+    assert_eq!(same, Ok(true));
+}
