@@ -72,22 +72,43 @@ impl<'a> Frame<'a> {
     }
 }
 
-/// Twice the signed area of the polygon (positive when counterclockwise), by the shoelace
-/// formula relative to the first vertex.
-pub(crate) fn twice_signed_area(p: &Frame<'_>) -> f64 {
-    let n = p.len();
-    let o = p.vertex(0);
-    let mut sum = 0.0;
-    let mut prev = p.vertex(1) - o;
-    for i in 2..n {
-        let cur = p.vertex(i) - o;
-        sum += prev.det(cur);
+/// The orientation of the polygon: `1` counterclockwise, `-1` clockwise, `0` where its area
+/// is 0 or (at a spike or degenerate vertex) cannot be told.
+///
+/// Exact for every simple polygon: twice the signed area by the shoelace formula relative to
+/// the first vertex decides where it exceeds its rounding bound (each term `det(p_i − o, p_{i+1}
+/// − o)` is off by at most `5u` of `|x y'| + |y x'|` with the rounded differences, the sum by
+/// `γ_n` of the terms: `(n + 6)·u` of their total covers both); otherwise the exact orientation
+/// ([`orient`]) at the least vertex (least `x`, then least `y`), a strict vertex of the convex
+/// hull, where a simple polygon turns the way it is oriented.
+pub(crate) fn orientation(poly: &[Vect2]) -> i8 {
+    let n = poly.len();
+    let o = poly[0];
+    let (mut sum, mut mag) = (0.0, 0.0);
+    let mut prev = poly[1] - o;
+    for &p in &poly[2..] {
+        let cur = p - o;
+        let (l, r) = (prev.x * cur.y, prev.y * cur.x);
+        sum += l - r;
+        mag += l.abs() + r.abs();
         prev = cur;
     }
-    sum
+    let bound = (n as f64 + 6.0) * crate::exact::U * mag * (1.0 + 4.0 * f64::EPSILON);
+    if mag.is_finite() && sum.abs() > bound + 1e-300 {
+        return if sum > 0.0 { 1 } else { -1 };
+    }
+    let k = (0..n)
+        .min_by(|&i, &j| {
+            let (a, b) = (poly[i], poly[j]);
+            a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y))
+        })
+        .unwrap_or(0);
+    let (before, after) = (poly[(k + n - 1) % n], poly[(k + 1) % n]);
+    orient(before, poly[k], after).unwrap_or(0)
 }
 
-/// Checks a polygon argument: at least 3 finite vertices, counterclockwise (positive area).
+/// Checks a polygon argument: at least 3 finite vertices, counterclockwise (positive area, by
+/// [`orientation`]: exact, so rounding never refuses a counterclockwise simple polygon).
 pub(crate) fn check_polygon(poly: &[Vect2]) -> Result<(), DetectError> {
     if poly.len() < 3 {
         return Err(DetectError::TooFewVertices { found: poly.len() });
@@ -95,13 +116,10 @@ pub(crate) fn check_polygon(poly: &[Vect2]) -> Result<(), DetectError> {
     for &p in poly {
         finite_v(p, "poly")?;
     }
-    let a = twice_signed_area(&Frame::fixed(poly));
-    if a > 0.0 {
-        Ok(())
-    } else if a < 0.0 {
-        Err(DetectError::Clockwise)
-    } else {
-        Err(DetectError::ZeroArea)
+    match orientation(poly) {
+        1 => Ok(()),
+        -1 => Err(DetectError::Clockwise),
+        _ => Err(DetectError::ZeroArea),
     }
 }
 

@@ -285,3 +285,32 @@ proptest! {
         prop_assert!(edge_detect(t, s, v, pi, pj, vi, vj, f).unwrap(), "missed an exact contact at t = {}", ts);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(50_000)))]
+
+    /// The orientation test every detector's input check rests on is exact: a thin triangle
+    /// (apex `w` of its base off the base's line, `w` from 1e-17 to 1e-3 of the base, or on
+    /// it), either way round, at a far origin: `definitely_outside` accepts it exactly when
+    /// its exact area is positive, says `Clockwise` when negative, `ZeroArea` when 0 (the
+    /// shoelace in `f64` once decided this alone and could refuse a counterclockwise sliver):
+    /// 50,000 cases.
+    #[test]
+    fn polygon_orientation_is_exact(o in origin(), u in dir(), l in mag(-3.0, 5.0), along in 0.0f64..1.0, w in prop_oneof![mag(-17.0, -3.0), Just(0.0)], flip in any::<bool>()) {
+        let (a, b) = (o, o + l * u);
+        let c = a.linear(b - a, along) + (w * l) * Vect2::new(-u.y, u.x);
+        let poly = if flip { vec![a, c, b] } else { vec![a, b, c] };
+        let z: Vec<z::ZV> = poly.iter().map(|&p| z::zv(p)).collect();
+        let area = z[1].sub(&z[0]).det(&z[2].sub(&z[0]));
+        let far = o + Vect2::new(3.0 * l + 1.0, 0.0);
+        let got = definitely_outside(&poly, far, 1e-3 * l);
+        let zero = num_bigint::BigInt::from(0);
+        if area > zero {
+            prop_assert!(got.is_ok(), "a counterclockwise triangle refused: {:?}", got);
+        } else if area < zero {
+            prop_assert_eq!(got, Err(DetectError::Clockwise));
+        } else {
+            prop_assert_eq!(got, Err(DetectError::ZeroArea));
+        }
+    }
+}
