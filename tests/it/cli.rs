@@ -286,3 +286,22 @@ fn small_rough_edges_of_the_cli() {
         "{err}"
     );
 }
+
+/// `check --conservative` answers `unsafe` where rounding decides plain evaluation's `safe`,
+/// and agrees with `check` elsewhere. The formula `xo + yo < 1` at `(0.1, 0.9)`: the doubles sum
+/// to `1 + 2.8e-17` exactly (safe), `fl(0.1 + 0.9) = 1` (plain: safe, by luck of rounding); the
+/// conservative mode cannot tell the sum from 1 within its bound and says unsafe.
+#[test]
+fn check_conservative_resolves_rounding_towards_unsafe() {
+    let json = temp(
+        "sum.json",
+        r#"{"params": [], "formula": {"rel": [{"add": [{"sym": "xo"}, {"sym": "yo"}]}, "lt", {"num": "1"}]}}"#,
+    );
+    let points = "0.1 0.9\n0 0\n5 5\n0.25 0.5\n0.5 0.75\n";
+    let plain = corners(&["check", &json], points);
+    assert_eq!(plain.status.code(), Some(0), "{}", text(&plain.stderr));
+    assert_eq!(text(&plain.stdout), "safe\nunsafe\nsafe\nunsafe\nsafe\n");
+    let cons = corners(&["check", &json, "--conservative"], points);
+    assert_eq!(cons.status.code(), Some(0), "{}", text(&cons.stderr));
+    assert_eq!(text(&cons.stdout), "unsafe\nunsafe\nsafe\nunsafe\nsafe\n");
+}
