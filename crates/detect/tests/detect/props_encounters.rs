@@ -116,16 +116,16 @@ proptest! {
 
 prop_compose! {
     /// An encounter whose exact relative path touches vertex `i` at `t* = 1` and nothing else
-    /// near it (a supporting line there: the direction between its two edges), far from the
-    /// origin (coordinates 4e6..1e7) with BUFF = 1e-9, where the rounding of every position a
-    /// detector computes (`s + t·(v − vel)`, a vertex at the window's start) is as large as
+    /// near it (a supporting line there: the direction between its two edges), polygon radius
+    /// 1e-3..1e3, far from the origin (coordinates 4e6..1e7) with BUFF = 1e-9, where the
+    /// rounding of every position a detector computes (`s + t·(v − vel)`, a vertex at the window's start) is as large as
     /// BUFF. Vertex `i` at `t = 1` and the point at `t = 1` are one `f64` (each velocity a
     /// difference that Sterbenz's lemma makes exact; `witnessed` checks it in integers). The
     /// aircraft may enter the altitude slab at `a` in `[0, 0.9]`, so the warping polygon is
     /// classified at `a > 0`.
     fn vertex_graze()(
         n in 3usize..=8, cx in 4e6f64..1e7, cy in 4e6f64..1e7, neg in (any::<bool>(), any::<bool>()),
-        r in mag(0.0, 3.0), rot in 0.0..std::f64::consts::TAU,
+        r in mag(-3.0, 3.0), rot in 0.0..std::f64::consts::TAU,
         rad in proptest::collection::vec(0.97f64..1.0, 8),
         warp in any::<bool>(), w in proptest::collection::vec((dir(), 0.0f64..1.0), 8),
         vc in (dir(), mag(-2.0, 3.0)), i in 0usize..8, k in mag(-1.0, 3.0),

@@ -203,13 +203,13 @@ proptest! {
     }
 }
 
-/// A convex, counterclockwise polygon of 3..16 vertices, radius 1e-1..1e5, around a far
+/// A convex, counterclockwise polygon of 3..16 vertices, radius 1e-3..1e5, around a far
 /// origin, with jittered radii.
 pub fn polygon_far() -> impl Strategy<Value = (Vec<Vect2>, f64)> {
     (
         3usize..=16,
         origin(),
-        mag(-1.0, 5.0),
+        mag(-3.0, 5.0),
         0.0..std::f64::consts::TAU,
     )
         .prop_flat_map(|(n, c, r, rot)| {
