@@ -188,16 +188,6 @@ fn combine(rng: &mut Rng, mut atoms: Vec<Formula>) -> Formula {
     atoms.pop().unwrap_or(Formula::False)
 }
 
-/// The `f64` next to `v` upwards (`up`) or downwards (`f64::next_up` is newer than the MSRV).
-fn ulp_step(v: f64, up: bool) -> f64 {
-    if v == 0.0 {
-        let tiny = f64::from_bits(1);
-        return if up { tiny } else { -tiny };
-    }
-    let b = v.to_bits();
-    f64::from_bits(if (v > 0.0) == up { b + 1 } else { b - 1 })
-}
-
 /// A random case: a formula of 2 to 6 atoms at a scale from 1e-3 to 1e7, `per_atom` points
 /// around each atom's boundary point (itself, 1 to 4 ulps off it, then within 1e-12 to 1e-6
 /// of the scale) and 16 points away.
@@ -222,7 +212,7 @@ fn case(rng: &mut Rng, per_atom: usize) -> Case {
                 // evaluation's verdict is often wrong), alternately above and below.
                 let mut v = by;
                 for _ in 0..k.div_ceil(2) {
-                    v = ulp_step(v, k % 2 == 0);
+                    v = super::program::step(v, k % 2 == 0);
                 }
                 near.push((bx, v));
                 continue;

@@ -164,7 +164,7 @@ fn example_names() -> Vec<String> {
 }
 
 /// The neighbouring `f64` of a finite `x` (`next_up`/`next_down`, which need Rust 1.86).
-fn step(x: f64, up: bool) -> f64 {
+pub fn step(x: f64, up: bool) -> f64 {
     if x == 0.0 {
         let tiny = f64::from_bits(1);
         return if up { tiny } else { -tiny };

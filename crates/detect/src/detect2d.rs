@@ -5,7 +5,7 @@ use crate::edge::segments_close_raw;
 use crate::edge_detect::edge_detect_raw;
 use crate::error::{check_buff, check_fraction, check_motion, finite_v, DetectError};
 use crate::polygon::{check_polygon, classify, Containment, Frame, Vels};
-use crate::position::{max_coord, position_error, relative_path_error};
+use crate::position::{relative_path_error, PositionScale};
 use crate::Vect2;
 
 /// The containment that needs no detection: outside a keep-out polygon (`inside_bad`), inside a
@@ -57,7 +57,7 @@ pub(crate) fn same_2d_core(
 /// `s + t·v` over the window `[p.t, t1]`.
 ///
 /// Sound in floating point: at `p.t > 0` the state is classified on the rounded positions at
-/// `p.t` with a buffer at least their [`position_error`] (a proven "outside" on them holds for
+/// `p.t` with a buffer at least their rounding bound ([`PositionScale`]) (a proven "outside" on them holds for
 /// the exact ones), and the edges are swept from the exact data at time 0 over the window
 /// ([`edge_detect_raw`]), never from rounded re-based positions.
 #[allow(clippy::too_many_arguments)]
@@ -77,13 +77,7 @@ pub(crate) fn diff_2d_core(
     let state = if t0 == 0.0 {
         classify(p, s, buff)
     } else {
-        let pm = max_coord((0..n).map(|i| p.poly[i]));
-        let vm = max_coord((0..n).map(|i| p.vel(i)));
-        let floor = position_error(
-            pm + max_coord([s].into_iter()),
-            vm + max_coord([v].into_iter()),
-            t0,
-        );
+        let floor = PositionScale::of(p, s, v).error(t0);
         classify(p, s.linear(v, t0), buff.max(floor))
     };
     if state != fine {

@@ -12,7 +12,7 @@ use crate::dot_nn::{dot_coefficients_tr, nonneg_superset, Tr, TrV};
 use crate::edge_detect::edge_detect_raw;
 use crate::error::{check_time, DetectError};
 use crate::polygon::{classify, Containment, Frame};
-use crate::position::{max_coord, position_error};
+use crate::position::PositionScale;
 use crate::{Interval, IntervalList, Polygon3d, Vect2};
 
 /// At most this many disjoint intervals hold the contact times of one edge (the intersection
@@ -215,10 +215,8 @@ impl Polygon3d<'_> {
         // The classification of a gap by one sample at time `ts` holds for the exact positions
         // when the rounded point is farther from every rounded edge than both have moved
         // (then no edge crosses the point between the rounded and the exact configuration).
-        let pm = max_coord((0..n).map(|i| p.poly[i]));
-        let vm = max_coord((0..n).map(|i| p.vel(i)));
-        let (sm, svm) = (max_coord([s].into_iter()), max_coord([v].into_iter()));
-        let floor = |ts: f64| position_error(pm + sm, vm + svm, ts);
+        let scale = PositionScale::of(&p, s, v);
+        let floor = |ts: f64| scale.error(ts);
         let state_with = |ts: f64, bf: f64| classify(&p.at(ts), s.linear(v, ts), bf);
         // The exact winding number is constant on the open gap (no contact there), so the
         // first sample with a proven verdict decides it: the buffer BUFF first, then ever
